@@ -1,0 +1,235 @@
+package org.raja.form;
+
+import org.raja.LightRay;
+import org.raja.Point3D;
+import org.raja.Ray;
+import org.raja.Vector3D;
+import org.raja.geometry.LocalGeometry;
+
+/**
+ * An elementary form, the leaf of every constructive shape. Subclasses implement
+ * {@link #roots}, {@link #normal}, {@link #closedContains} and {@link #openContains};
+ * this class turns them into acne-corrected intersections and identity-aware
+ * containment, as the package documentation states.
+ */
+public abstract class BasicForm implements Form {
+
+    /** Constructor for subclasses. */
+    protected BasicForm() {
+        // stateless base
+    }
+
+    /**
+     * Every parameter at which the line {@code o + t d} crosses the boundary.
+     *
+     * @param ox origin x
+     * @param oy origin y
+     * @param oz origin z
+     * @param dx unit direction x
+     * @param dy unit direction y
+     * @param dz unit direction z
+     * @param out where to write the roots, in ascending order; its length is at least
+     *        {@link #maxRoots()}
+     * @return the number of roots written
+     */
+    public abstract int roots(double ox, double oy, double oz, double dx, double dy, double dz, double[] out);
+
+    /** @return the largest number of roots {@link #roots} may write; 2 for quadrics */
+    public int maxRoots() {
+        return 2;
+    }
+
+    /**
+     * The outer unit normal at a boundary point.
+     *
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @return the outer unit normal
+     */
+    public abstract Vector3D normal(double x, double y, double z);
+
+    /**
+     * The dot product of the outer normal at a boundary point with a direction.
+     * Subclasses may override it to avoid building the normal.
+     *
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param dx direction x
+     * @param dy direction y
+     * @param dz direction z
+     * @return {@code normal(x, y, z) · d}
+     */
+    public double normalDot(double x, double y, double z, double dx, double dy, double dz) {
+        Vector3D n = normal(x, y, z);
+        return n.getX() * dx + n.getY() * dy + n.getZ() * dz;
+    }
+
+    /**
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @return membership of the closed set, by arithmetic
+     */
+    protected abstract boolean closedContains(double x, double y, double z);
+
+    /**
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @return membership of the interior, by arithmetic
+     */
+    protected abstract boolean openContains(double x, double y, double z);
+
+    /**
+     * The acne-corrected boundary crossings with {@code 0 < t < tMax}, in ascending order.
+     *
+     * @param ray the ray
+     * @param tMax the exclusive upper bound (may be infinite)
+     * @param out a buffer of length at least {@link #maxRoots()}
+     * @return the number of crossings written to {@code out}
+     */
+    public final int intersections(Ray ray, double tMax, double[] out) {
+        Point3D o = ray.getOrigin();
+        Vector3D d = ray.getDirection();
+        double ox = o.getX();
+        double oy = o.getY();
+        double oz = o.getZ();
+        double dx = d.getX();
+        double dy = d.getY();
+        double dz = d.getZ();
+        int n = roots(ox, oy, oz, dx, dy, dz, out);
+        boolean self = ray.getOriginForm() == this;
+        double originDot = ray.getOriginDot();
+        int k = 0;
+        for (int i = 0; i < n; i++) {
+            double t = out[i];
+            if (!(t > 0) || !(t < tMax)) {
+                continue;
+            }
+            if (self && originDot * normalDot(ox + t * dx, oy + t * dy, oz + t * dz, dx, dy, dz) > 0) {
+                continue; // the starting point found again
+            }
+            out[k++] = t;
+        }
+        return k;
+    }
+
+    /**
+     * Closed containment, exact for this form's own hit points.
+     *
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param on the basic form the point is known to lie on, or null
+     * @return true when the closed set holds the point
+     */
+    public final boolean contains(double x, double y, double z, BasicForm on) {
+        return on == this || closedContains(x, y, z);
+    }
+
+    /**
+     * Open containment, exact for this form's own hit points.
+     *
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param on the basic form the point is known to lie on, or null
+     * @return true when the interior holds the point
+     */
+    public final boolean strictlyContains(double x, double y, double z, BasicForm on) {
+        return on != this && openContains(x, y, z);
+    }
+
+    /**
+     * @param p a point
+     * @return the form {@code p} is known to lie on, when it is a hit point, else null
+     */
+    public static BasicForm formOf(Point3D p) {
+        return p instanceof LocalGeometry ? ((LocalGeometry) p).getForm() : null;
+    }
+
+    @Override
+    public final boolean contains(Point3D p) {
+        return contains(p.getX(), p.getY(), p.getZ(), formOf(p));
+    }
+
+    @Override
+    public final boolean strictlyContains(Point3D p) {
+        return strictlyContains(p.getX(), p.getY(), p.getZ(), formOf(p));
+    }
+
+    @Override
+    public boolean intersects(LightRay ray) {
+        return intersections(ray, ray.getDistance(), new double[maxRoots()]) > 0;
+    }
+
+    @Override
+    public LocalGeometry intersection(Ray ray) {
+        double[] buffer = new double[maxRoots()];
+        if (intersections(ray, Double.POSITIVE_INFINITY, buffer) == 0) {
+            return null;
+        }
+        Point3D p = ray.pointAt(buffer[0]);
+        return LocalGeometry.of(p.getX(), p.getY(), p.getZ(), this, false);
+    }
+
+    /**
+     * The outer unit normal at a boundary point.
+     *
+     * @param p a point of the boundary
+     * @return the outer unit normal there
+     */
+    public final Vector3D normal(Point3D p) {
+        return normal(p.getX(), p.getY(), p.getZ());
+    }
+
+    /**
+     * Validation helper for subclasses.
+     *
+     * @param p a point
+     * @param what the field name, for the message
+     * @return {@code p}
+     * @throws IllegalArgumentException when {@code p} is null or not finite
+     */
+    protected static Point3D requireFinite(Point3D p, String what) {
+        if (p == null || !p.isFinite()) {
+            throw new IllegalArgumentException(what + " must be a finite point, was " + p);
+        }
+        return p;
+    }
+
+    /**
+     * Validation helper for subclasses.
+     *
+     * @param v a vector
+     * @param what the field name, for the message
+     * @return {@code v} normalised
+     * @throws IllegalArgumentException when {@code v} is null, zero or not finite
+     */
+    protected static Vector3D requireDirection(Vector3D v, String what) {
+        if (v == null || !v.isFinite()) {
+            throw new IllegalArgumentException(what + " must be a finite vector, was " + v);
+        }
+        if (v.norm() == 0) {
+            throw new IllegalArgumentException(what + " must not have length zero");
+        }
+        return v.normalize();
+    }
+
+    /**
+     * Validation helper for subclasses.
+     *
+     * @param r a length
+     * @param what the field name, for the message
+     * @return {@code r}
+     * @throws IllegalArgumentException when {@code r} is not positive and finite
+     */
+    protected static double requirePositive(double r, String what) {
+        if (!(r > 0) || r == Double.POSITIVE_INFINITY) {
+            throw new IllegalArgumentException(what + " must be positive and finite, was " + r);
+        }
+        return r;
+    }
+}

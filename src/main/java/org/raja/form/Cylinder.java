@@ -1,0 +1,112 @@
+package org.raja.form;
+
+import org.raja.Point3D;
+import org.raja.Vector3D;
+
+/**
+ * The infinite solid cylinder {@code |w| <= r}, with {@code w} the part of
+ * {@code p - origin} perpendicular to the axis; outer normal {@code w/|w|}.
+ */
+public final class Cylinder extends BasicForm {
+    private final Point3D origin;
+    private final Vector3D direction;
+    private final double radius;
+    private final double ax;
+    private final double ay;
+    private final double az;
+
+    /**
+     * @param origin a point of the axis
+     * @param direction the axis direction, of any non-zero length (normalised here)
+     * @param radius the radius, positive
+     * @throws IllegalArgumentException on invalid arguments
+     */
+    public Cylinder(Point3D origin, Vector3D direction, double radius) {
+        this.origin = requireFinite(origin, "origin");
+        this.direction = requireDirection(direction, "direction");
+        this.radius = requirePositive(radius, "radius");
+        this.ax = this.direction.getX();
+        this.ay = this.direction.getY();
+        this.az = this.direction.getZ();
+    }
+
+    /** @return the point of the axis given at construction */
+    public Point3D getOrigin() {
+        return origin;
+    }
+
+    /** @return the unit axis direction */
+    public Vector3D getDirection() {
+        return direction;
+    }
+
+    /** @return the radius */
+    public double getRadius() {
+        return radius;
+    }
+
+    @Override
+    public int roots(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
+        double fx = ox - origin.getX();
+        double fy = oy - origin.getY();
+        double fz = oz - origin.getZ();
+        double fa = fx * ax + fy * ay + fz * az;
+        fx -= fa * ax;
+        fy -= fa * ay;
+        fz -= fa * az;
+        double da = dx * ax + dy * ay + dz * az;
+        double px = dx - da * ax;
+        double py = dy - da * ay;
+        double pz = dz - da * az;
+        double len = Math.sqrt(px * px + py * py + pz * pz);
+        if (len == 0) {
+            return 0; // parallel to the axis
+        }
+        px /= len;
+        py /= len;
+        pz /= len;
+        // In the plane perpendicular to the axis: a circle, a line of unit direction p.
+        double b = fx * px + fy * py + fz * pz;
+        double qx = fx - b * px;
+        double qy = fy - b * py;
+        double qz = fz - b * pz;
+        double disc = radius * radius - (qx * qx + qy * qy + qz * qz);
+        double c = fx * fx + fy * fy + fz * fz - radius * radius;
+        return Quadratic.monic(b, c, disc, len, out);
+    }
+
+    @Override
+    public Vector3D normal(double x, double y, double z) {
+        double fx = x - origin.getX();
+        double fy = y - origin.getY();
+        double fz = z - origin.getZ();
+        double fa = fx * ax + fy * ay + fz * az;
+        return new Vector3D(fx - fa * ax, fy - fa * ay, fz - fa * az).normalize();
+    }
+
+    private double perpendicular2(double x, double y, double z) {
+        double fx = x - origin.getX();
+        double fy = y - origin.getY();
+        double fz = z - origin.getZ();
+        double fa = fx * ax + fy * ay + fz * az;
+        fx -= fa * ax;
+        fy -= fa * ay;
+        fz -= fa * az;
+        return fx * fx + fy * fy + fz * fz;
+    }
+
+    @Override
+    protected boolean closedContains(double x, double y, double z) {
+        return perpendicular2(x, y, z) <= radius * radius;
+    }
+
+    @Override
+    protected boolean openContains(double x, double y, double z) {
+        return perpendicular2(x, y, z) < radius * radius;
+    }
+
+    @Override
+    public String toString() {
+        return "Cylinder[origin=" + origin + ", direction=" + direction + ", radius=" + radius + "]";
+    }
+}

@@ -1,0 +1,80 @@
+package org.raja.form;
+
+import org.raja.Point3D;
+import org.raja.Vector3D;
+
+/** The half-space {@code n·(p - o) <= 0}; outer normal {@code n}. */
+public final class Plane extends BasicForm {
+    private final Point3D origin;
+    private final Vector3D normal;
+    private final double nx;
+    private final double ny;
+    private final double nz;
+
+    /**
+     * @param origin a point of the boundary plane
+     * @param normal the outer normal, of any non-zero length (normalised here)
+     * @throws IllegalArgumentException on a non-finite origin or a zero or non-finite normal
+     */
+    public Plane(Point3D origin, Vector3D normal) {
+        this.origin = requireFinite(origin, "origin");
+        this.normal = requireDirection(normal, "normal");
+        this.nx = this.normal.getX();
+        this.ny = this.normal.getY();
+        this.nz = this.normal.getZ();
+    }
+
+    /** @return the point of the plane given at construction */
+    public Point3D getOrigin() {
+        return origin;
+    }
+
+    /** @return the unit outer normal */
+    public Vector3D getNormal() {
+        return normal;
+    }
+
+    @Override
+    public int maxRoots() {
+        return 1;
+    }
+
+    @Override
+    public int roots(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
+        double denom = nx * dx + ny * dy + nz * dz;
+        if (denom == 0) {
+            return 0;
+        }
+        out[0] = (nx * (origin.getX() - ox) + ny * (origin.getY() - oy) + nz * (origin.getZ() - oz)) / denom;
+        return 1;
+    }
+
+    @Override
+    public Vector3D normal(double x, double y, double z) {
+        return normal;
+    }
+
+    @Override
+    public double normalDot(double x, double y, double z, double dx, double dy, double dz) {
+        return nx * dx + ny * dy + nz * dz;
+    }
+
+    private double side(double x, double y, double z) {
+        return nx * (x - origin.getX()) + ny * (y - origin.getY()) + nz * (z - origin.getZ());
+    }
+
+    @Override
+    protected boolean closedContains(double x, double y, double z) {
+        return side(x, y, z) <= 0;
+    }
+
+    @Override
+    protected boolean openContains(double x, double y, double z) {
+        return side(x, y, z) < 0;
+    }
+
+    @Override
+    public String toString() {
+        return "Plane[origin=" + origin + ", normal=" + normal + "]";
+    }
+}

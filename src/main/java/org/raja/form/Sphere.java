@@ -1,0 +1,87 @@
+package org.raja.form;
+
+import org.raja.Point3D;
+import org.raja.Vector3D;
+
+/** The ball {@code |p - center| <= radius}; outer normal {@code (p - c)/|p - c|}. */
+public final class Sphere extends BasicForm {
+    private final Point3D center;
+    private final double radius;
+    private final double cx;
+    private final double cy;
+    private final double cz;
+
+    /**
+     * @param center the centre
+     * @param radius the radius, positive
+     * @throws IllegalArgumentException on a non-finite centre or a radius that is not
+     *         positive and finite
+     */
+    public Sphere(Point3D center, double radius) {
+        this.center = requireFinite(center, "center");
+        this.radius = requirePositive(radius, "radius");
+        this.cx = center.getX();
+        this.cy = center.getY();
+        this.cz = center.getZ();
+    }
+
+    /** @return the centre */
+    public Point3D getCenter() {
+        return center;
+    }
+
+    /** @return the radius */
+    public double getRadius() {
+        return radius;
+    }
+
+    @Override
+    public int roots(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
+        double fx = ox - cx;
+        double fy = oy - cy;
+        double fz = oz - cz;
+        double b = fx * dx + fy * dy + fz * dz;
+        // Discriminant from the perpendicular distance to the centre (Haines et al., 2019).
+        double px = fx - b * dx;
+        double py = fy - b * dy;
+        double pz = fz - b * dz;
+        double disc = radius * radius - (px * px + py * py + pz * pz);
+        double c = fx * fx + fy * fy + fz * fz - radius * radius;
+        return Quadratic.monic(b, c, disc, 1, out);
+    }
+
+    @Override
+    public Vector3D normal(double x, double y, double z) {
+        return new Vector3D(x - cx, y - cy, z - cz).normalize();
+    }
+
+    @Override
+    public double normalDot(double x, double y, double z, double dx, double dy, double dz) {
+        // The sign is all the acne correction uses; the magnitude is |p - c| times the dot.
+        double nx = x - cx;
+        double ny = y - cy;
+        double nz = z - cz;
+        return (nx * dx + ny * dy + nz * dz) / Math.sqrt(nx * nx + ny * ny + nz * nz);
+    }
+
+    @Override
+    protected boolean closedContains(double x, double y, double z) {
+        double fx = x - cx;
+        double fy = y - cy;
+        double fz = z - cz;
+        return fx * fx + fy * fy + fz * fz <= radius * radius;
+    }
+
+    @Override
+    protected boolean openContains(double x, double y, double z) {
+        double fx = x - cx;
+        double fy = y - cy;
+        double fz = z - cz;
+        return fx * fx + fy * fy + fz * fz < radius * radius;
+    }
+
+    @Override
+    public String toString() {
+        return "Sphere[center=" + center + ", radius=" + radius + "]";
+    }
+}

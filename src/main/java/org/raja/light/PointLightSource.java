@@ -1,0 +1,49 @@
+package org.raja.light;
+
+import java.util.Objects;
+import org.raja.LightRay;
+import org.raja.Point3D;
+import org.raja.RGB;
+import org.raja.Vector3D;
+
+/** A light at a point, of the same intensity at every distance. */
+public final class PointLightSource implements LightSource {
+    private final Point3D origin;
+    private final RGB light;
+
+    /**
+     * @param origin the position of the light
+     * @param light its colour
+     * @throws IllegalArgumentException on a non-finite position or an invalid colour
+     */
+    public PointLightSource(Point3D origin, RGB light) {
+        if (origin == null || !origin.isFinite()) {
+            throw new IllegalArgumentException("light origin must be a finite point, was " + origin);
+        }
+        if (light == null || !light.isValid()) {
+            throw new IllegalArgumentException("light colour must be finite and non-negative, was " + light);
+        }
+        this.origin = origin;
+        this.light = light;
+    }
+
+    /** @return the position of the light */
+    public Point3D getOrigin() {
+        return origin;
+    }
+
+    @Override
+    public LightRay lightRay(Point3D p) {
+        Vector3D v = origin.subtract(p);
+        double distance = v.norm();
+        if (distance == 0) {
+            return null;
+        }
+        return new LightRay(p, v, light, distance);
+    }
+
+    @Override
+    public RGB getMax() {
+        return light;
+    }
+}

@@ -1,0 +1,282 @@
+package org.raja.renderer;
+
+import org.raja.LightRay;
+import org.raja.RGB;
+import org.raja.Ray;
+import org.raja.Vector3D;
+import org.raja.geometry.SolidLocalGeometry;
+import org.raja.light.LightSource;
+import org.raja.shape.Hit;
+import org.raja.solid.Solid;
+import org.raja.texture.LocalTexture;
+
+/**
+ * The original's "AdvancedRayTracer": Whitted ray tracing with local Phong lighting,
+ * binary shadows, Fresnel-weighted refraction and mirror reflection, to a maximum depth,
+ * pruned by a cut level. Immutable and thread-safe; per-thread state lives in a
+ * {@link TraceContext}.
+ *
+ * <p>{@code trace(ray, depth, coeff)} starts at the maximum depth with {@code coeff}
+ * white. A ray whose weight {@code coeff} is at or below the cut level in every channel,
+ * or whose depth is exhausted, contributes black. The cut level is
+ * {@code accuracy / (3·255·maxLight)} per channel, with
+ * {@code maxLight = max(ambient, background) + Σ lights}; accuracy 0 is the exact mode. A
+ * channel without any light has an infinite cut level, or 0 in exact mode.
+ *
+ * <p>Fresnel reflectance is the unpolarised average
+ * {@code R = ½ sin²(θi−θt)/sin²(θi+θt) · (1 + cos²(θi+θt)/cos²(θi−θt))}; at exactly normal
+ * incidence its limit {@code ((nI − nT)/(nI + nT))²} is used. No NaN reaches a pixel.
+ */
+public final class AdvancedRayTracer {
+    /** The original's default maximum depth. */
+    public static final int DEFAULT_DEPTH = 5;
+
+    private final World world;
+    private final Solid solid;
+    private final LightSource[] lights;
+    private final int maxDepth;
+    private final double accuracy;
+    private final double cutR;
+    private final double cutG;
+    private final double cutB;
+    private final double ambientIndex;
+    private final RGB ambient;
+    private final RGB background;
+
+    /**
+     * @param world the world to trace
+     * @param maxDepth the maximum depth, at least 1 (primary rays only)
+     * @param accuracy the cut-level factor, non-negative; 0 is exact
+     * @throws IllegalArgumentException on a depth below 1 or a negative or NaN accuracy
+     */
+    public AdvancedRayTracer(World world, int maxDepth, double accuracy) {
+        if (maxDepth < 1) {
+            throw new IllegalArgumentException("depth must be at least 1, was " + maxDepth);
+        }
+        if (!(accuracy >= 0) || accuracy == Double.POSITIVE_INFINITY) {
+            throw new IllegalArgumentException("accuracy must be finite and non-negative, was " + accuracy);
+        }
+        this.world = world;
+        this.solid = world.getSolid();
+        this.lights = world.getLights().toArray(new LightSource[0]);
+        this.maxDepth = maxDepth;
+        this.accuracy = accuracy;
+        this.ambient = world.getAmbiantLight();
+        this.background = world.getBackgroundLight();
+        RGB max = ambient.max(background);
+        for (LightSource l : lights) {
+            max = max.add(l.getMax());
+        }
+        this.cutR = cut(accuracy, max.getRed());
+        this.cutG = cut(accuracy, max.getGreen());
+        this.cutB = cut(accuracy, max.getBlue());
+        double n = world.getAmbiantVolume().refractiveIndex(org.raja.Point3D.ORIGIN);
+        this.ambientIndex = n;
+    }
+
+    private static double cut(double accuracy, double maxLight) {
+        if (maxLight == 0) {
+            return accuracy == 0 ? 0 : Double.POSITIVE_INFINITY;
+        }
+        return accuracy / (3 * 255 * maxLight);
+    }
+
+    /** @return the world traced */
+    public World getWorld() {
+        return world;
+    }
+
+    /** @return the maximum depth */
+    public int getMaxDepth() {
+        return maxDepth;
+    }
+
+    /** @return the cut-level factor (0: exact) */
+    public double getAccuracy() {
+        return accuracy;
+    }
+
+    /** @return the cut level of the three channels */
+    public RGB getCutLevel() {
+        return new RGB(cutR, cutG, cutB);
+    }
+
+    /**
+     * Traces a primary ray with a fresh context (convenient, not for hot loops).
+     *
+     * @param ray the ray
+     * @return its colour, unclamped
+     */
+    public RGB trace(Ray ray) {
+        double[] c = new double[3];
+        trace(ray, new TraceContext(), c);
+        return new RGB(c[0], c[1], c[2]);
+    }
+
+    /**
+     * Traces a primary ray and adds its colour to {@code acc}.
+     *
+     * @param ray the ray
+     * @param context the calling thread's state
+     * @param acc three accumulators (red, green, blue)
+     */
+    public void trace(Ray ray, TraceContext context, double[] acc) {
+        if (belowCut(1, 1, 1)) {
+            return;
+        }
+        context.getStatistics().countPrimary();
+        trace(ray, maxDepth, 1, 1, 1, context, acc);
+    }
+
+    private boolean belowCut(double r, double g, double b) {
+        return r <= cutR && g <= cutG && b <= cutB;
+    }
+
+    private void trace(Ray ray, int depth, double wr, double wg, double wb, TraceContext ctx, double[] acc) {
+        Hit hit = ctx.hit(depth);
+        if (!solid.nearestHit(ray, Double.POSITIVE_INFINITY, ctx.getState(), hit)) {
+            acc[0] += background.getRed() * wr;
+            acc[1] += background.getGreen() * wg;
+            acc[2] += background.getBlue() * wb;
+            return;
+        }
+        SolidLocalGeometry g = SolidLocalGeometry.fromHit(ray, hit, ambientIndex);
+        Vector3D n = g.getNormal();
+        Vector3D dir = ray.getDirection();
+        double s = n.dot(dir);
+        boolean inside = s > 0;
+        Vector3D m = dir.add(-2 * s, n);
+        LocalTexture tex = inside ? g.getInnerTexture() : g.getOuterTexture();
+        RGB kd = tex.getKd();
+        RGB krl = tex.getKrl();
+        double lr = ambient.getRed() * kd.getRed();
+        double lg = ambient.getGreen() * kd.getGreen();
+        double lb = ambient.getBlue() * kd.getBlue();
+        for (LightSource light : lights) {
+            LightRay toLight = light.lightRay(g);
+            if (toLight == null) {
+                continue;
+            }
+            Vector3D l = toLight.getDirection();
+            double cos = n.dot(l);
+            if (inside) {
+                cos = -cos;
+            }
+            if (!(cos >= 0)) {
+                continue;
+            }
+            ctx.getStatistics().countShadow();
+            if (solid.nearestHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
+                continue;
+            }
+            double spec = Math.pow(Math.max(0, l.dot(m)), tex.getNs());
+            RGB c = toLight.getLight();
+            lr += c.getRed() * (cos * kd.getRed() + spec * krl.getRed());
+            lg += c.getGreen() * (cos * kd.getGreen() + spec * krl.getGreen());
+            lb += c.getBlue() * (cos * kd.getBlue() + spec * krl.getBlue());
+        }
+        acc[0] += lr * wr;
+        acc[1] += lg * wg;
+        acc[2] += lb * wb;
+        if (depth <= 1) {
+            return; // children would have depth 0: black
+        }
+        RGB krg = tex.getKrg();
+        double rr = krg.getRed();
+        double rg = krg.getGreen();
+        double rb = krg.getBlue();
+        RGB ktg = tex.getKtg();
+        double tr = ktg.getRed();
+        double tg = ktg.getGreen();
+        double tb = ktg.getBlue();
+        if (!belowCut(tr * wr, tg * wg, tb * wb)) {
+            double ni = inside ? g.getInnerIndex() : g.getOuterIndex();
+            double nt = inside ? g.getOuterIndex() : g.getInnerIndex();
+            double k = ni / nt;
+            double cosI = Math.min(1, Math.abs(s));
+            double sinI = Math.sqrt(1 - cosI * cosI);
+            double sinT = k * sinI;
+            double cosT = sinT <= 1 ? Math.sqrt(1 - sinT * sinT) : Double.NaN;
+            double r = sinT <= 1 ? fresnel(cosI, sinI, cosT, sinT, ni, nt) : Double.NaN;
+            if (!(r >= 0 && r <= 1) || !Double.isFinite(k)) {
+                // Total internal reflection (or an index that admits no refracted ray).
+                rr += tr;
+                rg += tg;
+                rb += tb;
+            } else {
+                rr += r * tr;
+                rg += r * tg;
+                rb += r * tb;
+                tr *= 1 - r;
+                tg *= 1 - r;
+                tb *= 1 - r;
+                double cr = wr * tr;
+                double cg = wg * tg;
+                double cb = wb * tb;
+                if (!belowCut(cr, cg, cb)) {
+                    double a = (inside ? cosT : -cosT) - k * s;
+                    Vector3D t = dir.scale(k).add(a, n);
+                    if (t.norm() > 0 && t.isFinite()) {
+                        ctx.getStatistics().countRefracted();
+                        trace(new Ray(g, t), depth - 1, cr, cg, cb, ctx, acc);
+                    }
+                }
+            }
+        }
+        double cr = wr * rr;
+        double cg = wg * rg;
+        double cb = wb * rb;
+        if (!belowCut(cr, cg, cb)) {
+            ctx.getStatistics().countReflected();
+            trace(new Ray(g, m), depth - 1, cr, cg, cb, ctx, acc);
+        }
+    }
+
+    /**
+     * The unpolarised Fresnel reflectance, with its limit at normal incidence.
+     *
+     * @param cosI cosine of the incidence angle, in [0, 1]
+     * @param sinI its sine
+     * @param cosT cosine of the refraction angle
+     * @param sinT its sine
+     * @param ni index of the side the ray comes from
+     * @param nt index of the other side
+     * @return the reflectance, or NaN when it is undefined
+     */
+    static double fresnel(double cosI, double sinI, double cosT, double sinT, double ni, double nt) {
+        // sin(θi ± θt) and cos(θi ± θt) from the sines and cosines: no inverse trigonometry.
+        double sinSum = sinI * cosT + cosI * sinT;
+        if (sinSum == 0) {
+            double q = (ni - nt) / (ni + nt);
+            return q * q; // normal incidence: the limit of the formula
+        }
+        double sinDiff = sinI * cosT - cosI * sinT;
+        double cosSum = cosI * cosT - sinI * sinT;
+        double cosDiff = cosI * cosT + sinI * sinT;
+        double rs = sinDiff * sinDiff / (sinSum * sinSum);
+        if (cosDiff == 0) {
+            return 1; // grazing incidence onto an index-0 side: everything is reflected
+        }
+        double r = 0.5 * rs * (1 + cosSum * cosSum / (cosDiff * cosDiff));
+        return Math.min(1, r);
+    }
+
+    /**
+     * The Fresnel reflectance for a ray meeting a surface, as the tracer computes it.
+     *
+     * @param cosI cosine of the incidence angle (|direction · normal|)
+     * @param ni index of the side the ray comes from
+     * @param nt index of the other side
+     * @return the reflectance in [0, 1], or 1 under total internal reflection
+     */
+    public static double reflectance(double cosI, double ni, double nt) {
+        double c = Math.min(1, Math.abs(cosI));
+        double sinI = Math.sqrt(1 - c * c);
+        double sinT = ni / nt * sinI;
+        if (!(sinT <= 1)) {
+            return 1;
+        }
+        double r = fresnel(c, sinI, Math.sqrt(1 - sinT * sinT), sinT, ni, nt);
+        return r >= 0 && r <= 1 ? r : 1;
+    }
+}

@@ -1,0 +1,102 @@
+package org.raja.renderer;
+
+import org.raja.Point3D;
+import org.raja.Ray;
+import org.raja.Vector3D;
+
+/**
+ * The original's camera: a screen of {@code screenWidth × screenHeight} at distance
+ * {@code focal} along {@code direction}, kept horizontal. With {@code d} the unit
+ * direction, {@code u = normalise(-d.y, d.x, 0)} (to the viewer's left) and
+ * {@code v = d × u} (up), the image point (x, y) is
+ * {@code P = origin + focal d + (w/2 - x w) u + (h/2 - y h) v}: the same point as the
+ * original's corner interpolation, computed from the basis so that directions keep their
+ * digits far from the origin. The ray starts at P (on the screen, not at the eye) with
+ * direction {@code P - origin}.
+ */
+public final class HorizontalCamera implements Camera {
+    private final Point3D origin;
+    private final Vector3D direction;
+    private final double focal;
+    private final double screenWidth;
+    private final double screenHeight;
+    private final Vector3D d;
+    private final Vector3D u;
+    private final Vector3D v;
+
+    /**
+     * @param origin the eye
+     * @param direction where it looks; must not be vertical
+     * @param focal distance from the eye to the screen, positive
+     * @param screenWidth width of the screen, positive
+     * @param screenHeight height of the screen, positive
+     * @throws IllegalArgumentException on invalid arguments
+     */
+    public HorizontalCamera(Point3D origin, Vector3D direction, double focal, double screenWidth,
+            double screenHeight) {
+        if (origin == null || !origin.isFinite()) {
+            throw new IllegalArgumentException("camera origin must be a finite point, was " + origin);
+        }
+        if (direction == null || !direction.isFinite() || direction.norm() == 0) {
+            throw new IllegalArgumentException("camera direction must be a finite, non-zero vector, was " + direction);
+        }
+        positive(focal, "focal");
+        positive(screenWidth, "screenWidth");
+        positive(screenHeight, "screenHeight");
+        this.origin = origin;
+        this.direction = direction;
+        this.focal = focal;
+        this.screenWidth = screenWidth;
+        this.screenHeight = screenHeight;
+        this.d = direction.normalize();
+        Vector3D horizontal = new Vector3D(-d.getY(), d.getX(), 0);
+        if (horizontal.norm() == 0) {
+            throw new IllegalArgumentException("camera direction " + direction
+                    + " is vertical: a horizontal camera needs a horizontal component");
+        }
+        this.u = horizontal.normalize();
+        this.v = d.cross(u);
+    }
+
+    private static void positive(double x, String name) {
+        if (!(x > 0) || x == Double.POSITIVE_INFINITY) {
+            throw new IllegalArgumentException(name + " must be positive and finite, was " + x);
+        }
+    }
+
+    /** @return the eye */
+    public Point3D getOrigin() {
+        return origin;
+    }
+
+    /** @return the direction as given */
+    public Vector3D getDirection() {
+        return direction;
+    }
+
+    /** @return the distance from the eye to the screen */
+    public double getFocal() {
+        return focal;
+    }
+
+    /** @return the width of the screen */
+    public double getScreenWidth() {
+        return screenWidth;
+    }
+
+    /** @return the height of the screen */
+    public double getScreenHeight() {
+        return screenHeight;
+    }
+
+    @Override
+    public Ray ray(double x, double y) {
+        double a = screenWidth * (0.5 - x);
+        double b = screenHeight * (0.5 - y);
+        Vector3D dir = new Vector3D(
+                focal * d.getX() + a * u.getX() + b * v.getX(),
+                focal * d.getY() + a * u.getY() + b * v.getY(),
+                focal * d.getZ() + a * u.getZ() + b * v.getZ());
+        return new Ray(origin.add(dir), dir);
+    }
+}

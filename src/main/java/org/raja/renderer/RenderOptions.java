@@ -1,0 +1,164 @@
+package org.raja.renderer;
+
+import java.util.Objects;
+
+/**
+ * The settings of a render: image size, maximum depth, accuracy (cut-level factor; 0 is
+ * exact), sampler and thread count. Immutable; build with {@link #builder()}.
+ */
+public final class RenderOptions {
+    /** The largest number of pixels of an image (2^28). */
+    public static final long MAX_PIXELS = 1L << 28;
+    /** The largest maximum depth accepted. */
+    public static final int MAX_DEPTH = 1000;
+
+    private final int width;
+    private final int height;
+    private final int depth;
+    private final double accuracy;
+    private final Sampler sampler;
+    private final int threads;
+
+    private RenderOptions(Builder b) {
+        if (b.width < 1 || b.height < 1) {
+            throw new IllegalArgumentException("image size must be at least 1x1, was " + b.width + "x" + b.height);
+        }
+        if ((long) b.width * b.height > MAX_PIXELS) {
+            throw new IllegalArgumentException("image size " + b.width + "x" + b.height + " exceeds "
+                    + MAX_PIXELS + " pixels");
+        }
+        if (b.depth < 1 || b.depth > MAX_DEPTH) {
+            throw new IllegalArgumentException("depth must lie in 1.." + MAX_DEPTH + ", was " + b.depth);
+        }
+        if (!(b.accuracy >= 0) || b.accuracy == Double.POSITIVE_INFINITY) {
+            throw new IllegalArgumentException("accuracy must be finite and non-negative, was " + b.accuracy);
+        }
+        if (b.threads < 1) {
+            throw new IllegalArgumentException("threads must be at least 1, was " + b.threads);
+        }
+        this.width = b.width;
+        this.height = b.height;
+        this.depth = b.depth;
+        this.accuracy = b.accuracy;
+        this.sampler = Objects.requireNonNull(b.sampler, "sampler");
+        this.threads = b.threads;
+    }
+
+    /** @return a builder with the original's defaults (256x192, depth 5, accuracy 1, basic sampler) */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** @return the original's defaults */
+    public static RenderOptions defaults() {
+        return builder().build();
+    }
+
+    /** @return a builder starting from these settings */
+    public Builder toBuilder() {
+        return new Builder().size(width, height).depth(depth).accuracy(accuracy).sampler(sampler).threads(threads);
+    }
+
+    /** @return the image width */
+    public int getWidth() {
+        return width;
+    }
+
+    /** @return the image height */
+    public int getHeight() {
+        return height;
+    }
+
+    /** @return the maximum depth */
+    public int getDepth() {
+        return depth;
+    }
+
+    /** @return the cut-level factor, 0 for exact */
+    public double getAccuracy() {
+        return accuracy;
+    }
+
+    /** @return the sampler */
+    public Sampler getSampler() {
+        return sampler;
+    }
+
+    /** @return the number of render threads */
+    public int getThreads() {
+        return threads;
+    }
+
+    /** Builds {@link RenderOptions}. */
+    public static final class Builder {
+        private int width = 256;
+        private int height = 192;
+        private int depth = AdvancedRayTracer.DEFAULT_DEPTH;
+        private double accuracy = 1;
+        private Sampler sampler = BasicSampler.INSTANCE;
+        private int threads = Runtime.getRuntime().availableProcessors();
+
+        private Builder() {
+        }
+
+        /**
+         * @param width image width in pixels
+         * @param height image height in pixels
+         * @return this builder
+         */
+        public Builder size(int width, int height) {
+            this.width = width;
+            this.height = height;
+            return this;
+        }
+
+        /**
+         * @param depth maximum depth (1: primary rays only)
+         * @return this builder
+         */
+        public Builder depth(int depth) {
+            this.depth = depth;
+            return this;
+        }
+
+        /**
+         * @param accuracy cut-level factor (1 by default, 0 for exact)
+         * @return this builder
+         */
+        public Builder accuracy(double accuracy) {
+            this.accuracy = accuracy;
+            return this;
+        }
+
+        /** @return this builder, in exact mode (accuracy 0) */
+        public Builder exact() {
+            return accuracy(0);
+        }
+
+        /**
+         * @param sampler how pixels are sampled
+         * @return this builder
+         */
+        public Builder sampler(Sampler sampler) {
+            this.sampler = sampler;
+            return this;
+        }
+
+        /**
+         * @param threads number of render threads
+         * @return this builder
+         */
+        public Builder threads(int threads) {
+            this.threads = threads;
+            return this;
+        }
+
+        /**
+         * @return the settings
+         * @throws IllegalArgumentException on an invalid setting
+         */
+        public RenderOptions build() {
+            return new RenderOptions(this);
+        }
+    }
+}

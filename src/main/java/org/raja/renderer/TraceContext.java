@@ -1,0 +1,45 @@
+package org.raja.renderer;
+
+import org.raja.shape.Hit;
+import org.raja.shape.IntersectionState;
+
+/**
+ * The per-thread state of a tracer: the intersection scratch space, one hit record per
+ * recursion level, and the ray counts. Create one per thread; never share it.
+ */
+public final class TraceContext {
+    private final IntersectionState state = new IntersectionState();
+    private final TraceStatistics statistics = new TraceStatistics();
+    private Hit[] hits = new Hit[0];
+    private final Hit shadowHit = new Hit();
+
+    /** Creates fresh per-thread state. */
+    public TraceContext() {
+        // empty
+    }
+
+    /** @return the intersection scratch space */
+    public IntersectionState getState() {
+        return state;
+    }
+
+    /** @return the ray counts of this thread */
+    public TraceStatistics getStatistics() {
+        return statistics;
+    }
+
+    Hit hit(int depth) {
+        if (depth >= hits.length) {
+            Hit[] h = java.util.Arrays.copyOf(hits, depth + 1);
+            for (int i = hits.length; i < h.length; i++) {
+                h[i] = new Hit();
+            }
+            hits = h;
+        }
+        return hits[depth];
+    }
+
+    Hit shadowHit() {
+        return shadowHit;
+    }
+}

@@ -1,0 +1,81 @@
+package org.raja.renderer;
+
+import java.util.List;
+import java.util.Objects;
+import org.raja.RGB;
+import org.raja.light.LightSource;
+import org.raja.solid.Solid;
+import org.raja.volume.IsotropicVolume;
+import org.raja.volume.Volume;
+
+/**
+ * Everything a scene holds but the camera: the top solid, the lights, the colour of rays
+ * that meet nothing ({@code backgroundLight}), the ambient light, and the ambient volume
+ * whose index replaces every undefined index of a hit. Immutable.
+ */
+public final class World {
+    private final Solid solid;
+    private final List<LightSource> lights;
+    private final RGB backgroundLight;
+    private final RGB ambiantLight;
+    private final Volume ambiantVolume;
+
+    /**
+     * @param solid the top solid
+     * @param lights the light sources
+     * @param backgroundLight the colour of rays that meet nothing
+     * @param ambiantLight the ambient light
+     * @param ambiantVolume the volume around every solid
+     * @throws IllegalArgumentException on an invalid colour
+     */
+    public World(Solid solid, List<? extends LightSource> lights, RGB backgroundLight, RGB ambiantLight,
+            Volume ambiantVolume) {
+        this.solid = Objects.requireNonNull(solid, "solid");
+        this.lights = List.copyOf(lights);
+        this.backgroundLight = checked(backgroundLight, "backgroundLight");
+        this.ambiantLight = checked(ambiantLight, "ambiantLight");
+        this.ambiantVolume = Objects.requireNonNull(ambiantVolume, "ambiantVolume");
+    }
+
+    /**
+     * A world with the original's defaults: black background and ambient light, vacuum.
+     *
+     * @param solid the top solid
+     * @param lights the light sources
+     */
+    public World(Solid solid, List<? extends LightSource> lights) {
+        this(solid, lights, RGB.BLACK, RGB.BLACK, IsotropicVolume.VACUUM);
+    }
+
+    private static RGB checked(RGB c, String name) {
+        if (c == null || !c.isValid()) {
+            throw new IllegalArgumentException(name + " must be finite and non-negative, was " + c);
+        }
+        return c;
+    }
+
+    /** @return the top solid */
+    public Solid getSolid() {
+        return solid;
+    }
+
+    /** @return the light sources */
+    public List<LightSource> getLights() {
+        return lights;
+    }
+
+    /** @return the colour of rays that meet nothing */
+    public RGB getBackgroundLight() {
+        return backgroundLight;
+    }
+
+    /** @return the ambient light */
+    public RGB getAmbiantLight() {
+        return ambiantLight;
+    }
+
+    /** @return the volume around every solid */
+    public Volume getAmbiantVolume() {
+        return ambiantVolume;
+    }
+}

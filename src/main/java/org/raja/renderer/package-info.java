@@ -1,0 +1,17 @@
+/**
+ * Rendering: {@link org.raja.renderer.Scene} (a {@link org.raja.renderer.World} and a
+ * {@link org.raja.renderer.Camera}), the original's
+ * {@link org.raja.renderer.AdvancedRayTracer}, the samplers
+ * ({@link org.raja.renderer.BasicSampler}, {@link org.raja.renderer.GridSampler} for the
+ * original's naive supersampling, {@link org.raja.renderer.DiadicSampler}) and the
+ * {@link org.raja.renderer.Renderer}, which renders in parallel into a
+ * {@link java.awt.image.BufferedImage} or a PNG file.
+ *
+ * <p>A pixel's colour is clamped to 1 per channel and quantised as
+ * {@code floor(v·255 + 0.5)} in single precision, without gamma, as in the original. The
+ * pixels do not depend on the number of threads.
+ *
+ * <p>Scenes are immutable and may be rendered by several threads and renderers at once;
+ * each render thread has its own {@link org.raja.renderer.TraceContext}.
+ */
+package org.raja.renderer;

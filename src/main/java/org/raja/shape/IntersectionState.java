@@ -1,0 +1,190 @@
+package org.raja.shape;
+
+import java.util.Arrays;
+import org.raja.form.BasicForm;
+
+/**
+ * Per-thread scratch space of phase one: a buffer of roots, a stack of candidate hits
+ * (distance and form) for constructive geometry, and a stack of hit records for
+ * aggregates. One instance per thread; not thread-safe; reused for every ray so that
+ * the hot path allocates nothing once the buffers have grown.
+ */
+public final class IntersectionState {
+    private double[] roots = new double[8];
+    private double[] candidateT = new double[32];
+    private BasicForm[] candidateForm = new BasicForm[32];
+    private int candidates;
+    private Hit[] hits = new Hit[16];
+    private int hitTop;
+    private int[] ints = new int[32];
+    private int intTop;
+
+    /** Creates empty scratch space. */
+    public IntersectionState() {
+        for (int i = 0; i < hits.length; i++) {
+            hits[i] = new Hit();
+        }
+    }
+
+    /**
+     * @param size the number of roots a form may write
+     * @return a buffer of at least that size, overwritten by the next call
+     */
+    public double[] roots(int size) {
+        if (roots.length < size) {
+            roots = new double[Math.max(size, 2 * roots.length)];
+        }
+        return roots;
+    }
+
+    /** @return the current top of the candidate stack, to pass to {@link #releaseCandidates} */
+    public int candidateMark() {
+        return candidates;
+    }
+
+    /**
+     * Pushes a candidate hit.
+     *
+     * @param t its distance
+     * @param form the basic form it lies on
+     */
+    public void addCandidate(double t, BasicForm form) {
+        if (candidates == candidateT.length) {
+            candidateT = Arrays.copyOf(candidateT, 2 * candidates);
+            candidateForm = Arrays.copyOf(candidateForm, 2 * candidates);
+        }
+        candidateT[candidates] = t;
+        candidateForm[candidates] = form;
+        candidates++;
+    }
+
+    /** @return the number of candidates on the stack */
+    public int candidateTop() {
+        return candidates;
+    }
+
+    /**
+     * Sorts the candidates above a mark by increasing distance (stable).
+     *
+     * @param mark a value of {@link #candidateMark}
+     */
+    public void sortCandidates(int mark) {
+        for (int i = mark + 1; i < candidates; i++) {
+            double t = candidateT[i];
+            BasicForm f = candidateForm[i];
+            int j = i - 1;
+            while (j >= mark && candidateT[j] > t) {
+                candidateT[j + 1] = candidateT[j];
+                candidateForm[j + 1] = candidateForm[j];
+                j--;
+            }
+            candidateT[j + 1] = t;
+            candidateForm[j + 1] = f;
+        }
+    }
+
+    /**
+     * @param i a candidate index
+     * @return its distance
+     */
+    public double candidateT(int i) {
+        return candidateT[i];
+    }
+
+    /**
+     * @param i a candidate index
+     * @return its form
+     */
+    public BasicForm candidateForm(int i) {
+        return candidateForm[i];
+    }
+
+    /**
+     * Pops the candidates above a mark.
+     *
+     * @param mark a value of {@link #candidateMark}
+     */
+    public void releaseCandidates(int mark) {
+        for (int i = mark; i < candidates; i++) {
+            candidateForm[i] = null;
+        }
+        candidates = mark;
+    }
+
+    /**
+     * Reserves hit records on the stack.
+     *
+     * @param n how many
+     * @return the index of the first, to pass to {@link #hit} and {@link #releaseHits}
+     */
+    public int pushHits(int n) {
+        int base = hitTop;
+        if (base + n > hits.length) {
+            int old = hits.length;
+            hits = Arrays.copyOf(hits, Math.max(base + n, 2 * old));
+            for (int i = old; i < hits.length; i++) {
+                hits[i] = new Hit();
+            }
+        }
+        hitTop = base + n;
+        return base;
+    }
+
+    /**
+     * @param i an index returned by {@link #pushHits} plus an offset
+     * @return the record there
+     */
+    public Hit hit(int i) {
+        return hits[i];
+    }
+
+    /**
+     * Swaps two records of the stack (for sorting).
+     *
+     * @param i an index
+     * @param j another index
+     */
+    public void swapHits(int i, int j) {
+        Hit h = hits[i];
+        hits[i] = hits[j];
+        hits[j] = h;
+    }
+
+    /**
+     * Releases the records from {@code base} upwards.
+     *
+     * @param base a value returned by {@link #pushHits}
+     */
+    public void releaseHits(int base) {
+        hitTop = base;
+    }
+
+    /**
+     * Reserves integers on the stack.
+     *
+     * @param n how many
+     * @return the index of the first
+     */
+    public int pushInts(int n) {
+        int base = intTop;
+        if (base + n > ints.length) {
+            ints = Arrays.copyOf(ints, Math.max(base + n, 2 * ints.length));
+        }
+        intTop = base + n;
+        return base;
+    }
+
+    /** @return the integer stack (valid between {@link #pushInts} and {@link #releaseInts}) */
+    public int[] ints() {
+        return ints;
+    }
+
+    /**
+     * Releases the integers from {@code base} upwards.
+     *
+     * @param base a value returned by {@link #pushInts}
+     */
+    public void releaseInts(int base) {
+        intTop = base;
+    }
+}

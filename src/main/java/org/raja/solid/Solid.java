@@ -1,0 +1,81 @@
+package org.raja.solid;
+
+import org.raja.LightRay;
+import org.raja.Point3D;
+import org.raja.Ray;
+import org.raja.form.BasicForm;
+import org.raja.geometry.SolidLocalGeometry;
+import org.raja.shape.Hit;
+import org.raja.shape.IntersectionState;
+import org.raja.shape.Shape3D;
+import org.raja.volume.Volume;
+
+/**
+ * A region of matter: a shape whose hits know the refractive indices on both sides, and a
+ * volume. The methods taking an {@link IntersectionState} are the tracer's allocation-free
+ * first phase.
+ */
+public interface Solid extends Shape3D, Volume {
+
+    /**
+     * Phase one: the nearest resolved hit with {@code 0 < t < tMax}.
+     *
+     * @param ray the ray
+     * @param tMax the exclusive bound on the distance
+     * @param state the calling thread's scratch space
+     * @param out receives distance, surface and volumes (null = undefined)
+     * @return whether there is such a hit
+     * @throws UnknownPriorityException when overlapping members have no stated priority
+     */
+    boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out);
+
+    /**
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param on the basic form the point lies on, or null
+     * @return membership of the closed region
+     */
+    boolean contains(double x, double y, double z, BasicForm on);
+
+    /**
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param on the basic form the point lies on, or null
+     * @return membership of the interior
+     */
+    boolean strictlyContains(double x, double y, double z, BasicForm on);
+
+    /** @return the label the solid was given in its scene file, or null */
+    String getLabel();
+
+    /**
+     * The nearest hit, with undefined indices left undefined (NaN).
+     *
+     * @param ray a ray
+     * @return its local geometry, or null when the ray meets nothing
+     */
+    default SolidLocalGeometry intersection(Ray ray) {
+        Hit hit = new Hit();
+        if (!nearestHit(ray, Double.POSITIVE_INFINITY, new IntersectionState(), hit)) {
+            return null;
+        }
+        return SolidLocalGeometry.fromHit(ray, hit, Double.NaN);
+    }
+
+    @Override
+    default boolean intersects(LightRay ray) {
+        return nearestHit(ray, ray.getDistance(), new IntersectionState(), new Hit());
+    }
+
+    @Override
+    default boolean contains(Point3D p) {
+        return contains(p.getX(), p.getY(), p.getZ(), BasicForm.formOf(p));
+    }
+
+    @Override
+    default boolean strictlyContains(Point3D p) {
+        return strictlyContains(p.getX(), p.getY(), p.getZ(), BasicForm.formOf(p));
+    }
+}

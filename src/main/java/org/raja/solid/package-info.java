@@ -1,0 +1,29 @@
+/**
+ * Solids: textured forms filled with a {@link org.raja.volume.Volume}, and aggregates of
+ * solids.
+ *
+ * <p>A {@link org.raja.solid.BasicSolid} reports, at each hit, its own volume on the inner
+ * side and an undefined outer volume. An {@link org.raja.solid.Aggregate} resolves what
+ * the ray meets where solids overlap through a {@link org.raja.solid.DirectedGraph} of
+ * priorities ({@code major >> minor}): where solids overlap, the region belongs to the one
+ * that has priority over every other solid containing it. Priority is not transitive; it
+ * must be stated for each pair that overlaps.
+ *
+ * <h2>Resolution of a hit (the original's rule)</h2>
+ * <ol>
+ * <li>Take each member's nearest hit and order them by distance; H is the nearest.</li>
+ * <li>S is the set of members that strictly contain H, plus the member hit at H if the ray
+ *     leaves it there.</li>
+ * <li>If S is empty, H is the answer (outer volume undefined).</li>
+ * <li>Otherwise M is the member of S with priority over all others in S, and the hits are
+ *     walked in order: a hit on M is the answer (leaving M, its outer volume is the main
+ *     member still strictly containing the point, undefined if none); a hit on a member
+ *     with priority over M is the answer with outer volume M; a hit on a member M has
+ *     priority over is hidden inside M and skipped; any other hit is an
+ *     {@link org.raja.solid.UnknownPriorityException}.</li>
+ * </ol>
+ * The graph is checked when built: self-edges, opposite edges and cycles are rejected with
+ * a message naming the solids. Shadows use the resolved hit, so a boundary hidden inside a
+ * solid of higher priority casts no shadow.
+ */
+package org.raja.solid;

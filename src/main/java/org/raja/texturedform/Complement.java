@@ -1,0 +1,64 @@
+package org.raja.texturedform;
+
+import java.util.Objects;
+import org.raja.Ray;
+import org.raja.form.BasicForm;
+import org.raja.shape.Hit;
+import org.raja.shape.IntersectionState;
+
+/**
+ * The closure of the outside of a textured form: same boundary, outer normal reversed,
+ * inner and outer textures swapped; {@code contains(p) = !form.strictlyContains(p)} and
+ * {@code strictlyContains(p) = !form.contains(p)}.
+ */
+public final class Complement implements TexturedForm {
+    private final TexturedForm texturedForm;
+
+    /** @param texturedForm the form whose outside this is */
+    public Complement(TexturedForm texturedForm) {
+        this.texturedForm = Objects.requireNonNull(texturedForm, "texturedForm");
+    }
+
+    /** @return the form whose outside this is */
+    public TexturedForm getTexturedForm() {
+        return texturedForm;
+    }
+
+    @Override
+    public boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
+        if (!texturedForm.nearestHit(ray, tMax, state, out)) {
+            return false;
+        }
+        out.flip();
+        return true;
+    }
+
+    @Override
+    public void collectCandidates(Ray ray, double tMax, IntersectionState state) {
+        texturedForm.collectCandidates(ray, tMax, state);
+    }
+
+    @Override
+    public boolean contains(double x, double y, double z, BasicForm on) {
+        return !texturedForm.strictlyContains(x, y, z, on);
+    }
+
+    @Override
+    public boolean strictlyContains(double x, double y, double z, BasicForm on) {
+        return !texturedForm.contains(x, y, z, on);
+    }
+
+    @Override
+    public boolean boundary(double x, double y, double z, BasicForm on, Hit out) {
+        if (!texturedForm.boundary(x, y, z, on, out)) {
+            return false;
+        }
+        out.flip();
+        return true;
+    }
+
+    @Override
+    public String toString() {
+        return "Complement[" + texturedForm + "]";
+    }
+}

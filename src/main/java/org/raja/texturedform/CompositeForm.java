@@ -1,0 +1,86 @@
+package org.raja.texturedform;
+
+import java.util.List;
+import org.raja.Point3D;
+import org.raja.Ray;
+import org.raja.Vector3D;
+import org.raja.form.BasicForm;
+import org.raja.shape.Hit;
+import org.raja.shape.IntersectionState;
+
+/**
+ * A textured form made of a list of members: the base of {@link Union} and
+ * {@link Intersection}. It finds the nearest boundary point by sorting the crossings of
+ * all leaves and testing each against the set operation (see the package documentation).
+ */
+public abstract class CompositeForm implements TexturedForm {
+    private final TexturedForm[] members;
+
+    /**
+     * @param members the members, at least one
+     * @throws IllegalArgumentException when the list is empty or holds null
+     */
+    protected CompositeForm(List<? extends TexturedForm> members) {
+        if (members == null || members.isEmpty()) {
+            throw new IllegalArgumentException(getClass().getSimpleName() + " needs at least one member");
+        }
+        this.members = members.toArray(new TexturedForm[0]);
+        for (TexturedForm m : this.members) {
+            if (m == null) {
+                throw new IllegalArgumentException(getClass().getSimpleName() + " members must not be null");
+            }
+        }
+    }
+
+    /** @return the members, in order */
+    public final List<TexturedForm> getTexturedForms() {
+        return List.of(members);
+    }
+
+    /** @return the number of members */
+    protected final int size() {
+        return members.length;
+    }
+
+    /**
+     * @param i an index
+     * @return the member there
+     */
+    protected final TexturedForm member(int i) {
+        return members[i];
+    }
+
+    @Override
+    public final boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
+        int mark = state.candidateMark();
+        for (TexturedForm m : members) {
+            m.collectCandidates(ray, tMax, state);
+        }
+        state.sortCandidates(mark);
+        int top = state.candidateTop();
+        Point3D o = ray.getOrigin();
+        Vector3D d = ray.getDirection();
+        try {
+            for (int i = mark; i < top; i++) {
+                double t = state.candidateT(i);
+                double x = o.getX() + t * d.getX();
+                double y = o.getY() + t * d.getY();
+                double z = o.getZ() + t * d.getZ();
+                if (boundary(x, y, z, state.candidateForm(i), out)) {
+                    out.setT(t);
+                    return true;
+                }
+            }
+            return false;
+        } finally {
+            state.releaseCandidates(mark);
+        }
+    }
+
+    @Override
+    public final void collectCandidates(Ray ray, double tMax, IntersectionState state) {
+        for (TexturedForm m : members) {
+            m.collectCandidates(ray, tMax, state);
+        }
+    }
+}

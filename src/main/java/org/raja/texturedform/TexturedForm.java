@@ -1,0 +1,105 @@
+package org.raja.texturedform;
+
+import org.raja.LightRay;
+import org.raja.Point3D;
+import org.raja.Ray;
+import org.raja.form.BasicForm;
+import org.raja.geometry.TexturedLocalGeometry;
+import org.raja.shape.Hit;
+import org.raja.shape.IntersectionState;
+import org.raja.shape.Shape3D;
+import org.raja.texture.Texture;
+
+/**
+ * A shape whose boundary carries textures: the intersection gives a
+ * {@link TexturedLocalGeometry}. The methods taking an {@link IntersectionState} are the
+ * tracer's allocation-free first phase.
+ */
+public interface TexturedForm extends Shape3D {
+
+    /**
+     * Phase one: the nearest boundary point with {@code 0 < t < tMax}.
+     *
+     * @param ray the ray
+     * @param tMax the exclusive bound on the distance
+     * @param state the calling thread's scratch space
+     * @param out receives the distance and the surface (form, leaf, flip)
+     * @return whether there is such a point
+     */
+    boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out);
+
+    /**
+     * Pushes every acne-corrected crossing of every leaf with {@code 0 < t < tMax} on the
+     * candidate stack of {@code state}.
+     *
+     * @param ray the ray
+     * @param tMax the exclusive bound on the distance
+     * @param state the calling thread's scratch space
+     */
+    void collectCandidates(Ray ray, double tMax, IntersectionState state);
+
+    /**
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param on the basic form the point lies on, or null
+     * @return membership of the closed set
+     */
+    boolean contains(double x, double y, double z, BasicForm on);
+
+    /**
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param on the basic form the point lies on, or null
+     * @return membership of the interior
+     */
+    boolean strictlyContains(double x, double y, double z, BasicForm on);
+
+    /**
+     * Whether a point of the boundary of the basic form {@code on} lies on the boundary of
+     * this shape; if so, records in {@code out} the leaf that supplies it and whether the
+     * normal is reversed there.
+     *
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param on the basic form the point lies on
+     * @param out receives leaf and flip
+     * @return whether the point is on this boundary
+     */
+    boolean boundary(double x, double y, double z, BasicForm on, Hit out);
+
+    /**
+     * The nearest boundary point on a ray, with its textures.
+     *
+     * @param ray a ray
+     * @return the local geometry of the nearest hit with t &gt; 0, or null
+     */
+    default TexturedLocalGeometry intersection(Ray ray) {
+        Hit hit = new Hit();
+        if (!nearestHit(ray, Double.POSITIVE_INFINITY, new IntersectionState(), hit)) {
+            return null;
+        }
+        Point3D p = ray.pointAt(hit.getT());
+        BasicTexturedForm leaf = hit.getLeaf();
+        Texture in = hit.isFlipped() ? leaf.getTextureOut() : leaf.getTextureIn();
+        Texture out = hit.isFlipped() ? leaf.getTextureIn() : leaf.getTextureOut();
+        return TexturedLocalGeometry.of(p.getX(), p.getY(), p.getZ(), hit.getForm(), hit.isFlipped(), in, out);
+    }
+
+    @Override
+    default boolean intersects(LightRay ray) {
+        return nearestHit(ray, ray.getDistance(), new IntersectionState(), new Hit());
+    }
+
+    @Override
+    default boolean contains(Point3D p) {
+        return contains(p.getX(), p.getY(), p.getZ(), BasicForm.formOf(p));
+    }
+
+    @Override
+    default boolean strictlyContains(Point3D p) {
+        return strictlyContains(p.getX(), p.getY(), p.getZ(), BasicForm.formOf(p));
+    }
+}

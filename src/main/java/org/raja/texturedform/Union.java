@@ -1,0 +1,61 @@
+package org.raja.texturedform;
+
+import java.util.List;
+import org.raja.form.BasicForm;
+import org.raja.shape.Hit;
+
+/**
+ * The union of textured forms. A point of a member's boundary is on the union's boundary
+ * unless another member strictly contains it (not regularised, as in the original).
+ */
+public final class Union extends CompositeForm {
+
+    /** @param texturedForms the members, at least one */
+    public Union(List<? extends TexturedForm> texturedForms) {
+        super(texturedForms);
+    }
+
+    @Override
+    public boolean contains(double x, double y, double z, BasicForm on) {
+        for (int i = 0; i < size(); i++) {
+            if (member(i).contains(x, y, z, on)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    @Override
+    public boolean strictlyContains(double x, double y, double z, BasicForm on) {
+        for (int i = 0; i < size(); i++) {
+            if (member(i).strictlyContains(x, y, z, on)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    @Override
+    public boolean boundary(double x, double y, double z, BasicForm on, Hit out) {
+        for (int i = 0; i < size(); i++) {
+            if (member(i).boundary(x, y, z, on, out) && noOtherStrictlyContains(i, x, y, z, on)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private boolean noOtherStrictlyContains(int i, double x, double y, double z, BasicForm on) {
+        for (int j = 0; j < size(); j++) {
+            if (j != i && member(j).strictlyContains(x, y, z, on)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    @Override
+    public String toString() {
+        return "Union" + getTexturedForms();
+    }
+}
