@@ -49,9 +49,19 @@ public final class Renderer {
      * @return the image, 8-bit RGB
      */
     public BufferedImage render(Scene scene, TraceStatistics statistics) {
+        return render(scene, statistics, ProgressListener.NONE);
+    }
+
+    /**
+     * @param scene the scene
+     * @param statistics receives the counts of rays traced
+     * @param listener told of the progress, from the render threads
+     * @return the image, 8-bit RGB
+     */
+    public BufferedImage render(Scene scene, TraceStatistics statistics, ProgressListener listener) {
         int w = options.getWidth();
         int h = options.getHeight();
-        int[] rgb = renderPixels(scene, statistics);
+        int[] rgb = renderPixels(scene, statistics, listener);
         BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
         image.setRGB(0, 0, w, h, rgb, 0, w);
         return image;
@@ -131,7 +141,7 @@ public final class Renderer {
         return toChannel(c[0]) << 16 | toChannel(c[1]) << 8 | toChannel(c[2]);
     }
 
-    private int[] renderPixels(Scene scene, TraceStatistics statistics) {
+    private int[] renderPixels(Scene scene, TraceStatistics statistics, ProgressListener listener) {
         int w = options.getWidth();
         int h = options.getHeight();
         AdvancedRayTracer tracer = new AdvancedRayTracer(scene.getWorld(), options.getDepth(), options.getAccuracy());
@@ -149,9 +159,16 @@ public final class Renderer {
                 top *= 2;
             }
         }
+        long total = 0;
+        for (int step = top; step >= 1; step /= 2) {
+            total += (long) ((w + step - 1) / step) * ((h + step - 1) / step);
+        }
+        long all = total;
+        java.util.concurrent.atomic.AtomicLong done = new java.util.concurrent.atomic.AtomicLong();
         for (int step = top; step >= 1; step /= 2) {
             int pass = step;
             boolean first = pass == top;
+            int rows = (h + pass - 1) / pass;
             runColumns(contexts, (w + pass - 1) / pass, (ctx, col) -> {
                 Sampler.SampleTracer st = (x, y, acc) -> tracer.trace(camera.ray(x, y), ctx, acc);
                 double[] c = new double[3];
@@ -168,6 +185,7 @@ public final class Renderer {
                         }
                     }
                 }
+                listener.progress(done.addAndGet(rows), all);
             });
         }
         for (TraceContext ctx : contexts) {

@@ -1,0 +1,29 @@
+package org.raja.cli;
+
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+
+/** {@code raja}: the top-level command. */
+@Command(name = "raja", mixinStandardHelpOptions = true, versionProvider = RajaCommand.Version.class,
+        description = "Raja: a ray tracer faithful to the 2001 Raja, for the Raja object notation (.raj).",
+        subcommands = {RenderCommand.class, CheckCommand.class, CommandLine.HelpCommand.class},
+        footer = {"", "Exit codes: 0 success, 2 usage error or bad scene, 1 failure while rendering or writing."})
+final class RajaCommand implements Runnable {
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        throw new CommandLine.ParameterException(spec.commandLine(), "a command is required: render or check");
+    }
+
+    /** The version from the jar's manifest. */
+    static final class Version implements CommandLine.IVersionProvider {
+        @Override
+        public String[] getVersion() {
+            String v = RajaCommand.class.getPackage().getImplementationVersion();
+            return new String[] {"raja " + (v != null ? v : "(development build)"),
+                "Java " + System.getProperty("java.version") + ", " + System.getProperty("os.name")};
+        }
+    }
+}

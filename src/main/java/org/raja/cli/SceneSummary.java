@@ -1,0 +1,130 @@
+package org.raja.cli;
+
+import java.util.ArrayDeque;
+import java.util.Deque;
+import java.util.IdentityHashMap;
+import java.util.Map;
+import java.util.TreeMap;
+import org.raja.light.DirectionalLightSource;
+import org.raja.light.LightSource;
+import org.raja.light.PointLightSource;
+import org.raja.renderer.Camera;
+import org.raja.renderer.HorizontalCamera;
+import org.raja.renderer.Scene;
+import org.raja.solid.Aggregate;
+import org.raja.solid.BasicSolid;
+import org.raja.solid.Solid;
+import org.raja.texturedform.BasicTexturedForm;
+import org.raja.texturedform.Complement;
+import org.raja.texturedform.CompositeForm;
+import org.raja.texturedform.TexturedForm;
+
+/** Counts what a scene holds, for {@code raja check}. */
+final class SceneSummary {
+    private int solids;
+    private int aggregates;
+    private int priorities;
+    private final Map<String, Integer> forms = new TreeMap<>();
+    private int formCount;
+    private int pointLights;
+    private int directionalLights;
+    private int otherLights;
+    private String camera;
+
+    static SceneSummary of(Scene scene) {
+        SceneSummary s = new SceneSummary();
+        Map<Object, Boolean> seen = new IdentityHashMap<>();
+        Deque<Object> todo = new ArrayDeque<>();
+        todo.push(scene.getWorld().getSolid());
+        while (!todo.isEmpty()) {
+            Object o = todo.pop();
+            if (seen.put(o, Boolean.TRUE) != null) {
+                continue;
+            }
+            if (o instanceof Aggregate) {
+                Aggregate a = (Aggregate) o;
+                s.aggregates++;
+                s.priorities += a.getPriorities().getEdges().size();
+                for (Solid m : a.getSolids()) {
+                    todo.push(m);
+                }
+            } else if (o instanceof BasicSolid) {
+                s.solids++;
+                todo.push(((BasicSolid) o).getTexturedForm());
+            } else if (o instanceof CompositeForm) {
+                for (TexturedForm m : ((CompositeForm) o).getTexturedForms()) {
+                    todo.push(m);
+                }
+            } else if (o instanceof Complement) {
+                todo.push(((Complement) o).getTexturedForm());
+            } else if (o instanceof BasicTexturedForm) {
+                Object f = ((BasicTexturedForm) o).getForm();
+                if (seen.put(f, Boolean.TRUE) == null) {
+                    s.formCount++;
+                    s.forms.merge(f.getClass().getSimpleName(), 1, Integer::sum);
+                }
+            } else if (o instanceof Solid) {
+                s.solids++;
+            }
+        }
+        for (LightSource l : scene.getWorld().getLights()) {
+            if (l instanceof PointLightSource) {
+                s.pointLights++;
+            } else if (l instanceof DirectionalLightSource) {
+                s.directionalLights++;
+            } else {
+                s.otherLights++;
+            }
+        }
+        Camera c = scene.getCamera();
+        if (c instanceof HorizontalCamera) {
+            HorizontalCamera h = (HorizontalCamera) c;
+            s.camera = "HorizontalCamera at " + h.getOrigin() + " looking along " + h.getDirection() + ", focal "
+                    + h.getFocal() + ", screen " + h.getScreenWidth() + " x " + h.getScreenHeight();
+        } else {
+            s.camera = c.getClass().getSimpleName();
+        }
+        return s;
+    }
+
+    int getSolids() {
+        return solids;
+    }
+
+    int getForms() {
+        return formCount;
+    }
+
+    String describe() {
+        StringBuilder b = new StringBuilder();
+        b.append("  solids: ").append(solids);
+        if (aggregates > 0) {
+            b.append(" in ").append(aggregates).append(aggregates == 1 ? " aggregate" : " aggregates")
+                    .append(", ").append(priorities).append(priorities == 1 ? " priority" : " priorities");
+        }
+        b.append('\n');
+        b.append("  forms: ").append(formCount);
+        if (!forms.isEmpty()) {
+            b.append(" (");
+            String sep = "";
+            for (Map.Entry<String, Integer> e : forms.entrySet()) {
+                b.append(sep).append(e.getValue()).append(' ').append(e.getKey());
+                sep = ", ";
+            }
+            b.append(')');
+        }
+        b.append('\n');
+        int lights = pointLights + directionalLights + otherLights;
+        b.append("  lights: ").append(lights);
+        if (lights > 0) {
+            b.append(" (").append(pointLights).append(" point, ").append(directionalLights).append(" directional");
+            if (otherLights > 0) {
+                b.append(", ").append(otherLights).append(" other");
+            }
+            b.append(')');
+        }
+        b.append('\n');
+        b.append("  camera: ").append(camera).append('\n');
+        return b.toString();
+    }
+}

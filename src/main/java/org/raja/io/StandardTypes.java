@@ -1,0 +1,244 @@
+package org.raja.io;
+
+import java.util.List;
+import org.raja.Point3D;
+import org.raja.RGB;
+import org.raja.Vector3D;
+import org.raja.form.BasicForm;
+import org.raja.form.Cone;
+import org.raja.form.Cylinder;
+import org.raja.form.Plane;
+import org.raja.form.Sphere;
+import org.raja.light.DirectionalLightSource;
+import org.raja.light.LightSource;
+import org.raja.light.PointLightSource;
+import org.raja.renderer.Camera;
+import org.raja.renderer.HorizontalCamera;
+import org.raja.renderer.Scene;
+import org.raja.renderer.World;
+import org.raja.solid.Aggregate;
+import org.raja.solid.BasicSolid;
+import org.raja.solid.Solid;
+import org.raja.texture.DamierTexture;
+import org.raja.texture.LocalTexture;
+import org.raja.texture.PlainTexture;
+import org.raja.texture.Texture;
+import org.raja.texturedform.BasicTexturedForm;
+import org.raja.texturedform.Complement;
+import org.raja.texturedform.Intersection;
+import org.raja.texturedform.TexturedForm;
+import org.raja.texturedform.Union;
+import org.raja.volume.IsotropicVolume;
+import org.raja.volume.Volume;
+
+/**
+ * The classes of the original Raja, under their original names, with the defaults of
+ * {@code docs/scene-format.md} (the original had none: every field was required).
+ */
+final class StandardTypes {
+    /** Default highlight exponent where a file gives none. */
+    static final int DEFAULT_NS = 10;
+
+    private StandardTypes() {
+    }
+
+    static List<ObjectType<?>> all() {
+        return List.of(
+                ObjectType.builder("raja.renderer.Scene", Scene.class)
+                        .fields("world", "camera")
+                        .reader(r -> new Scene(r.object("world", World.class), r.object("camera", Camera.class)))
+                        .writer((s, w) -> w.object("world", s.getWorld()).object("camera", s.getCamera()))
+                        .build(),
+                ObjectType.builder("raja.renderer.World", World.class)
+                        .fields("solid", "lights", "backgroundLight", "ambiantLight", "ambiantVolume")
+                        .reader(r -> r.build(() -> new World(r.object("solid", Solid.class),
+                                r.list("lights", LightSource.class, List.of()),
+                                r.object("backgroundLight", RGB.class, RGB.BLACK),
+                                r.object("ambiantLight", RGB.class, RGB.BLACK),
+                                r.object("ambiantVolume", Volume.class, IsotropicVolume.VACUUM))))
+                        .writer((x, w) -> w.object("solid", x.getSolid()).list("lights", x.getLights())
+                                .object("backgroundLight", x.getBackgroundLight())
+                                .object("ambiantLight", x.getAmbiantLight())
+                                .object("ambiantVolume", x.getAmbiantVolume()))
+                        .build(),
+                ObjectType.builder("raja.renderer.HorizontalCamera", HorizontalCamera.class)
+                        .fields("origin", "direction", "focal", "screenWidth", "screenHeight", "pixelWidth", "pixelHeight")
+                        .reader(r -> {
+                            r.number("pixelWidth", 0); // accepted and ignored, as in the original
+                            r.number("pixelHeight", 0);
+                            return r.build(() -> new HorizontalCamera(r.point("origin"), r.vector("direction"),
+                                    r.number("focal"), r.number("screenWidth"), r.number("screenHeight")));
+                        })
+                        .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getDirection())
+                                .number("focal", c.getFocal()).number("screenWidth", c.getScreenWidth())
+                                .number("screenHeight", c.getScreenHeight()))
+                        .build(),
+                ObjectType.builder("raja.shape.Aggregate", Aggregate.class)
+                        .fields("solids", "priorities")
+                        .reader(r -> r.build(() -> new Aggregate(r.list("solids", Solid.class),
+                                r.graph("priorities", Solid.class), r.label())))
+                        .writer((a, w) -> w.list("solids", a.getSolids()).graph("priorities", a.getPriorities()))
+                        .build(),
+                ObjectType.builder("raja.shape.BasicSolid", BasicSolid.class)
+                        .fields("texturedForm", "volume")
+                        .reader(r -> new BasicSolid(r.object("texturedForm", TexturedForm.class),
+                                r.object("volume", Volume.class, IsotropicVolume.VACUUM), r.label()))
+                        .writer((s, w) -> w.object("texturedForm", s.getTexturedForm()).object("volume", s.getVolume()))
+                        .build(),
+                ObjectType.builder("raja.shape.BasicTexturedForm", BasicTexturedForm.class)
+                        .fields("form", "texture", "textureIn", "textureOut")
+                        .reader(r -> {
+                            BasicForm form = r.object("form", BasicForm.class);
+                            if (r.has("texture")) {
+                                return new BasicTexturedForm(form, r.object("texture", Texture.class));
+                            }
+                            if (!r.has("textureIn") && !r.has("textureOut")) {
+                                throw new SceneException(r.position(), "raja.shape.BasicTexturedForm is missing "
+                                        + "required field 'texture' (or both 'textureIn' and 'textureOut')");
+                            }
+                            return new BasicTexturedForm(form, r.object("textureIn", Texture.class),
+                                    r.object("textureOut", Texture.class));
+                        })
+                        .writer((f, w) -> {
+                            w.object("form", f.getForm());
+                            if (f.getTextureIn() == f.getTextureOut()) {
+                                w.object("texture", f.getTextureIn());
+                            } else {
+                                w.object("textureIn", f.getTextureIn()).object("textureOut", f.getTextureOut());
+                            }
+                        })
+                        .build(),
+                ObjectType.builder("raja.shape.Union", Union.class)
+                        .fields("texturedForms")
+                        .reader(r -> r.build(() -> new Union(r.list("texturedForms", TexturedForm.class))))
+                        .writer((u, w) -> w.list("texturedForms", u.getTexturedForms()))
+                        .build(),
+                ObjectType.builder("raja.shape.Intersection", Intersection.class)
+                        .fields("texturedForms")
+                        .reader(r -> r.build(() -> new Intersection(r.list("texturedForms", TexturedForm.class))))
+                        .writer((u, w) -> w.list("texturedForms", u.getTexturedForms()))
+                        .build(),
+                ObjectType.builder("raja.shape.Complement", Complement.class)
+                        .fields("texturedForm")
+                        .reader(r -> new Complement(r.object("texturedForm", TexturedForm.class)))
+                        .writer((c, w) -> w.object("texturedForm", c.getTexturedForm()))
+                        .build(),
+                ObjectType.builder("raja.shape.Sphere", Sphere.class)
+                        .fields("center", "radius")
+                        .reader(r -> r.build(() -> new Sphere(r.point("center"), r.number("radius"))))
+                        .writer((s, w) -> w.object("center", s.getCenter()).number("radius", s.getRadius()))
+                        .build(),
+                ObjectType.builder("raja.shape.Plane", Plane.class)
+                        .fields("origin", "normal")
+                        .reader(r -> r.build(() -> new Plane(r.point("origin"), r.vector("normal"))))
+                        .writer((p, w) -> w.object("origin", p.getOrigin()).object("normal", p.getNormal()))
+                        .build(),
+                ObjectType.builder("raja.shape.Cylinder", Cylinder.class)
+                        .fields("origin", "direction", "radius")
+                        .reader(r -> r.build(() -> new Cylinder(r.point("origin"), r.vector("direction"),
+                                r.number("radius"))))
+                        .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getDirection())
+                                .number("radius", c.getRadius()))
+                        .build(),
+                ObjectType.builder("raja.shape.Cone", Cone.class)
+                        .fields("origin", "direction", "angle")
+                        .reader(r -> r.build(() -> new Cone(r.point("origin"), r.vector("direction"),
+                                r.number("angle"))))
+                        .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getDirection())
+                                .number("angle", c.getAngle()))
+                        .build(),
+                ObjectType.builder("raja.shape.IsotropicVolume", IsotropicVolume.class)
+                        .positional(1)
+                        .reader(r -> r.build(() -> new IsotropicVolume(r.numbers()[0])))
+                        .writer((v, w) -> w.numbers(v.getIndex()))
+                        .build(),
+                ObjectType.builder("raja.shape.PlainTexture", PlainTexture.class)
+                        .fields("localTexture")
+                        .reader(r -> new PlainTexture(r.object("localTexture", LocalTexture.class)))
+                        .writer((t, w) -> w.object("localTexture", t.getLocalTexture()))
+                        .build(),
+                ObjectType.builder("raja.shape.LocalTexture", LocalTexture.class)
+                        .fields("kd", "krl", "krg", "ktl", "ktg", "ns", "nt", "color")
+                        .reader(StandardTypes::localTexture)
+                        .writer((t, w) -> w.object("kd", t.getKd()).object("krl", t.getKrl()).object("krg", t.getKrg())
+                                .object("ktl", t.getKtl()).object("ktg", t.getKtg()).integer("ns", t.getNs())
+                                .integer("nt", t.getNt()))
+                        .build(),
+                ObjectType.builder("raja.test.DamierTexture", DamierTexture.class)
+                        .fields("kdUn", "kdDeux", "kr", "kt", "ns", "nt", "step", "x", "y")
+                        .reader(r -> r.build(() -> new DamierTexture(r.colourOrGrey("kdUn", RGB.WHITE),
+                                r.colourOrGrey("kdDeux", RGB.BLACK), r.colourOrGrey("kr", RGB.BLACK),
+                                r.colourOrGrey("kt", RGB.BLACK), r.integer("ns", DEFAULT_NS), r.integer("nt", 0),
+                                r.number("step"), r.number("x", 0), r.number("y", 0))))
+                        .writer((t, w) -> w.object("kdUn", t.getKdUn()).object("kdDeux", t.getKdDeux())
+                                .object("kr", t.getKr()).object("kt", t.getKt()).integer("ns", t.getNs())
+                                .integer("nt", t.getNt()).number("step", t.getStep()).number("x", t.getX())
+                                .number("y", t.getY()))
+                        .build(),
+                ObjectType.builder("raja.light.PointLightSource", PointLightSource.class)
+                        .fields("origin", "light")
+                        .reader(r -> r.build(() -> new PointLightSource(r.point("origin"),
+                                r.object("light", RGB.class, RGB.WHITE))))
+                        .writer((l, w) -> w.object("origin", l.getOrigin()).object("light", l.getMax()))
+                        .build(),
+                ObjectType.builder("raja.light.DirectionalLightSource", DirectionalLightSource.class)
+                        .fields("direction", "light")
+                        .reader(r -> r.build(() -> new DirectionalLightSource(r.vector("direction"),
+                                r.object("light", RGB.class, RGB.WHITE))))
+                        .writer((l, w) -> w.object("direction", l.getDirection()).object("light", l.getMax()))
+                        .build(),
+                ObjectType.builder("raja.Point3D", Point3D.class)
+                        .positional(3)
+                        .reader(r -> {
+                            double[] n = r.numbers();
+                            return new Point3D(n[0], n[1], n[2]);
+                        })
+                        .writer((p, w) -> w.numbers(p.getX(), p.getY(), p.getZ()))
+                        .build(),
+                ObjectType.builder("raja.Vector3D", Vector3D.class)
+                        .positional(3)
+                        .reader(r -> {
+                            double[] n = r.numbers();
+                            return new Vector3D(n[0], n[1], n[2]);
+                        })
+                        .writer((v, w) -> w.numbers(v.getX(), v.getY(), v.getZ()))
+                        .build(),
+                ObjectType.builder("raja.RGB", RGB.class)
+                        .positional(3)
+                        .reader(r -> {
+                            double[] n = r.numbers();
+                            RGB c = new RGB(n[0], n[1], n[2]);
+                            if (!c.isValid()) {
+                                throw new SceneException(r.position(), "raja.RGB components must be finite and "
+                                        + "non-negative, found " + n[0] + " ; " + n[1] + " ; " + n[2]);
+                            }
+                            return c;
+                        })
+                        .writer((c, w) -> w.numbers(c.getRed(), c.getGreen(), c.getBlue()))
+                        .build());
+    }
+
+    private static LocalTexture localTexture(ObjectReader r) {
+        int ns = r.integer("ns", DEFAULT_NS);
+        int nt = r.integer("nt", 0);
+        if (r.has("color")) {
+            RGB color = r.object("color", RGB.class);
+            double kd = greyNumber(r, "kd");
+            return r.build(() -> new LocalTexture(color.scale(kd), RGB.grey(greyNumber(r, "krl")),
+                    RGB.grey(greyNumber(r, "krg")), RGB.grey(greyNumber(r, "ktl")), RGB.grey(greyNumber(r, "ktg")),
+                    ns, nt));
+        }
+        return r.build(() -> new LocalTexture(r.colourOrGrey("kd", RGB.BLACK), r.colourOrGrey("krl", RGB.BLACK),
+                r.colourOrGrey("krg", RGB.BLACK), r.colourOrGrey("ktl", RGB.BLACK), r.colourOrGrey("ktg", RGB.BLACK),
+                ns, nt));
+    }
+
+    private static double greyNumber(ObjectReader r, String field) {
+        double v = r.number(field, 0);
+        if (!(v >= 0)) {
+            throw new SceneException(r.position(field), "field '" + field + "' of raja.shape.LocalTexture must be "
+                    + "a non-negative number, found " + v);
+        }
+        return v;
+    }
+}
