@@ -5,6 +5,7 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.geometry.LocalGeometry;
+import org.raja.shape.Bounds;
 
 /**
  * An elementary form, the leaf of every constructive shape. Subclasses implement
@@ -33,6 +34,17 @@ public abstract class BasicForm implements Form {
      * @return the number of roots written
      */
     public abstract int roots(double ox, double oy, double oz, double dx, double dy, double dz, double[] out);
+
+    /**
+     * An axis-aligned box holding the form (its boundary and interior), for the
+     * acceleration structures. The default, {@link Bounds#INFINITE}, is always correct;
+     * a bounded form should return a finite box so that it can go in a hierarchy.
+     *
+     * @return the bounds
+     */
+    public Bounds bounds() {
+        return Bounds.INFINITE;
+    }
 
     /** @return the largest number of roots {@link #roots} may write; 2 for quadrics */
     public int maxRoots() {

@@ -2,6 +2,7 @@ package org.raja.form;
 
 import org.raja.Point3D;
 import org.raja.Vector3D;
+import org.raja.shape.Bounds;
 
 /**
  * The infinite solid cylinder {@code |w| <= r}, with {@code w} the part of
@@ -43,6 +44,15 @@ public final class Cylinder extends BasicForm {
     /** @return the radius */
     public double getRadius() {
         return radius;
+    }
+
+    /** @return finite along the axes perpendicular to the cylinder's axis, infinite along the others */
+    @Override
+    public Bounds bounds() {
+        double inf = Double.POSITIVE_INFINITY;
+        return new Bounds(ax == 0 ? origin.getX() - radius : -inf, ay == 0 ? origin.getY() - radius : -inf,
+                az == 0 ? origin.getZ() - radius : -inf, ax == 0 ? origin.getX() + radius : inf,
+                ay == 0 ? origin.getY() + radius : inf, az == 0 ? origin.getZ() + radius : inf);
     }
 
     @Override

@@ -2,6 +2,7 @@ package org.raja.form;
 
 import org.raja.Point3D;
 import org.raja.Vector3D;
+import org.raja.shape.Bounds;
 
 /** The half-space {@code n·(p - o) <= 0}; outer normal {@code n}. */
 public final class Plane extends BasicForm {
@@ -32,6 +33,25 @@ public final class Plane extends BasicForm {
     /** @return the unit outer normal */
     public Vector3D getNormal() {
         return normal;
+    }
+
+    /** @return a half-space box when the normal is along an axis, else all of space */
+    @Override
+    public Bounds bounds() {
+        double inf = Double.POSITIVE_INFINITY;
+        if (nx == 0 && ny == 0) {
+            return nz > 0 ? new Bounds(-inf, -inf, -inf, inf, inf, origin.getZ())
+                    : new Bounds(-inf, -inf, origin.getZ(), inf, inf, inf);
+        }
+        if (nx == 0 && nz == 0) {
+            return ny > 0 ? new Bounds(-inf, -inf, -inf, inf, origin.getY(), inf)
+                    : new Bounds(-inf, origin.getY(), -inf, inf, inf, inf);
+        }
+        if (ny == 0 && nz == 0) {
+            return nx > 0 ? new Bounds(-inf, -inf, -inf, origin.getX(), inf, inf)
+                    : new Bounds(origin.getX(), -inf, -inf, inf, inf, inf);
+        }
+        return Bounds.INFINITE;
     }
 
     @Override

@@ -2,6 +2,7 @@ package org.raja.form;
 
 import org.raja.Point3D;
 import org.raja.Vector3D;
+import org.raja.shape.Bounds;
 
 /** The ball {@code |p - center| <= radius}; outer normal {@code (p - c)/|p - c|}. */
 public final class Sphere extends BasicForm {
@@ -33,6 +34,11 @@ public final class Sphere extends BasicForm {
     /** @return the radius */
     public double getRadius() {
         return radius;
+    }
+
+    @Override
+    public Bounds bounds() {
+        return Bounds.ofBall(cx, cy, cz, radius);
     }
 
     @Override

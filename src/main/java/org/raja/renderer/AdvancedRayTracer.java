@@ -166,7 +166,7 @@ public final class AdvancedRayTracer {
                 continue;
             }
             ctx.getStatistics().countShadow();
-            if (solid.nearestHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
+            if (solid.anyHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
                 continue;
             }
             double spec = Math.pow(Math.max(0, l.dot(m)), tex.getNs());

@@ -130,6 +130,11 @@ public final class IntersectionState {
         return base;
     }
 
+    /** @return the current top of the hit stack */
+    public int hitTop() {
+        return hitTop;
+    }
+
     /**
      * @param i an index returned by {@link #pushHits} plus an offset
      * @return the record there

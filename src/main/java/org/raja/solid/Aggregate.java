@@ -7,6 +7,8 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
+import org.raja.shape.Bounds;
+import org.raja.shape.Bvh;
 import org.raja.shape.Hit;
 import org.raja.shape.IntersectionState;
 
@@ -19,6 +21,10 @@ public final class Aggregate implements Solid {
     private final DirectedGraph<Solid> priorities;
     private final boolean[] over; // over[a * n + b]: a >> b
     private final String label;
+    private final int[] unbounded;
+    private final Bvh bvh;
+    private final int[] bvhMember;
+    private final Bounds bounds;
 
     /**
      * @param solids the members, each at most once
@@ -51,6 +57,24 @@ public final class Aggregate implements Solid {
             }
             over[a * n + b] = true;
         }
+        Bounds all = Bounds.EMPTY;
+        java.util.List<Integer> free = new java.util.ArrayList<>();
+        java.util.List<Integer> boxed = new java.util.ArrayList<>();
+        java.util.List<Bounds> boxes = new java.util.ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            Bounds b = this.solids[i].bounds();
+            all = all.union(b);
+            if (b.isFinite() && !b.isEmpty()) {
+                boxed.add(i);
+                boxes.add(b);
+            } else if (!b.isEmpty()) {
+                free.add(i);
+            }
+        }
+        this.bounds = all;
+        this.unbounded = free.stream().mapToInt(Integer::intValue).toArray();
+        this.bvhMember = boxed.stream().mapToInt(Integer::intValue).toArray();
+        this.bvh = boxed.isEmpty() ? null : new Bvh(boxes.toArray(new Bounds[0]));
     }
 
     /**
@@ -90,75 +114,175 @@ public final class Aggregate implements Solid {
     }
 
     @Override
-    public boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
-        int n = solids.length;
-        int base = state.pushHits(n);
+    public Bounds bounds() {
+        return bounds;
+    }
+
+    /**
+     * Calls {@code visit} on every member whose bounds the ray may meet before {@code limit}
+     * (the unbounded ones first, then the hierarchy's, nearest boxes first).
+     */
+    private interface MemberVisitor {
+        /** @return the new limit */
+        double visit(int member, double limit);
+    }
+
+    private double traverse(Ray ray, double limit, IntersectionState state, boolean shrink, MemberVisitor v) {
+        for (int m : unbounded) {
+            double l = v.visit(m, limit);
+            if (shrink) {
+                limit = l;
+            }
+            if (l < 0) {
+                return l;
+            }
+        }
+        if (bvh == null) {
+            return limit;
+        }
+        Point3D o = ray.getOrigin();
+        Vector3D d = ray.getDirection();
+        double ox = o.getX();
+        double oy = o.getY();
+        double oz = o.getZ();
+        double ix = 1 / d.getX();
+        double iy = 1 / d.getY();
+        double iz = 1 / d.getZ();
+        int cursor = bvh.open(state);
         try {
-            int count = 0;
-            for (int i = 0; i < n; i++) {
-                Hit h = state.hit(base + count);
-                if (solids[i].nearestHit(ray, tMax, state, h)) {
-                    h.setMember(i);
-                    count++;
+            for (int item; (item = bvh.next(state, cursor, ox, oy, oz, ix, iy, iz, limit)) >= 0;) {
+                double l = v.visit(bvhMember[item], limit);
+                if (shrink) {
+                    limit = l;
+                }
+                if (l < 0) {
+                    return l;
                 }
             }
-            if (count == 0) {
+        } finally {
+            bvh.close(state, cursor);
+        }
+        return limit;
+    }
+
+    /** The nearest member hit (ties: the first member), into {@code best}. */
+    private boolean closest(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best) {
+        best.setMember(-1);
+        traverse(ray, tMax, state, true, (m, limit) -> {
+            if (solids[m].nearestHit(ray, limit, state, tmp)) {
+                if (best.getMember() < 0 || tmp.getT() < best.getT()
+                        || (tmp.getT() == best.getT() && m < best.getMember())) {
+                    tmp.setMember(m);
+                    best.copyFrom(tmp);
+                }
+                // Keep members that tie with the best in play: the limit is exclusive.
+                return Math.nextUp(best.getT());
+            }
+            return limit;
+        });
+        return best.getMember() >= 0;
+    }
+
+    @Override
+    public boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
+        int hb = state.pushHits(2);
+        try {
+            Hit tmp = state.hit(hb);
+            Hit first = state.hit(hb + 1);
+            if (!closest(ray, tMax, state, tmp, first)) {
                 return false;
             }
-            // Insertion sort by distance (stable: member order breaks ties).
-            for (int i = 1; i < count; i++) {
-                for (int j = base + i; j > base && state.hit(j - 1).getT() > state.hit(j).getT(); j--) {
-                    state.swapHits(j - 1, j);
+            Point3D o = ray.getOrigin();
+            Vector3D d = ray.getDirection();
+            double t = first.getT();
+            double x = o.getX() + t * d.getX();
+            double y = o.getY() + t * d.getY();
+            double z = o.getZ() + t * d.getZ();
+            int hm = first.getMember();
+            boolean leaving = first.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
+            int ib = state.pushInts(0);
+            try {
+                int s = strictlyContaining(state, x, y, z, first.getForm(), hm);
+                if (leaving) {
+                    int slot = state.pushInts(1);
+                    state.ints()[slot] = hm;
+                    s++;
                 }
+                if (s == 0) {
+                    out.copyFrom(first);
+                    return true;
+                }
+                int main = main(state.ints(), ib, s, x, y, z);
+                state.releaseInts(ib);
+                return walk(ray, tMax, state, first, main, out);
+            } finally {
+                state.releaseInts(ib);
             }
-            return resolve(ray, state, base, count, out);
         } finally {
-            state.releaseHits(base);
+            state.releaseHits(hb);
         }
     }
 
-    private boolean resolve(Ray ray, IntersectionState state, int base, int count, Hit out) {
-        Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
-        Hit first = state.hit(base);
-        double t = first.getT();
-        double x = o.getX() + t * d.getX();
-        double y = o.getY() + t * d.getY();
-        double z = o.getZ() + t * d.getZ();
-        BasicForm on = first.getForm();
-        int hm = first.getMember();
-        boolean leaving = first.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
-        int ib = state.pushInts(solids.length);
+    /**
+     * The walk of the original's rule inside the main solid {@code main}: the hits before
+     * the main solid's own, in order, then that one.
+     */
+    private boolean walk(Ray ray, double tMax, IntersectionState state, Hit first, int main, Hit out) {
+        int wb = state.pushHits(1);
+        Hit mainHit = state.hit(wb);
+        boolean mainFound;
+        if (first.getMember() == main) {
+            mainHit.copyFrom(first);
+            mainFound = true;
+        } else {
+            mainFound = solids[main].nearestHit(ray, tMax, state, mainHit);
+            mainHit.setMember(main);
+        }
+        double limit = mainFound ? mainHit.getT() : tMax;
+        int lb = state.pushHits(0);
+        traverse(ray, limit, state, false, (m, l) -> {
+            if (m == main) {
+                return l;
+            }
+            int slot = state.pushHits(1);
+            Hit h = state.hit(slot);
+            if (solids[m].nearestHit(ray, l, state, h)) {
+                h.setMember(m);
+            } else {
+                state.releaseHits(slot);
+            }
+            return l;
+        });
+        int count = state.hitTop() - lb;
+        if (mainFound) {
+            int slot = state.pushHits(1);
+            state.hit(slot).copyFrom(mainHit);
+            count++;
+        }
+        for (int i = lb + 1; i < lb + count; i++) {
+            for (int j = i; j > lb && before(state.hit(j), state.hit(j - 1)); j--) {
+                state.swapHits(j - 1, j);
+            }
+        }
         try {
-            int[] in = state.ints();
-            int s = 0;
-            for (int j = 0; j < solids.length; j++) {
-                if ((j == hm && leaving) || (j != hm && solids[j].strictlyContains(x, y, z, on))) {
-                    in[ib + s++] = j;
-                }
-            }
-            if (s == 0) {
-                out.copyFrom(first);
-                return true;
-            }
-            int main = main(in, ib, s, x, y, z);
+            Point3D o = ray.getOrigin();
+            Vector3D d = ray.getDirection();
             for (int k = 0; k < count; k++) {
-                Hit h = state.hit(base + k);
+                Hit h = state.hit(lb + k);
                 int m = h.getMember();
+                double hx = o.getX() + h.getT() * d.getX();
+                double hy = o.getY() + h.getT() * d.getY();
+                double hz = o.getZ() + h.getT() * d.getZ();
                 if (m == main) {
                     out.copyFrom(h);
-                    double hx = o.getX() + h.getT() * d.getX();
-                    double hy = o.getY() + h.getT() * d.getY();
-                    double hz = o.getZ() + h.getT() * d.getZ();
                     if (h.normalDot(hx, hy, hz, d.getX(), d.getY(), d.getZ()) > 0) {
-                        int c = 0;
-                        BasicForm hon = h.getForm();
-                        for (int j = 0; j < solids.length; j++) {
-                            if (j != m && solids[j].strictlyContains(hx, hy, hz, hon)) {
-                                in[ib + c++] = j;
-                            }
+                        int ib = state.pushInts(0);
+                        try {
+                            int c = strictlyContaining(state, hx, hy, hz, h.getForm(), m);
+                            out.setOuter(c == 0 ? null : solids[main(state.ints(), ib, c, hx, hy, hz)]);
+                        } finally {
+                            state.releaseInts(ib);
                         }
-                        out.setOuter(c == 0 ? null : solids[main(in, ib, c, hx, hy, hz)]);
                     }
                     return true;
                 } else if (over(m, main)) {
@@ -166,16 +290,90 @@ public final class Aggregate implements Solid {
                     out.setOuter(solids[main]);
                     return true;
                 } else if (!over(main, m)) {
-                    double hx = o.getX() + h.getT() * d.getX();
-                    double hy = o.getY() + h.getT() * d.getY();
-                    double hz = o.getZ() + h.getT() * d.getZ();
                     throw new UnknownPriorityException("no priority between " + describe(main) + " and "
                             + describe(m) + ", which overlap at " + new Point3D(hx, hy, hz));
                 }
             }
             return false;
         } finally {
-            state.releaseInts(ib);
+            state.releaseHits(wb);
+        }
+    }
+
+    private static boolean before(Hit a, Hit b) {
+        return a.getT() < b.getT() || (a.getT() == b.getT() && a.getMember() < b.getMember());
+    }
+
+    /**
+     * Pushes on the integer stack the members other than {@code except} that strictly
+     * contain the point.
+     *
+     * @return how many were pushed
+     */
+    private int strictlyContaining(IntersectionState state, double x, double y, double z, BasicForm on, int except) {
+        int c = 0;
+        for (int m : unbounded) {
+            if (m != except && solids[m].strictlyContains(x, y, z, on)) {
+                int slot = state.pushInts(1);
+                state.ints()[slot] = m;
+                c++;
+            }
+        }
+        if (bvh != null) {
+            int base = state.pushInts(0);
+            int n = bvh.itemsAt(state, x, y, z);
+            // Filter in place: keep the members that really contain the point.
+            int kept = 0;
+            for (int i = 0; i < n; i++) {
+                int m = bvhMember[state.ints()[base + i]];
+                if (m != except && solids[m].strictlyContains(x, y, z, on)) {
+                    state.ints()[base + kept++] = m;
+                }
+            }
+            state.releaseInts(base + kept);
+            c += kept;
+        }
+        return c;
+    }
+
+    /**
+     * Shadows: true as soon as a member's hit lies before {@code tMax} at a point that no
+     * member strictly contains, where the ray enters that member. Such a point is outside
+     * every solid, so the resolved hit lies at or before it. Otherwise the full resolution
+     * decides.
+     */
+    @Override
+    public boolean anyHit(Ray ray, double tMax, IntersectionState state, Hit scratch) {
+        int hb = state.pushHits(1);
+        boolean[] undecided = {false};
+        try {
+            Hit h = state.hit(hb);
+            Point3D o = ray.getOrigin();
+            Vector3D d = ray.getDirection();
+            double r = traverse(ray, tMax, state, false, (m, limit) -> {
+                if (!solids[m].nearestHit(ray, limit, state, h)) {
+                    return limit;
+                }
+                double x = o.getX() + h.getT() * d.getX();
+                double y = o.getY() + h.getT() * d.getY();
+                double z = o.getZ() + h.getT() * d.getZ();
+                if (h.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) <= 0) {
+                    int ib = state.pushInts(0);
+                    int c = strictlyContaining(state, x, y, z, h.getForm(), m);
+                    state.releaseInts(ib);
+                    if (c == 0) {
+                        return -1; // found: stop
+                    }
+                }
+                undecided[0] = true;
+                return limit;
+            });
+            if (r < 0) {
+                return true;
+            }
+            return undecided[0] && nearestHit(ray, tMax, state, scratch);
+        } finally {
+            state.releaseHits(hb);
         }
     }
 

@@ -4,6 +4,7 @@ import java.util.Objects;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
+import org.raja.shape.Bounds;
 import org.raja.shape.Hit;
 import org.raja.shape.IntersectionState;
 import org.raja.texturedform.TexturedForm;
@@ -51,6 +52,11 @@ public final class BasicSolid implements Solid {
     /** @return the matter inside */
     public Volume getVolume() {
         return volume;
+    }
+
+    @Override
+    public Bounds bounds() {
+        return texturedForm.bounds();
     }
 
     @Override

@@ -5,6 +5,7 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
 import org.raja.geometry.SolidLocalGeometry;
+import org.raja.shape.Bounds;
 import org.raja.shape.Hit;
 import org.raja.shape.IntersectionState;
 import org.raja.shape.Shape3D;
@@ -47,6 +48,23 @@ public interface Solid extends Shape3D, Volume {
      */
     boolean strictlyContains(double x, double y, double z, BasicForm on);
 
+    /** @return an axis-aligned box holding the solid ({@link Bounds#INFINITE} when unbounded) */
+    Bounds bounds();
+
+    /**
+     * Phase one for shadows: whether any resolved hit lies before {@code tMax}. The
+     * default asks {@link #nearestHit}; an aggregate answers sooner when it can.
+     *
+     * @param ray the ray
+     * @param tMax the exclusive bound on the distance
+     * @param state the calling thread's scratch space
+     * @param scratch a record the method may overwrite
+     * @return whether something is hit before {@code tMax}
+     */
+    default boolean anyHit(Ray ray, double tMax, IntersectionState state, Hit scratch) {
+        return nearestHit(ray, tMax, state, scratch);
+    }
+
     /** @return the label the solid was given in its scene file, or null */
     String getLabel();
 
@@ -66,7 +84,7 @@ public interface Solid extends Shape3D, Volume {
 
     @Override
     default boolean intersects(LightRay ray) {
-        return nearestHit(ray, ray.getDistance(), new IntersectionState(), new Hit());
+        return anyHit(ray, ray.getDistance(), new IntersectionState(), new Hit());
     }
 
     @Override

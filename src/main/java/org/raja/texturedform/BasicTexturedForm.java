@@ -3,6 +3,7 @@ package org.raja.texturedform;
 import java.util.Objects;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
+import org.raja.shape.Bounds;
 import org.raja.shape.Hit;
 import org.raja.shape.IntersectionState;
 import org.raja.texture.Texture;
@@ -48,6 +49,11 @@ public final class BasicTexturedForm implements TexturedForm {
     /** @return the texture seen from outside */
     public Texture getTextureOut() {
         return textureOut;
+    }
+
+    @Override
+    public Bounds bounds() {
+        return form.bounds();
     }
 
     @Override

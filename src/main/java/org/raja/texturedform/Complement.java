@@ -3,6 +3,7 @@ package org.raja.texturedform;
 import java.util.Objects;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
+import org.raja.shape.Bounds;
 import org.raja.shape.Hit;
 import org.raja.shape.IntersectionState;
 
@@ -22,6 +23,12 @@ public final class Complement implements TexturedForm {
     /** @return the form whose outside this is */
     public TexturedForm getTexturedForm() {
         return texturedForm;
+    }
+
+    /** @return all of space: the outside of a shape is unbounded */
+    @Override
+    public Bounds bounds() {
+        return Bounds.INFINITE;
     }
 
     @Override

@@ -2,6 +2,7 @@ package org.raja.texturedform;
 
 import java.util.List;
 import org.raja.form.BasicForm;
+import org.raja.shape.Bounds;
 import org.raja.shape.Hit;
 
 /**
@@ -14,6 +15,15 @@ public final class Intersection extends CompositeForm {
     /** @param texturedForms the members, at least one */
     public Intersection(List<? extends TexturedForm> texturedForms) {
         super(texturedForms);
+    }
+
+    @Override
+    public Bounds bounds() {
+        Bounds b = Bounds.INFINITE;
+        for (int i = 0; i < size(); i++) {
+            b = b.intersection(member(i).bounds());
+        }
+        return b;
     }
 
     @Override

@@ -5,6 +5,7 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
 import org.raja.geometry.TexturedLocalGeometry;
+import org.raja.shape.Bounds;
 import org.raja.shape.Hit;
 import org.raja.shape.IntersectionState;
 import org.raja.shape.Shape3D;
@@ -27,6 +28,9 @@ public interface TexturedForm extends Shape3D {
      * @return whether there is such a point
      */
     boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out);
+
+    /** @return an axis-aligned box holding the shape ({@link Bounds#INFINITE} when unbounded) */
+    Bounds bounds();
 
     /**
      * Pushes every acne-corrected crossing of every leaf with {@code 0 < t < tMax} on the

@@ -2,6 +2,7 @@ package org.raja.texturedform;
 
 import java.util.List;
 import org.raja.form.BasicForm;
+import org.raja.shape.Bounds;
 import org.raja.shape.Hit;
 
 /**
@@ -13,6 +14,15 @@ public final class Union extends CompositeForm {
     /** @param texturedForms the members, at least one */
     public Union(List<? extends TexturedForm> texturedForms) {
         super(texturedForms);
+    }
+
+    @Override
+    public Bounds bounds() {
+        Bounds b = Bounds.EMPTY;
+        for (int i = 0; i < size(); i++) {
+            b = b.union(member(i).bounds());
+        }
+        return b;
     }
 
     @Override

@@ -1,0 +1,421 @@
+package org.raja.shape;
+
+import java.util.Arrays;
+
+/**
+ * A bounding volume hierarchy over items with finite {@link Bounds}, built with the
+ * surface area heuristic over binned centroids and stored in flat arrays (after Sunflow
+ * and pbrt). Immutable and thread-safe; traversal state lives on the integer stack of the
+ * caller's {@link IntersectionState}, so that a traversal allocates nothing:
+ *
+ * <pre>{@code
+ * int cursor = bvh.open(state);
+ * for (int item; (item = bvh.next(state, cursor, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, tMax)) >= 0; ) {
+ *     ... intersect item, maybe lower tMax ...
+ * }
+ * bvh.close(state, cursor);
+ * }</pre>
+ *
+ * Box tests are conservative (the far distance is widened by a few ulps, pbrt's rule), so
+ * the hierarchy never hides a hit that the item itself would report.
+ */
+public final class Bvh {
+    private static final int BINS = 16;
+    private static final int MAX_LEAF = 4;
+    private static final double WIDEN = 1 + 2 * (3 * 0x1p-53 / (1 - 3 * 0x1p-53));
+    // Cursor layout on the integer stack: [sp, then the stack]. Entries >= 0 are nodes,
+    // entries < 0 are items (-item - 1) of a leaf whose box the ray met.
+    private static final int HEADER = 1;
+
+    private final double[] box;     // 6 per node
+    private final int[] first;      // interior: index of the second child (the first is n + 1); leaf: first item slot
+    private final int[] count;      // 0 for an interior node
+    private final byte[] axis;      // split axis of an interior node
+    private final int[] items;
+    private final int depth;
+
+    /**
+     * Builds the hierarchy.
+     *
+     * @param bounds the bounds of each item, all finite
+     * @throws IllegalArgumentException when a bound is not finite
+     */
+    public Bvh(Bounds[] bounds) {
+        int n = bounds.length;
+        double[] b = new double[6 * n];
+        double[] c = new double[3 * n];
+        for (int i = 0; i < n; i++) {
+            Bounds x = bounds[i];
+            if (!x.isFinite()) {
+                throw new IllegalArgumentException("item " + i + " has unbounded bounds " + x);
+            }
+            b[6 * i] = x.getMinX();
+            b[6 * i + 1] = x.getMinY();
+            b[6 * i + 2] = x.getMinZ();
+            b[6 * i + 3] = x.getMaxX();
+            b[6 * i + 4] = x.getMaxY();
+            b[6 * i + 5] = x.getMaxZ();
+            for (int k = 0; k < 3; k++) {
+                c[3 * i + k] = 0.5 * (b[6 * i + k] + b[6 * i + 3 + k]);
+            }
+        }
+        Builder builder = new Builder(b, c, n);
+        this.items = builder.order;
+        this.box = Arrays.copyOf(builder.box, 6 * builder.nodes);
+        this.first = Arrays.copyOf(builder.first, builder.nodes);
+        this.count = Arrays.copyOf(builder.count, builder.nodes);
+        this.axis = Arrays.copyOf(builder.axis, builder.nodes);
+        this.depth = builder.maxDepth;
+    }
+
+    /** @return the number of items */
+    public int size() {
+        return items.length;
+    }
+
+    /** @return the number of nodes */
+    public int nodes() {
+        return count.length;
+    }
+
+    /**
+     * Starts a traversal along a ray.
+     *
+     * @param state the calling thread's scratch space
+     * @return the cursor, to pass to {@link #next} and {@link #close}
+     */
+    public int open(IntersectionState state) {
+        int base = state.pushInts(HEADER + depth + 2 + MAX_LEAF + 1);
+        int[] s = state.ints();
+        s[base] = 0;
+        if (items.length > 0) {
+            s[base + HEADER] = 0;
+            s[base] = 1;
+        }
+        return base;
+    }
+
+    /**
+     * @param state the calling thread's scratch space
+     * @param cursor a value of {@link #open}
+     * @param ox ray origin x
+     * @param oy ray origin y
+     * @param oz ray origin z
+     * @param ix inverse of the direction's x
+     * @param iy inverse of the direction's y
+     * @param iz inverse of the direction's z
+     * @param tMax the current bound on the distance
+     * @return the next item whose box the ray meets before {@code tMax}, or -1 at the end
+     */
+    public int next(IntersectionState state, int cursor, double ox, double oy, double oz, double ix, double iy,
+            double iz, double tMax) {
+        int[] s = state.ints();
+        int sp = s[cursor];
+        while (sp > 0) {
+            int e = s[cursor + HEADER + --sp];
+            if (e < 0) {
+                s[cursor] = sp;
+                return -e - 1;
+            }
+            if (!hits(e, ox, oy, oz, ix, iy, iz, tMax)) {
+                continue;
+            }
+            int cnt = count[e];
+            if (cnt > 0) {
+                int f = first[e];
+                for (int k = cnt - 1; k >= 0; k--) {
+                    s[cursor + HEADER + sp++] = -items[f + k] - 1;
+                }
+            } else {
+                // Visit the near child first: push it last.
+                boolean negative = (axis[e] == 0 ? ix : axis[e] == 1 ? iy : iz) < 0;
+                int left = e + 1;
+                int right = first[e];
+                s[cursor + HEADER + sp++] = negative ? left : right;
+                s[cursor + HEADER + sp++] = negative ? right : left;
+            }
+        }
+        s[cursor] = 0;
+        return -1;
+    }
+
+    /**
+     * Ends a traversal.
+     *
+     * @param state the calling thread's scratch space
+     * @param cursor a value of {@link #open}
+     */
+    public void close(IntersectionState state, int cursor) {
+        state.releaseInts(cursor);
+    }
+
+    private boolean hits(int node, double ox, double oy, double oz, double ix, double iy, double iz, double tMax) {
+        int o = 6 * node;
+        double tn = 0;
+        double tf = tMax;
+        double t0 = (box[o] - ox) * ix;
+        double t1 = (box[o + 3] - ox) * ix;
+        if (ix < 0) {
+            double t = t0;
+            t0 = t1;
+            t1 = t;
+        }
+        t1 *= WIDEN;
+        tn = t0 > tn ? t0 : tn;
+        tf = t1 < tf ? t1 : tf;
+        t0 = (box[o + 1] - oy) * iy;
+        t1 = (box[o + 4] - oy) * iy;
+        if (iy < 0) {
+            double t = t0;
+            t0 = t1;
+            t1 = t;
+        }
+        t1 *= WIDEN;
+        tn = t0 > tn ? t0 : tn;
+        tf = t1 < tf ? t1 : tf;
+        t0 = (box[o + 2] - oz) * iz;
+        t1 = (box[o + 5] - oz) * iz;
+        if (iz < 0) {
+            double t = t0;
+            t0 = t1;
+            t1 = t;
+        }
+        t1 *= WIDEN;
+        tn = t0 > tn ? t0 : tn;
+        tf = t1 < tf ? t1 : tf;
+        return tn <= tf;
+    }
+
+    /**
+     * Pushes on the integer stack of {@code state} every item whose box holds a point.
+     * The items lie at {@code state.ints()[base .. base + count)}, with {@code base} the
+     * stack top before the call and {@code count} the value returned; release them with
+     * {@code state.releaseInts(base)}.
+     *
+     * @param state the calling thread's scratch space
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @return the number of items pushed
+     */
+    public int itemsAt(IntersectionState state, double x, double y, double z) {
+        int base = state.pushInts(0);
+        if (items.length == 0) {
+            return 0;
+        }
+        int stack = state.pushInts(HEADER + depth + 2);
+        int found = 0;
+        int sp = 0;
+        state.ints()[stack + HEADER + sp++] = 0;
+        while (sp > 0) {
+            int e = state.ints()[stack + HEADER + --sp];
+            int o = 6 * e;
+            if (!(x >= box[o] && x <= box[o + 3] && y >= box[o + 1] && y <= box[o + 4] && z >= box[o + 2]
+                    && z <= box[o + 5])) {
+                continue;
+            }
+            if (count[e] > 0) {
+                for (int k = 0; k < count[e]; k++) {
+                    int slot = state.pushInts(1);
+                    state.ints()[slot] = items[first[e] + k];
+                    found++;
+                }
+            } else {
+                int[] s = state.ints();
+                s[stack + HEADER + sp++] = e + 1;
+                s[stack + HEADER + sp++] = first[e];
+            }
+        }
+        int[] s = state.ints();
+        System.arraycopy(s, stack + HEADER + depth + 2, s, base, found);
+        state.releaseInts(base + found);
+        return found;
+    }
+
+    /** The SAH builder. */
+    private static final class Builder {
+        final double[] b;
+        final double[] c;
+        final int[] order;
+        double[] box;
+        int[] first;
+        int[] count;
+        byte[] axis;
+        int nodes;
+        int maxDepth;
+
+        Builder(double[] b, double[] c, int n) {
+            this.b = b;
+            this.c = c;
+            this.order = new int[n];
+            for (int i = 0; i < n; i++) {
+                order[i] = i;
+            }
+            int cap = Math.max(1, 2 * n);
+            box = new double[6 * cap];
+            first = new int[cap];
+            count = new int[cap];
+            axis = new byte[cap];
+            if (n > 0) {
+                build(0, n, 1);
+            }
+        }
+
+        private int newNode() {
+            if (nodes == count.length) {
+                int cap = 2 * nodes;
+                box = Arrays.copyOf(box, 6 * cap);
+                first = Arrays.copyOf(first, cap);
+                count = Arrays.copyOf(count, cap);
+                axis = Arrays.copyOf(axis, cap);
+            }
+            return nodes++;
+        }
+
+        private void build(int lo, int hi, int level) {
+            // Iterative over the right spine, recursive on the left: bounded stack use.
+            int node = newNode();
+            maxDepth = Math.max(maxDepth, level);
+            double[] nb = bounds(lo, hi);
+            System.arraycopy(nb, 0, box, 6 * node, 6);
+            int n = hi - lo;
+            if (n <= MAX_LEAF) {
+                first[node] = lo;
+                count[node] = n;
+                return;
+            }
+            double[] cb = centroidBounds(lo, hi);
+            int bestAxis = -1;
+            int bestSplit = -1;
+            double bestCost = Double.POSITIVE_INFINITY;
+            for (int a = 0; a < 3; a++) {
+                double min = cb[a];
+                double extent = cb[3 + a] - min;
+                if (!(extent > 0)) {
+                    continue;
+                }
+                int[] binCount = new int[BINS];
+                double[] binBox = new double[6 * BINS];
+                for (int k = 0; k < BINS; k++) {
+                    reset(binBox, k);
+                }
+                for (int i = lo; i < hi; i++) {
+                    int item = order[i];
+                    int k = bin(c[3 * item + a], min, extent);
+                    binCount[k]++;
+                    grow(binBox, k, b, item);
+                }
+                double[] leftArea = new double[BINS];
+                int[] leftCount = new int[BINS];
+                double[] acc = new double[6];
+                reset(acc, 0);
+                int cnt = 0;
+                for (int k = 0; k < BINS - 1; k++) {
+                    growBox(acc, binBox, k);
+                    cnt += binCount[k];
+                    leftArea[k] = area(acc);
+                    leftCount[k] = cnt;
+                }
+                reset(acc, 0);
+                cnt = 0;
+                for (int k = BINS - 1; k > 0; k--) {
+                    growBox(acc, binBox, k);
+                    cnt += binCount[k];
+                    int lc = leftCount[k - 1];
+                    if (lc == 0 || cnt == 0) {
+                        continue;
+                    }
+                    double cost = leftArea[k - 1] * lc + area(acc) * cnt;
+                    if (cost < bestCost) {
+                        bestCost = cost;
+                        bestAxis = a;
+                        bestSplit = k;
+                    }
+                }
+            }
+            int mid;
+            if (bestAxis < 0) {
+                // All centroids coincide: split in the middle of the list.
+                mid = (lo + hi) >>> 1;
+                bestAxis = 0;
+            } else {
+                double min = cb[bestAxis];
+                double extent = cb[3 + bestAxis] - min;
+                int i = lo;
+                int j = hi - 1;
+                while (i <= j) {
+                    if (bin(c[3 * order[i] + bestAxis], min, extent) < bestSplit) {
+                        i++;
+                    } else {
+                        int t = order[i];
+                        order[i] = order[j];
+                        order[j] = t;
+                        j--;
+                    }
+                }
+                mid = i;
+                if (mid == lo || mid == hi) {
+                    mid = (lo + hi) >>> 1;
+                }
+            }
+            axis[node] = (byte) bestAxis;
+            count[node] = 0;
+            build(lo, mid, level + 1);
+            first[node] = nodes;
+            build(mid, hi, level + 1);
+        }
+
+        private static int bin(double v, double min, double extent) {
+            int k = (int) (BINS * ((v - min) / extent));
+            return k < 0 ? 0 : k >= BINS ? BINS - 1 : k;
+        }
+
+        private static void reset(double[] a, int k) {
+            a[6 * k] = a[6 * k + 1] = a[6 * k + 2] = Double.POSITIVE_INFINITY;
+            a[6 * k + 3] = a[6 * k + 4] = a[6 * k + 5] = Double.NEGATIVE_INFINITY;
+        }
+
+        private static void grow(double[] a, int k, double[] b, int item) {
+            for (int d = 0; d < 3; d++) {
+                a[6 * k + d] = Math.min(a[6 * k + d], b[6 * item + d]);
+                a[6 * k + 3 + d] = Math.max(a[6 * k + 3 + d], b[6 * item + 3 + d]);
+            }
+        }
+
+        private static void growBox(double[] acc, double[] bins, int k) {
+            for (int d = 0; d < 3; d++) {
+                acc[d] = Math.min(acc[d], bins[6 * k + d]);
+                acc[3 + d] = Math.max(acc[3 + d], bins[6 * k + 3 + d]);
+            }
+        }
+
+        private static double area(double[] a) {
+            double x = a[3] - a[0];
+            double y = a[4] - a[1];
+            double z = a[5] - a[2];
+            return x < 0 ? 0 : x * y + y * z + z * x;
+        }
+
+        private double[] bounds(int lo, int hi) {
+            double[] r = new double[6];
+            reset(r, 0);
+            for (int i = lo; i < hi; i++) {
+                grow(r, 0, b, order[i]);
+            }
+            return r;
+        }
+
+        private double[] centroidBounds(int lo, int hi) {
+            double[] r = new double[6];
+            reset(r, 0);
+            for (int i = lo; i < hi; i++) {
+                int item = order[i];
+                for (int d = 0; d < 3; d++) {
+                    r[d] = Math.min(r[d], c[3 * item + d]);
+                    r[3 + d] = Math.max(r[3 + d], c[3 * item + d]);
+                }
+            }
+            return r;
+        }
+    }
+}
