@@ -63,12 +63,22 @@ public final class Cone extends BasicForm {
         double fx = ox - origin.getX();
         double fy = oy - origin.getY();
         double fz = oz - origin.getZ();
+        // Solve from the point of the line closest to the apex (t = t0), so that a far
+        // origin does not drown the quadratic's coefficients in cancellation.
+        double t0 = -(fx * dx + fy * dy + fz * dz);
+        fx += t0 * dx;
+        fy += t0 * dy;
+        fz += t0 * dz;
         double fa = fx * ax + fy * ay + fz * az;
         double da = dx * ax + dy * ay + dz * az;
         double a = da * da - cos2;
         double b = fa * da - cos2 * (fx * dx + fy * dy + fz * dz);
         double c = fa * fa - cos2 * (fx * fx + fy * fy + fz * fz);
-        return Quadratic.general(a, b, c, out);
+        int n = Quadratic.general(a, b, c, out);
+        for (int i = 0; i < n; i++) {
+            out[i] += t0;
+        }
+        return n;
     }
 
     @Override

@@ -119,27 +119,34 @@ public final class Aggregate implements Solid {
     }
 
     /**
-     * Calls {@code visit} on every member whose bounds the ray may meet before {@code limit}
-     * (the unbounded ones first, then the hierarchy's, nearest boxes first).
+     * Opens an iteration over the members the ray may meet: the unbounded ones first, then
+     * those of the hierarchy, nearest boxes first. The cursor lives on the integer stack.
      */
-    private interface MemberVisitor {
-        /** @return the new limit */
-        double visit(int member, double limit);
+    private int openMembers(IntersectionState state) {
+        int c = state.pushInts(1);
+        state.ints()[c] = 0;
+        if (bvh != null) {
+            bvh.open(state); // at c + 1
+        }
+        return c;
     }
 
-    private double traverse(Ray ray, double limit, IntersectionState state, boolean shrink, MemberVisitor v) {
-        for (int m : unbounded) {
-            double l = v.visit(m, limit);
-            if (shrink) {
-                limit = l;
-            }
-            if (l < 0) {
-                return l;
-            }
+    private int nextMember(IntersectionState state, int c, double ox, double oy, double oz, double ix, double iy,
+            double iz, double limit) {
+        int u = state.ints()[c];
+        if (u < unbounded.length) {
+            state.ints()[c] = u + 1;
+            return unbounded[u];
         }
         if (bvh == null) {
-            return limit;
+            return -1;
         }
+        int item = bvh.next(state, c + 1, ox, oy, oz, ix, iy, iz, limit);
+        return item < 0 ? -1 : bvhMember[item];
+    }
+
+    /** The nearest member hit (ties: the first member), into {@code best}. */
+    private boolean closest(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
         double ox = o.getX();
@@ -148,38 +155,24 @@ public final class Aggregate implements Solid {
         double ix = 1 / d.getX();
         double iy = 1 / d.getY();
         double iz = 1 / d.getZ();
-        int cursor = bvh.open(state);
+        best.setMember(-1);
+        double limit = tMax;
+        int c = openMembers(state);
         try {
-            for (int item; (item = bvh.next(state, cursor, ox, oy, oz, ix, iy, iz, limit)) >= 0;) {
-                double l = v.visit(bvhMember[item], limit);
-                if (shrink) {
-                    limit = l;
-                }
-                if (l < 0) {
-                    return l;
+            for (int m; (m = nextMember(state, c, ox, oy, oz, ix, iy, iz, limit)) >= 0;) {
+                if (solids[m].nearestHit(ray, limit, state, tmp)) {
+                    if (best.getMember() < 0 || tmp.getT() < best.getT()
+                            || (tmp.getT() == best.getT() && m < best.getMember())) {
+                        tmp.setMember(m);
+                        best.copyFrom(tmp);
+                    }
+                    // Keep members that tie with the best in play: the limit is exclusive.
+                    limit = Math.nextUp(best.getT());
                 }
             }
         } finally {
-            bvh.close(state, cursor);
+            state.releaseInts(c);
         }
-        return limit;
-    }
-
-    /** The nearest member hit (ties: the first member), into {@code best}. */
-    private boolean closest(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best) {
-        best.setMember(-1);
-        traverse(ray, tMax, state, true, (m, limit) -> {
-            if (solids[m].nearestHit(ray, limit, state, tmp)) {
-                if (best.getMember() < 0 || tmp.getT() < best.getT()
-                        || (tmp.getT() == best.getT() && m < best.getMember())) {
-                    tmp.setMember(m);
-                    best.copyFrom(tmp);
-                }
-                // Keep members that tie with the best in play: the limit is exclusive.
-                return Math.nextUp(best.getT());
-            }
-            return limit;
-        });
         return best.getMember() >= 0;
     }
 
@@ -240,19 +233,26 @@ public final class Aggregate implements Solid {
         }
         double limit = mainFound ? mainHit.getT() : tMax;
         int lb = state.pushHits(0);
-        traverse(ray, limit, state, false, (m, l) -> {
-            if (m == main) {
-                return l;
+        Point3D ro = ray.getOrigin();
+        Vector3D rd = ray.getDirection();
+        int c = openMembers(state);
+        try {
+            for (int m; (m = nextMember(state, c, ro.getX(), ro.getY(), ro.getZ(), 1 / rd.getX(), 1 / rd.getY(),
+                    1 / rd.getZ(), limit)) >= 0;) {
+                if (m == main) {
+                    continue;
+                }
+                int slot = state.pushHits(1);
+                Hit h = state.hit(slot);
+                if (solids[m].nearestHit(ray, limit, state, h)) {
+                    h.setMember(m);
+                } else {
+                    state.releaseHits(slot);
+                }
             }
-            int slot = state.pushHits(1);
-            Hit h = state.hit(slot);
-            if (solids[m].nearestHit(ray, l, state, h)) {
-                h.setMember(m);
-            } else {
-                state.releaseHits(slot);
-            }
-            return l;
-        });
+        } finally {
+            state.releaseInts(c);
+        }
         int count = state.hitTop() - lb;
         if (mainFound) {
             int slot = state.pushHits(1);
@@ -278,8 +278,8 @@ public final class Aggregate implements Solid {
                     if (h.normalDot(hx, hy, hz, d.getX(), d.getY(), d.getZ()) > 0) {
                         int ib = state.pushInts(0);
                         try {
-                            int c = strictlyContaining(state, hx, hy, hz, h.getForm(), m);
-                            out.setOuter(c == 0 ? null : solids[main(state.ints(), ib, c, hx, hy, hz)]);
+                            int k2 = strictlyContaining(state, hx, hy, hz, h.getForm(), m);
+                            out.setOuter(k2 == 0 ? null : solids[main(state.ints(), ib, k2, hx, hy, hz)]);
                         } finally {
                             state.releaseInts(ib);
                         }
@@ -345,36 +345,37 @@ public final class Aggregate implements Solid {
     @Override
     public boolean anyHit(Ray ray, double tMax, IntersectionState state, Hit scratch) {
         int hb = state.pushHits(1);
-        boolean[] undecided = {false};
+        boolean undecided = false;
+        Hit h = state.hit(hb);
+        Point3D o = ray.getOrigin();
+        Vector3D d = ray.getDirection();
+        double ix = 1 / d.getX();
+        double iy = 1 / d.getY();
+        double iz = 1 / d.getZ();
+        int c = openMembers(state);
         try {
-            Hit h = state.hit(hb);
-            Point3D o = ray.getOrigin();
-            Vector3D d = ray.getDirection();
-            double r = traverse(ray, tMax, state, false, (m, limit) -> {
-                if (!solids[m].nearestHit(ray, limit, state, h)) {
-                    return limit;
+            for (int m; (m = nextMember(state, c, o.getX(), o.getY(), o.getZ(), ix, iy, iz, tMax)) >= 0;) {
+                if (!solids[m].nearestHit(ray, tMax, state, h)) {
+                    continue;
                 }
                 double x = o.getX() + h.getT() * d.getX();
                 double y = o.getY() + h.getT() * d.getY();
                 double z = o.getZ() + h.getT() * d.getZ();
                 if (h.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) <= 0) {
                     int ib = state.pushInts(0);
-                    int c = strictlyContaining(state, x, y, z, h.getForm(), m);
+                    int k = strictlyContaining(state, x, y, z, h.getForm(), m);
                     state.releaseInts(ib);
-                    if (c == 0) {
-                        return -1; // found: stop
+                    if (k == 0) {
+                        return true;
                     }
                 }
-                undecided[0] = true;
-                return limit;
-            });
-            if (r < 0) {
-                return true;
+                undecided = true;
             }
-            return undecided[0] && nearestHit(ray, tMax, state, scratch);
         } finally {
+            state.releaseInts(c);
             state.releaseHits(hb);
         }
+        return undecided && nearestHit(ray, tMax, state, scratch);
     }
 
     /** The member of {@code in[ib .. ib+s)} with priority over all the others. */
