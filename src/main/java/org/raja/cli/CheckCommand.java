@@ -10,7 +10,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code raja check}: parses and validates a scene file and summarises it. */
-@Command(name = "check", mixinStandardHelpOptions = true,
+@Command(versionProvider = RajaCommand.Version.class, name = "check", mixinStandardHelpOptions = true,
         description = "Parses and validates a scene file and prints a short summary (exit 0, or 2 if it is bad).")
 final class CheckCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "SCENE", description = "the scene file")

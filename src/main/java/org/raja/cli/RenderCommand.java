@@ -23,7 +23,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /** {@code raja render}: renders a scene file to a PNG. */
-@Command(name = "render", mixinStandardHelpOptions = true,
+@Command(versionProvider = RajaCommand.Version.class, name = "render", mixinStandardHelpOptions = true,
         description = {"Renders a scene file (.raj) to a PNG image.",
             "Without SCENE, renders the embedded default scene."})
 final class RenderCommand implements Callable<Integer> {

@@ -12,6 +12,7 @@ import org.raja.Vector3D;
 public final class Cone extends BasicForm {
     private final Point3D origin;
     private final Vector3D direction;
+    private final Vector3D given;
     private final double angle;
     private final double cos;
     private final double cos2;
@@ -30,6 +31,7 @@ public final class Cone extends BasicForm {
     public Cone(Point3D origin, Vector3D direction, double angle) {
         this.origin = requireFinite(origin, "origin");
         this.direction = requireDirection(direction, "direction");
+        this.given = direction;
         if (!(angle > 0 && angle < Math.PI / 2)) {
             throw new IllegalArgumentException("angle must lie in (0, pi/2) radians, was " + angle);
         }
@@ -51,6 +53,11 @@ public final class Cone extends BasicForm {
     /** @return the unit axis */
     public Vector3D getDirection() {
         return direction;
+    }
+
+    /** @return the axis as given at construction (of any length), which scene files keep */
+    public Vector3D getGivenDirection() {
+        return given;
     }
 
     /** @return the half-angle in radians */

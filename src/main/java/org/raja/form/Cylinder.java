@@ -11,6 +11,7 @@ import org.raja.shape.Bounds;
 public final class Cylinder extends BasicForm {
     private final Point3D origin;
     private final Vector3D direction;
+    private final Vector3D given;
     private final double radius;
     private final double ax;
     private final double ay;
@@ -25,6 +26,7 @@ public final class Cylinder extends BasicForm {
     public Cylinder(Point3D origin, Vector3D direction, double radius) {
         this.origin = requireFinite(origin, "origin");
         this.direction = requireDirection(direction, "direction");
+        this.given = direction;
         this.radius = requirePositive(radius, "radius");
         this.ax = this.direction.getX();
         this.ay = this.direction.getY();
@@ -39,6 +41,11 @@ public final class Cylinder extends BasicForm {
     /** @return the unit axis direction */
     public Vector3D getDirection() {
         return direction;
+    }
+
+    /** @return the axis as given at construction (of any length), which scene files keep */
+    public Vector3D getGivenDirection() {
+        return given;
     }
 
     /** @return the radius */

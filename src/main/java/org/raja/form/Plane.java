@@ -8,6 +8,7 @@ import org.raja.shape.Bounds;
 public final class Plane extends BasicForm {
     private final Point3D origin;
     private final Vector3D normal;
+    private final Vector3D given;
     private final double nx;
     private final double ny;
     private final double nz;
@@ -20,6 +21,7 @@ public final class Plane extends BasicForm {
     public Plane(Point3D origin, Vector3D normal) {
         this.origin = requireFinite(origin, "origin");
         this.normal = requireDirection(normal, "normal");
+        this.given = normal;
         this.nx = this.normal.getX();
         this.ny = this.normal.getY();
         this.nz = this.normal.getZ();
@@ -33,6 +35,11 @@ public final class Plane extends BasicForm {
     /** @return the unit outer normal */
     public Vector3D getNormal() {
         return normal;
+    }
+
+    /** @return the normal as given at construction (of any length), which scene files keep */
+    public Vector3D getGivenNormal() {
+        return given;
     }
 
     /** @return a half-space box when the normal is along an axis, else all of space */

@@ -42,7 +42,10 @@ public final class ObjectWriter {
      * @return this writer
      */
     public ObjectWriter object(String field, Object value) {
-        fields.put(field, context.write(value));
+        SceneNode n = context.write(value);
+        if (!context.isCounting()) {
+            fields.put(field, n);
+        }
         return this;
     }
 
@@ -56,7 +59,9 @@ public final class ObjectWriter {
         for (Object v : values) {
             items.add(context.write(v));
         }
-        fields.put(field, new ListNode(items));
+        if (!context.isCounting()) {
+            fields.put(field, new ListNode(items));
+        }
         return this;
     }
 
@@ -68,9 +73,15 @@ public final class ObjectWriter {
     public ObjectWriter graph(String field, DirectedGraph<?> graph) {
         List<Edge> edges = new ArrayList<>();
         for (DirectedGraph.Edge<?> e : graph.getEdges()) {
-            edges.add(new Edge(context.reference(e.getMajor()), context.reference(e.getMinor())));
+            ReferenceNode major = context.reference(e.getMajor());
+            ReferenceNode minor = context.reference(e.getMinor());
+            if (!context.isCounting()) {
+                edges.add(new Edge(major, minor));
+            }
         }
-        fields.put(field, new GraphNode(edges));
+        if (!context.isCounting()) {
+            fields.put(field, new GraphNode(edges));
+        }
         return this;
     }
 

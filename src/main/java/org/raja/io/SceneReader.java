@@ -98,7 +98,9 @@ public final class SceneReader {
         AtomicReference<Throwable> failure = new AtomicReference<>();
         Thread t = new Thread(null, () -> {
             try {
-                result.set(new Context(registry).resolve(root, expected, "the top-level value"));
+                Context c = new Context(registry);
+                c.collectLabels(root);
+                result.set(c.resolve(root, expected, "the top-level value"));
             } catch (Throwable e) {
                 failure.set(e);
             }
@@ -137,18 +139,60 @@ public final class SceneReader {
 
     static String describe(Class<?> c) {
         String n = c.getSimpleName();
-        return ("AEIOU".indexOf(n.charAt(0)) >= 0 ? "an " : "a ") + n;
+        return ("AEIOU".indexOf(n.charAt(0)) >= 0 || n.equals("RGB") ? "an " : "a ") + n;
     }
 
-    /** The state of one binding: the labels defined so far. */
+    /**
+     * The state of one binding. Labels are global to the file: a first pass records every
+     * labelled object (rejecting duplicates), and a reference binds its object on demand,
+     * once, whatever the order in which fields are read.
+     */
     static final class Context {
         private final SceneRegistry registry;
-        private final Map<String, Object> labels = new HashMap<>();
-        private final Map<String, Position> labelPositions = new HashMap<>();
+        private final Map<String, ObjectNode> labelled = new HashMap<>();
+        private final Map<ObjectNode, Object> bound = new IdentityHashMap<>();
+        private final Map<ObjectNode, Boolean> binding = new IdentityHashMap<>();
         private final Map<Object, String> names = new IdentityHashMap<>();
 
         Context(SceneRegistry registry) {
             this.registry = registry;
+        }
+
+        void collectLabels(SceneNode root) {
+            java.util.ArrayDeque<SceneNode> todo = new java.util.ArrayDeque<>();
+            todo.push(root);
+            while (!todo.isEmpty()) {
+                SceneNode n = todo.pop();
+                if (n instanceof ObjectNode) {
+                    ObjectNode o = (ObjectNode) n;
+                    if (o.label() != null) {
+                        ObjectNode first = labelled.putIfAbsent(o.label(), o);
+                        if (first != null) {
+                            ObjectNode[] pair = before(first, o);
+                            throw new SceneException(labelPosition(pair[1]), "duplicate label @" + o.label()
+                                    + " (first defined at " + labelPosition(pair[0]).lineColumn() + ")");
+                        }
+                    }
+                    for (Field f : o.fields().values()) {
+                        todo.push(f.value());
+                    }
+                } else if (n instanceof ListNode) {
+                    for (SceneNode i : ((ListNode) n).items()) {
+                        todo.push(i);
+                    }
+                }
+            }
+        }
+
+        private static Position labelPosition(ObjectNode o) {
+            return o.labelPosition() != null ? o.labelPosition() : o.position();
+        }
+
+        private static ObjectNode[] before(ObjectNode a, ObjectNode b) {
+            Position pa = labelPosition(a);
+            Position pb = labelPosition(b);
+            boolean aFirst = pa.line() < pb.line() || (pa.line() == pb.line() && pa.column() <= pb.column());
+            return aFirst ? new ObjectNode[] {a, b} : new ObjectNode[] {b, a};
         }
 
         String name(Object o) {
@@ -162,11 +206,16 @@ public final class SceneReader {
                 o = read((ObjectNode) v);
             } else if (v instanceof ReferenceNode) {
                 ReferenceNode r = (ReferenceNode) v;
-                if (!labels.containsKey(r.label())) {
+                ObjectNode target = labelled.get(r.label());
+                if (target == null) {
                     throw new SceneException(v.position(), "undefined label @" + r.label()
-                            + " (labels must be defined, with (@" + r.label() + "), before they are used)");
+                            + " (no object is labelled (@" + r.label() + ") in the file)");
                 }
-                o = labels.get(r.label());
+                if (binding.containsKey(target)) {
+                    throw new SceneException(v.position(), "label @" + r.label()
+                            + " is used inside the object it labels");
+                }
+                o = read(target);
             } else {
                 throw new SceneException(v.position(), what + " expects " + describe(expected) + ", found " + describe(v));
             }
@@ -178,6 +227,10 @@ public final class SceneReader {
         }
 
         private Object read(ObjectNode node) {
+            Object done = bound.get(node);
+            if (done != null) {
+                return done;
+            }
             ObjectType<?> type;
             try {
                 type = registry.find(node.className());
@@ -190,15 +243,11 @@ public final class SceneReader {
                         + (s != null ? " (did you mean " + s + "?)" : ""));
             }
             checkShape(node, type);
+            binding.put(node, Boolean.TRUE);
             Object value = type.read(new ObjectReader(node, type, this));
+            binding.remove(node);
+            bound.put(node, value);
             if (node.label() != null) {
-                Position first = labelPositions.get(node.label());
-                if (first != null) {
-                    throw new SceneException(node.labelPosition() != null ? node.labelPosition() : node.position(),
-                            "duplicate label @" + node.label() + " (first defined at " + first.lineColumn() + ")");
-                }
-                labels.put(node.label(), value);
-                labelPositions.put(node.label(), node.labelPosition() != null ? node.labelPosition() : node.position());
                 names.putIfAbsent(value, node.label());
             }
             return value;

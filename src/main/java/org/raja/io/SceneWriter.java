@@ -97,6 +97,10 @@ public final class SceneWriter {
             }
         }
 
+        boolean isCounting() {
+            return counted == null;
+        }
+
         SceneNode write(Object value) {
             Objects.requireNonNull(value, "cannot write null");
             if (counted == null) {

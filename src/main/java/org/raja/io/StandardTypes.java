@@ -131,20 +131,20 @@ final class StandardTypes {
                 ObjectType.builder("raja.shape.Plane", Plane.class)
                         .fields("origin", "normal")
                         .reader(r -> r.build(() -> new Plane(r.point("origin"), r.vector("normal"))))
-                        .writer((p, w) -> w.object("origin", p.getOrigin()).object("normal", p.getNormal()))
+                        .writer((p, w) -> w.object("origin", p.getOrigin()).object("normal", p.getGivenNormal()))
                         .build(),
                 ObjectType.builder("raja.shape.Cylinder", Cylinder.class)
                         .fields("origin", "direction", "radius")
                         .reader(r -> r.build(() -> new Cylinder(r.point("origin"), r.vector("direction"),
                                 r.number("radius"))))
-                        .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getDirection())
+                        .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getGivenDirection())
                                 .number("radius", c.getRadius()))
                         .build(),
                 ObjectType.builder("raja.shape.Cone", Cone.class)
                         .fields("origin", "direction", "angle")
                         .reader(r -> r.build(() -> new Cone(r.point("origin"), r.vector("direction"),
                                 r.number("angle"))))
-                        .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getDirection())
+                        .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getGivenDirection())
                                 .number("angle", c.getAngle()))
                         .build(),
                 ObjectType.builder("raja.shape.IsotropicVolume", IsotropicVolume.class)
@@ -185,7 +185,7 @@ final class StandardTypes {
                         .fields("direction", "light")
                         .reader(r -> r.build(() -> new DirectionalLightSource(r.vector("direction"),
                                 r.object("light", RGB.class, RGB.WHITE))))
-                        .writer((l, w) -> w.object("direction", l.getDirection()).object("light", l.getMax()))
+                        .writer((l, w) -> w.object("direction", l.getGivenDirection()).object("light", l.getMax()))
                         .build(),
                 ObjectType.builder("raja.Point3D", Point3D.class)
                         .positional(3)

@@ -8,6 +8,7 @@ import org.raja.Vector3D;
 /** A light infinitely far away, whose light travels along {@code direction}. */
 public final class DirectionalLightSource implements LightSource {
     private final Vector3D direction;
+    private final Vector3D given;
     private final Vector3D towards;
     private final RGB light;
 
@@ -18,12 +19,13 @@ public final class DirectionalLightSource implements LightSource {
      */
     public DirectionalLightSource(Vector3D direction, RGB light) {
         if (direction == null || !direction.isFinite() || direction.norm() == 0) {
-            throw new IllegalArgumentException("light direction must be a finite, non-zero vector, was " + direction);
+            throw new IllegalArgumentException("direction must be a finite, non-zero vector, was " + direction);
         }
         if (light == null || !light.isValid()) {
-            throw new IllegalArgumentException("light colour must be finite and non-negative, was " + light);
+            throw new IllegalArgumentException("light must be a finite, non-negative colour, was " + light);
         }
         this.direction = direction.normalize();
+        this.given = direction;
         this.towards = this.direction.negate();
         this.light = light;
     }
@@ -31,6 +33,11 @@ public final class DirectionalLightSource implements LightSource {
     /** @return the unit direction light travels in */
     public Vector3D getDirection() {
         return direction;
+    }
+
+    /** @return the direction as given at construction (of any length), which scene files keep */
+    public Vector3D getGivenDirection() {
+        return given;
     }
 
     @Override

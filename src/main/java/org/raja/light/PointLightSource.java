@@ -18,10 +18,10 @@ public final class PointLightSource implements LightSource {
      */
     public PointLightSource(Point3D origin, RGB light) {
         if (origin == null || !origin.isFinite()) {
-            throw new IllegalArgumentException("light origin must be a finite point, was " + origin);
+            throw new IllegalArgumentException("origin must be a finite point, was " + origin);
         }
         if (light == null || !light.isValid()) {
-            throw new IllegalArgumentException("light colour must be finite and non-negative, was " + light);
+            throw new IllegalArgumentException("light must be a finite, non-negative colour, was " + light);
         }
         this.origin = origin;
         this.light = light;

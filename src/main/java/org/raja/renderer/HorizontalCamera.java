@@ -35,10 +35,10 @@ public final class HorizontalCamera implements Camera {
     public HorizontalCamera(Point3D origin, Vector3D direction, double focal, double screenWidth,
             double screenHeight) {
         if (origin == null || !origin.isFinite()) {
-            throw new IllegalArgumentException("camera origin must be a finite point, was " + origin);
+            throw new IllegalArgumentException("origin must be a finite point, was " + origin);
         }
         if (direction == null || !direction.isFinite() || direction.norm() == 0) {
-            throw new IllegalArgumentException("camera direction must be a finite, non-zero vector, was " + direction);
+            throw new IllegalArgumentException("direction must be a finite, non-zero vector, was " + direction);
         }
         positive(focal, "focal");
         positive(screenWidth, "screenWidth");
@@ -51,7 +51,7 @@ public final class HorizontalCamera implements Camera {
         this.d = direction.normalize();
         Vector3D horizontal = new Vector3D(-d.getY(), d.getX(), 0);
         if (horizontal.norm() == 0) {
-            throw new IllegalArgumentException("camera direction " + direction
+            throw new IllegalArgumentException("direction " + direction
                     + " is vertical: a horizontal camera needs a horizontal component");
         }
         this.u = horizontal.normalize();

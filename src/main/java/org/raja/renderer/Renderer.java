@@ -95,6 +95,9 @@ public final class Renderer {
         Path dir = target.getParent();
         Path tmp = null;
         try {
+            if (dir != null && !Files.isDirectory(dir)) {
+                throw new IOException("directory " + dir + " does not exist");
+            }
             tmp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".tmp");
             if (!ImageIO.write(image, "png", tmp.toFile())) {
                 throw new IOException("no PNG writer available");

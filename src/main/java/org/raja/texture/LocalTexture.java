@@ -36,8 +36,11 @@ public final class LocalTexture {
         this.krg = check(krg, "krg");
         this.ktl = check(ktl, "ktl");
         this.ktg = check(ktg, "ktg");
-        if (ns < 0 || nt < 0) {
-            throw new IllegalArgumentException("exponents ns and nt must be non-negative, were " + ns + ", " + nt);
+        if (ns < 0) {
+            throw new IllegalArgumentException("ns must be non-negative, was " + ns);
+        }
+        if (nt < 0) {
+            throw new IllegalArgumentException("nt must be non-negative, was " + nt);
         }
         this.ns = ns;
         this.nt = nt;

@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# Renders the workloads of issue 6 with the Raja command line and, when POV-Ray is
+# installed, the same workloads with POV-Ray, in one run; prints medians and ratios.
+# Whole process times (JVM start included), as the original's figures were measured.
+#
+# Usage: scripts/bench.sh [-n REPEATS] [--quick] [--grid-max N]
+#   REPEATS  runs per workload (default 5); the median is reported
+#   --quick  small subset (for a smoke test)
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+shared="${RAJA_SHARED:-$here/../shared}"
+repeats=5
+quick=0
+gridmax=1000
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -n) repeats="$2"; shift 2 ;;
+    --quick) quick=1; shift ;;
+    --grid-max) gridmax="$2"; shift 2 ;;
+    *) echo "usage: $0 [-n REPEATS] [--quick] [--grid-max N]" >&2; exit 2 ;;
+  esac
+done
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+"$here/raja" --version >/dev/null   # builds the jar if needed
+jar="$(ls "$here"/target/raja-*-cli.jar | head -n 1)"
+
+# time_cmd LABEL CMD... : runs CMD $repeats times, records wall seconds and peak RSS (KB)
+results="$work/results.tsv"
+: > "$results"
+time_cmd() {
+  local label="$1"; shift
+  for _ in $(seq "$repeats"); do
+    /usr/bin/time -f "%e %M" -o "$work/t" "$@" >/dev/null 2>"$work/err" || { echo "FAILED: $label" >&2; cat "$work/err" >&2; return 1; }
+    read -r secs kb < "$work/t"
+    printf '%s\t%s\t%s\n' "$label" "$secs" "$kb" >> "$results"
+  done
+}
+
+raja() { java ${RAJA_JAVA_OPTS:--Xmx4g} -jar "$jar" render "$@" -q; }
+
+tr="$shared/scenes/original/transparency.raj"
+time_cmd "raja transparency 1920x1440 a2" raja "$tr" -r 1920x1440 -a 2 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440" raja "$tr" -r 1920x1440 -o "$work/a.png"
+time_cmd "raja transparency 1280x960" raja "$tr" -r 1280x960 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440 threads1" raja "$tr" -r 1920x1440 --threads 1 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440 threads2" raja "$tr" -r 1920x1440 --threads 2 -o "$work/a.png"
+
+sizes="10 32 100 300 1000"
+[ "$quick" = 1 ] && sizes="10 100"
+for n in $sizes; do
+  [ "$n" -gt "$gridmax" ] && continue
+  python3 "$shared/bench/gen_grid.py" "$n" > "$work/grid$n.raj"
+  time_cmd "raja grid N=$n 320x240" raja "$work/grid$n.raj" -r 320x240 -o "$work/g.png"
+done
+
+if command -v povray >/dev/null 2>&1; then
+  pov() { povray "$@" -D +WT2 -GA +FN >/dev/null 2>&1; }
+  cp "$shared/bench/transparency.pov" "$work/"
+  time_cmd "povray transparency 1920x1440" pov "+I$work/transparency.pov" "+O$work/p.png" +W1920 +H1440
+  time_cmd "povray transparency 1920x1440 a2" pov "+I$work/transparency.pov" "+O$work/p.png" +W1920 +H1440 +A0.0 +AM1 +R2
+  for n in $sizes; do
+    [ "$n" -gt "$gridmax" ] && continue
+    [ "$n" -gt 300 ] && continue
+    python3 "$shared/bench/gen_grid_pov.py" "$n" > "$work/grid$n.pov"
+    time_cmd "povray grid N=$n 320x240" pov "+I$work/grid$n.pov" "+O$work/p.png" +W320 +H240
+  done
+else
+  echo "(POV-Ray not installed: apt-get install povray for the side-by-side figures)" >&2
+fi
+
+python3 - "$results" "$repeats" <<'PY'
+import sys, statistics, collections
+rows = collections.OrderedDict()
+for line in open(sys.argv[1]):
+    label, secs, kb = line.rstrip('\n').split('\t')
+    rows.setdefault(label, []).append((float(secs), int(kb)))
+med = {k: statistics.median(s for s, _ in v) for k, v in rows.items()}
+peak = {k: max(m for _, m in v) for k, v in rows.items()}
+# The original Raja on this machine kind (raja-model.md §13 and issue 6).
+original = {"raja transparency 1920x1440 a2": 23.0, "raja transparency 1920x1440": 7.7,
+            "raja transparency 1280x960": 4.3, "raja grid N=10 320x240": 1.1,
+            "raja grid N=32 320x240": 2.7, "raja grid N=100 320x240": 46.0}
+print(f"{'workload':40} {'median s':>9} {'min s':>7} {'max s':>7} {'peak MB':>8}  vs original  vs POV-Ray")
+for k, v in rows.items():
+    secs = [s for s, _ in v]
+    o = original.get(k)
+    p = med.get(k.replace("raja ", "povray ", 1))
+    ro = f"{o / med[k]:9.1f}x" if o else " " * 10
+    rp = f"{p / med[k]:9.2f}x" if p and k.startswith("raja") else ""
+    print(f"{k:40} {med[k]:9.3f} {min(secs):7.3f} {max(secs):7.3f} {peak[k] / 1024:8.0f}  {ro}  {rp}")
+t1 = med.get("raja transparency 1920x1440 threads1"); t2 = med.get("raja transparency 1920x1440 threads2")
+if t1 and t2:
+    print(f"speed-up from 1 to 2 threads (whole process): {t1 / t2:.2f}x")
+g10 = med.get("raja grid N=10 320x240"); g100 = med.get("raja grid N=100 320x240")
+if g10 and g100:
+    print(f"grid N=100 / N=10 time ratio: {g100 / g10:.2f}")
+print(f"({sys.argv[2]} runs each; ratios are median against median)")
+PY

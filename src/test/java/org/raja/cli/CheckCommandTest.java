@@ -1,0 +1,179 @@
+package org.raja.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.raja.cli.MainTest.original;
+import static org.raja.cli.MainTest.run;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.DynamicTest;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.TestFactory;
+import org.junit.jupiter.api.io.TempDir;
+import org.raja.cli.MainTest.Run;
+
+/** {@code raja check}: validates a scene and prints what it holds. */
+class CheckCommandTest {
+
+    @TempDir
+    Path dir;
+
+    private static List<String> lines(String s) {
+        return List.of(s.replace("\r\n", "\n").split("\n"));
+    }
+
+    @Test
+    void nestedRaj() {
+        Path scene = original("nested.raj");
+        Run r = run("check", scene.toString());
+        assertEquals(0, r.code(), r::toString);
+        assertEquals(List.of(scene + ": OK",
+                "  solids: 4 in 1 aggregate, 3 priorities",
+                "  forms: 4 (1 Plane, 3 Sphere)",
+                "  lights: 1 (1 point, 0 directional)",
+                "  camera: HorizontalCamera at (-6.0, 0.0, 1.2) looking along [1.0, 0.0, -0.2], focal 2.2,"
+                        + " screen 2.0 x 1.5"), lines(r.out()));
+        assertEquals("", r.err(), r::toString);
+    }
+
+    @Test
+    void csgRaj() {
+        Path scene = original("csg.raj");
+        Run r = run("check", scene.toString());
+        assertEquals(0, r.code(), r::toString);
+        List<String> l = lines(r.out());
+        assertEquals(scene + ": OK", l.get(0));
+        assertEquals("  solids: 5 in 1 aggregate, 0 priorities", l.get(1));
+        assertEquals("  forms: 11 (1 Cone, 1 Cylinder, 5 Plane, 4 Sphere)", l.get(2));
+        assertEquals("  lights: 2 (1 point, 1 directional)", l.get(3));
+        assertTrue(l.get(4).startsWith("  camera: HorizontalCamera at (-9.0, 0.0, 2.5)"), r::toString);
+        assertEquals(5, l.size());
+    }
+
+    @Test
+    void transparencyRaj() {
+        Path scene = original("transparency.raj");
+        Run r = run("check", scene.toString());
+        assertEquals(0, r.code(), r::toString);
+        List<String> l = lines(r.out());
+        assertEquals("  solids: 21 in 1 aggregate, 0 priorities", l.get(1));
+        assertEquals("  forms: 21 (1 Plane, 20 Sphere)", l.get(2));
+        assertEquals("  lights: 1 (1 point, 0 directional)", l.get(3));
+        assertTrue(l.get(4).contains("focal 6.5"), r::toString);
+    }
+
+    @Test
+    void countsMatchTheFileText() throws IOException {
+        // independent of the summary code: count the class names in the files
+        for (String name : new String[] {"nested.raj", "csg.raj", "transparency.raj"}) {
+            Path scene = original(name);
+            String text = Files.readString(scene);
+            int solids = count(text, "raja.shape.BasicSolid");
+            int forms = count(text, "raja.shape.Sphere") + count(text, "raja.shape.Plane")
+                    + count(text, "raja.shape.Cylinder") + count(text, "raja.shape.Cone");
+            int lights = count(text, "raja.light.PointLightSource") + count(text, "raja.light.DirectionalLightSource");
+            List<String> l = lines(run("check", scene.toString()).out());
+            assertTrue(l.get(1).startsWith("  solids: " + solids + " "), name + ": " + l);
+            assertTrue(l.get(2).startsWith("  forms: " + forms + " "), name + ": " + l);
+            assertTrue(l.get(3).startsWith("  lights: " + lights + " "), name + ": " + l);
+        }
+    }
+
+    private static int count(String text, String word) {
+        int n = 0;
+        for (int i = text.indexOf(word); i >= 0; i = text.indexOf(word, i + 1)) {
+            char next = i + word.length() < text.length() ? text.charAt(i + word.length()) : ' ';
+            if (!Character.isLetterOrDigit(next)) {
+                n++;
+            }
+        }
+        return n;
+    }
+
+    @TestFactory
+    Stream<DynamicTest> everyProjectSceneChecks() {
+        Path scenes = Path.of(System.getProperty("basedir", ".")).resolve("scenes");
+        List<Path> files = new ArrayList<>();
+        if (Files.isDirectory(scenes)) {
+            try (Stream<Path> s = Files.walk(scenes)) {
+                s.filter(p -> p.toString().endsWith(".raj") && Files.isRegularFile(p)).sorted().forEach(files::add);
+            } catch (IOException e) {
+                throw new AssertionError(e);
+            }
+        }
+        return files.stream().map(p -> DynamicTest.dynamicTest(p.getFileName().toString(), () -> {
+            Run r = run("check", p.toString());
+            assertEquals(0, r.code(), r::toString);
+            assertTrue(r.out().startsWith(p + ": OK"), r::toString);
+        }));
+    }
+
+    @Test
+    void badSceneExitsTwo() throws IOException {
+        Path scene = dir.resolve("bad.raj");
+        Files.writeString(scene, "raja.renderer.Scene {\n  world = raja.renderer.World {\n    solid = raja.shape.BasicSolid { }\n"
+                + "  }\n}\n");
+        Run r = run("check", scene.toString());
+        assertEquals(2, r.code(), r::toString);
+        assertEquals(scene + ":3:13: raja.shape.BasicSolid is missing required field 'texturedForm'\n",
+                r.err().replace("\r\n", "\n"), r::toString);
+        assertFalse(r.out().contains("OK"), r::toString);
+        r.assertNoStackTrace();
+        try (Stream<Path> s = Files.list(dir)) {
+            assertEquals(List.of(scene), s.toList(), "check writes nothing");
+        }
+    }
+
+    @Test
+    void syntaxErrorExitsTwo() throws IOException {
+        Path scene = dir.resolve("syntax.raj");
+        Files.writeString(scene, "raja.renderer.Scene {\n  world = raja.renderer.World {\n");
+        Run r = run("check", scene.toString());
+        assertEquals(2, r.code(), r::toString);
+        assertTrue(r.err().startsWith(scene + ":3:1: unterminated"), r::toString);
+        r.assertNoStackTrace();
+    }
+
+    @Test
+    void missingSceneExitsTwo() {
+        Path scene = dir.resolve("missing.raj");
+        Run r = run("check", scene.toString());
+        assertEquals(2, r.code(), r::toString);
+        assertTrue(r.err().startsWith(scene + ": cannot read file"), r::toString);
+        r.assertNoStackTrace();
+    }
+
+    @Test
+    void checkNeedsAScene() {
+        Run r = run("check");
+        assertEquals(2, r.code(), r::toString);
+        assertTrue(r.err().startsWith("raja: "), r::toString);
+        assertTrue(r.err().contains("SCENE"), r::toString);
+        assertTrue(r.err().contains("Try 'raja check --help' for more."), r::toString);
+        r.assertNoStackTrace();
+    }
+
+    @Test
+    void debugShowsTheStackTrace() throws IOException {
+        Path scene = dir.resolve("bad.raj");
+        Files.writeString(scene, "raja.renderer.Scene { world = 1 }");
+        Run r = run("check", "--debug", scene.toString());
+        assertEquals(2, r.code(), r::toString);
+        assertTrue(r.err().startsWith(scene + ":1:31: "), r::toString);
+        assertTrue(r.err().contains("\tat org.raja."), r::toString);
+    }
+
+    @Test
+    void helpOfCheck() {
+        Run r = run("check", "--help");
+        assertEquals(0, r.code(), r::toString);
+        assertTrue(r.out().contains("Usage: raja check"), r::toString);
+        assertTrue(r.out().contains("SCENE"), r::toString);
+    }
+}
