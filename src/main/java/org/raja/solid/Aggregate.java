@@ -145,7 +145,15 @@ public final class Aggregate implements Solid {
         return item < 0 ? -1 : bvhMember[item];
     }
 
-    /** The nearest member hit (ties: the first member), into {@code best}. */
+    /**
+     * Between two members hit at exactly the same distance (a surface they share), the one
+     * with priority wins, else the first in the list.
+     */
+    private boolean tieWins(int m, int best) {
+        return over(m, best) || (!over(best, m) && m < best);
+    }
+
+    /** The nearest member hit (ties: see {@link #tieWins}), into {@code best}. */
     private boolean closest(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
@@ -162,7 +170,7 @@ public final class Aggregate implements Solid {
             for (int m; (m = nextMember(state, c, ox, oy, oz, ix, iy, iz, limit)) >= 0;) {
                 if (solids[m].nearestHit(ray, limit, state, tmp)) {
                     if (best.getMember() < 0 || tmp.getT() < best.getT()
-                            || (tmp.getT() == best.getT() && m < best.getMember())) {
+                            || (tmp.getT() == best.getT() && tieWins(m, best.getMember()))) {
                         tmp.setMember(m);
                         best.copyFrom(tmp);
                     }

@@ -1,0 +1,123 @@
+package org.raja.renderer;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import org.raja.NestedScene;
+import org.raja.golden.CsgScene;
+
+class RendererTest {
+
+    /**
+     * raja-model §10, written step by step: clamp to 1; v rounded to a float; times 255 as a
+     * float (the product of two floats is exact in a double, so rounding it once to a float
+     * is the float product); plus 0.5 as a float (likewise exact in a double first); floor.
+     */
+    private static int singlePrecision(double v) {
+        if (Double.isNaN(v) || v <= 0) {
+            return 0;
+        }
+        float f = (float) Math.min(v, 1.0);
+        float p = (float) ((double) f * 255.0);
+        float s = (float) ((double) p + 0.5);
+        return (int) Math.floor(s);
+    }
+
+    @Test
+    void toChannelFollowsTheSinglePrecisionRule() {
+        Random rnd = new Random(12001);
+        int floatDiffersFromDouble = 0;
+        for (int i = 0; i < 600_000; i++) {
+            double v;
+            if (i % 2 == 0) {
+                v = rnd.nextDouble();
+            } else {
+                // near a rounding boundary (k + 0.5)/255, where float and double may part
+                int k = rnd.nextInt(255);
+                v = (k + 0.5) / 255 + (rnd.nextDouble() - 0.5) * 2e-7;
+            }
+            int c = Renderer.toChannel(v);
+            assertEquals(singlePrecision(v), c, () -> "v = " + v);
+            int dbl = (int) Math.floor(v * 255 + 0.5);
+            assertTrue(Math.abs(c - dbl) <= 1);
+            if (c != dbl) {
+                floatDiffersFromDouble++;
+            }
+        }
+        // the rule is not the double one: near the boundaries they part now and then
+        assertTrue(floatDiffersFromDouble > 30, "" + floatDiffersFromDouble);
+    }
+
+    @Test
+    void toChannelClampsAndMapsNaNToZero() {
+        assertEquals(0, Renderer.toChannel(0));
+        assertEquals(0, Renderer.toChannel(-0.0));
+        assertEquals(0, Renderer.toChannel(-5));
+        assertEquals(0, Renderer.toChannel(Double.NaN));
+        assertEquals(0, Renderer.toChannel(Double.NEGATIVE_INFINITY));
+        assertEquals(255, Renderer.toChannel(1));
+        assertEquals(255, Renderer.toChannel(1.7));
+        assertEquals(255, Renderer.toChannel(Double.POSITIVE_INFINITY));
+        assertEquals(0, Renderer.toChannel(0.49 / 255));
+        assertEquals(1, Renderer.toChannel(0.51 / 255));
+        assertEquals(128, Renderer.toChannel(0.5)); // 127.5 + 0.5
+        assertEquals(254, Renderer.toChannel(254.4 / 255));
+        assertEquals(0x01807F, Renderer.toPixel(new double[] {1.0 / 255, 0.5, 127.0 / 255}));
+        assertEquals(0xFF0000, Renderer.toPixel(new double[] {3, Double.NaN, -1}));
+    }
+
+    @Test
+    void imageDoesNotDependOnTheThreadCount() {
+        for (int[] size : new int[][] {{80, 60}, {3, 50}}) {
+            RenderOptions.Builder b = RenderOptions.builder().size(size[0], size[1]);
+            BufferedImage one = new Renderer(b.threads(1).build()).render(CsgScene.build());
+            BufferedImage three = new Renderer(b.threads(3).build()).render(CsgScene.build());
+            BufferedImage seven = new Renderer(b.threads(7).build()).render(new NestedScene().scene());
+            BufferedImage oneNested = new Renderer(b.threads(1).build()).render(new NestedScene().scene());
+            int distinct = 0;
+            for (int y = 0; y < size[1]; y++) {
+                for (int x = 0; x < size[0]; x++) {
+                    assertEquals(one.getRGB(x, y), three.getRGB(x, y), "at " + x + ", " + y);
+                    assertEquals(oneNested.getRGB(x, y), seven.getRGB(x, y), "at " + x + ", " + y);
+                    if (one.getRGB(x, y) != one.getRGB(0, 0)) {
+                        distinct++;
+                    }
+                }
+            }
+            assertTrue(distinct > size[0] * size[1] / 10, "the image shows something");
+        }
+    }
+
+    @Test
+    void imageHasTheRequestedSizeAndStatisticsAddUp() {
+        TraceStatistics st = new TraceStatistics();
+        BufferedImage img = new Renderer(RenderOptions.builder().size(31, 17).threads(4).build())
+                .render(CsgScene.build(), st);
+        assertEquals(31, img.getWidth());
+        assertEquals(17, img.getHeight());
+        assertEquals(31 * 17, st.getPrimary());
+        assertEquals(st.getPrimary() + st.getShadow() + st.getReflected() + st.getRefracted(), st.getTotal());
+        assertTrue(st.getShadow() > 0 && st.getReflected() > 0);
+    }
+
+    @Test
+    void pixelsAreTheQuantisedTracedColours() {
+        // Renderer = camera ray through the pixel centre, traced, quantised by toPixel.
+        org.raja.renderer.Scene scene = CsgScene.build();
+        int w = 20;
+        int h = 15;
+        BufferedImage img = new Renderer(RenderOptions.builder().size(w, h).threads(2).build()).render(scene);
+        AdvancedRayTracer t = new AdvancedRayTracer(scene.getWorld(), AdvancedRayTracer.DEFAULT_DEPTH, 1);
+        for (int j = 0; j < h; j++) {
+            for (int i = 0; i < w; i++) {
+                org.raja.RGB c = t.trace(scene.getCamera().ray((i + 0.5) / w, (j + 0.5) / h));
+                int expected = singlePrecision(c.getRed()) << 16 | singlePrecision(c.getGreen()) << 8
+                        | singlePrecision(c.getBlue());
+                assertEquals(expected, img.getRGB(i, j) & 0xFFFFFF, "at " + i + ", " + j);
+            }
+        }
+    }
+}

@@ -1,0 +1,155 @@
+package org.raja.solid;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+import org.raja.Point3D;
+import org.raja.RGB;
+import org.raja.form.Sphere;
+import org.raja.texture.LocalTexture;
+import org.raja.texture.PlainTexture;
+import org.raja.texturedform.BasicTexturedForm;
+import org.raja.volume.IsotropicVolume;
+
+class DirectedGraphTest {
+
+    private static BasicSolid solid(String label) {
+        return new BasicSolid(new BasicTexturedForm(new Sphere(Point3D.ORIGIN, 1),
+                new PlainTexture(LocalTexture.diffuse(RGB.WHITE))), IsotropicVolume.VACUUM, label);
+    }
+
+    private static <T> DirectedGraph.Edge<T> e(T major, T minor) {
+        return new DirectedGraph.Edge<>(major, minor);
+    }
+
+    @Test
+    void edgesAreKeptInOrderAndQueriedByDirection() {
+        BasicSolid a = solid("a");
+        BasicSolid b = solid("b");
+        BasicSolid c = solid("c");
+        List<DirectedGraph.Edge<Solid>> edges = List.of(e(a, b), e(b, c), e(a, c), e(a, b));
+        DirectedGraph<Solid> g = new DirectedGraph<>(edges);
+        assertEquals(4, g.getEdges().size(), "a repeated edge is accepted");
+        assertEquals(a, g.getEdges().get(0).getMajor());
+        assertEquals(c, g.getEdges().get(1).getMinor());
+        assertTrue(g.hasEdge(a, b));
+        assertTrue(g.hasEdge(a, c));
+        assertFalse(g.hasEdge(b, a));
+        assertFalse(g.hasEdge(c, a), "no transitive closure either way");
+        assertFalse(g.hasEdge(a, a));
+        assertThrows(UnsupportedOperationException.class, () -> g.getEdges().add(e(c, a)));
+        assertTrue(DirectedGraph.empty().getEdges().isEmpty());
+        assertThrows(NullPointerException.class, () -> e(a, null));
+        assertThrows(NullPointerException.class, () -> e(null, a));
+    }
+
+    @Test
+    void nodesAreComparedByIdentity() {
+        String x1 = new String("x");
+        String x2 = new String("x");
+        DirectedGraph<String> g = new DirectedGraph<>(List.of(e(x1, x2)));
+        assertTrue(g.hasEdge(x1, x2));
+        assertFalse(g.hasEdge(x2, x1));
+        assertFalse(g.hasEdge("x", "x"));
+    }
+
+    @Test
+    void selfEdgeIsRejectedNamingTheSolid() {
+        BasicSolid glass = solid("glass");
+        IllegalArgumentException ex = assertThrows(IllegalArgumentException.class,
+                () -> new DirectedGraph<Solid>(List.of(e(glass, glass))));
+        assertTrue(ex.getMessage().contains("@glass"), ex.getMessage());
+    }
+
+    @Test
+    void oppositeEdgesAreRejectedNamingBothSolids() {
+        BasicSolid glass = solid("glass");
+        BasicSolid water = solid("water");
+        BasicSolid other = solid("other");
+        IllegalArgumentException ex = assertThrows(IllegalArgumentException.class,
+                () -> new DirectedGraph<Solid>(List.of(e(water, glass), e(other, glass), e(glass, water))));
+        assertTrue(ex.getMessage().contains("@glass") && ex.getMessage().contains("@water"), ex.getMessage());
+        assertFalse(ex.getMessage().contains("@other"), ex.getMessage());
+    }
+
+    @Test
+    void cyclesAreRejectedNamingEverySolidOnThem() {
+        BasicSolid a = solid("a");
+        BasicSolid b = solid("b");
+        BasicSolid c = solid("c");
+        BasicSolid d = solid("d");
+        IllegalArgumentException ex = assertThrows(IllegalArgumentException.class,
+                () -> new DirectedGraph<Solid>(List.of(e(d, a), e(a, b), e(b, c), e(c, a))));
+        String m = ex.getMessage();
+        assertTrue(m.contains("@a") && m.contains("@b") && m.contains("@c"), m);
+        assertFalse(m.contains("@d"), "d is not on the cycle: " + m);
+        // the naming function is used
+        IllegalArgumentException ex2 = assertThrows(IllegalArgumentException.class,
+                () -> new DirectedGraph<Solid>(List.of(e(a, b), e(b, c), e(c, a)), s -> "<" + s.getLabel() + ">"));
+        assertTrue(ex2.getMessage().contains("<a>") && ex2.getMessage().contains("<c>"), ex2.getMessage());
+    }
+
+    @Test
+    void randomAcyclicGraphsAreAcceptedAndAnyBackEdgeIsRejected() {
+        Random rnd = new Random(10001);
+        for (int trial = 0; trial < 300; trial++) {
+            int n = 2 + rnd.nextInt(12);
+            List<Integer> nodes = new ArrayList<>();
+            for (int i = 0; i < n; i++) {
+                nodes.add(Integer.valueOf(1000 + i)); // distinct objects
+            }
+            // edges from lower to higher rank only: acyclic
+            List<Integer> rank = new ArrayList<>(nodes);
+            Collections.shuffle(rank, rnd);
+            List<DirectedGraph.Edge<Integer>> edges = new ArrayList<>();
+            for (int i = 0; i < n; i++) {
+                for (int j = i + 1; j < n; j++) {
+                    if (rnd.nextInt(3) == 0) {
+                        edges.add(e(rank.get(i), rank.get(j)));
+                    }
+                }
+            }
+            DirectedGraph<Integer> g = new DirectedGraph<>(edges);
+            for (DirectedGraph.Edge<Integer> edge : edges) {
+                assertTrue(g.hasEdge(edge.getMajor(), edge.getMinor()));
+                assertFalse(g.hasEdge(edge.getMinor(), edge.getMajor()));
+            }
+            // a path of length >= 2 closed by a back edge is a cycle
+            if (n >= 3) {
+                List<DirectedGraph.Edge<Integer>> path = new ArrayList<>(edges);
+                int i = rnd.nextInt(n - 2);
+                int j = i + 1 + rnd.nextInt(n - i - 2);
+                int k = j + 1 + rnd.nextInt(n - j - 1);
+                path.add(e(rank.get(i), rank.get(j)));
+                path.add(e(rank.get(j), rank.get(k)));
+                path.add(e(rank.get(k), rank.get(i)));
+                Collections.shuffle(path, rnd);
+                assertThrows(IllegalArgumentException.class, () -> new DirectedGraph<>(path));
+            }
+        }
+    }
+
+    @Test
+    void longChainsDoNotOverflowTheStack() {
+        int n = 50_000;
+        List<Integer> nodes = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            nodes.add(Integer.valueOf(i + 10_000_000));
+        }
+        List<DirectedGraph.Edge<Integer>> edges = new ArrayList<>();
+        for (int i = 0; i + 1 < n; i++) {
+            edges.add(e(nodes.get(i), nodes.get(i + 1)));
+        }
+        DirectedGraph<Integer> g = new DirectedGraph<>(edges);
+        assertTrue(g.hasEdge(nodes.get(5), nodes.get(6)));
+        edges.add(e(nodes.get(n - 1), nodes.get(0)));
+        assertThrows(IllegalArgumentException.class, () -> new DirectedGraph<>(edges, x -> "n"));
+    }
+}
