@@ -80,9 +80,17 @@ final class RenderCommand implements Callable<Integer> {
         Scene s = readScene();
         TraceStatistics stats = new TraceStatistics();
         long t1 = System.nanoTime();
+        Thread cleanup = new Thread(() -> removeTemporaryFiles(out), "raja-cleanup");
+        Runtime.getRuntime().addShutdownHook(cleanup);
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
             Renderer.writePng(renderer.render(s, stats, progress), out);
+        } finally {
+            try {
+                Runtime.getRuntime().removeShutdownHook(cleanup);
+            } catch (IllegalStateException shuttingDown) {
+                // the hook is running or has run
+            }
         }
         long t2 = System.nanoTime();
         if (!quiet) {
@@ -109,7 +117,9 @@ final class RenderCommand implements Callable<Integer> {
             if (threads != null) {
                 b.threads(threads);
             }
-            return b.build();
+            RenderOptions o = b.build();
+            Renderer.checkMemory(o);
+            return o;
         } catch (IllegalArgumentException e) {
             throw new UsageException(e.getMessage());
         }
@@ -121,6 +131,24 @@ final class RenderCommand implements Callable<Integer> {
             return reader.read(scene);
         }
         return reader.read(defaultSceneText(), DEFAULT_SCENE);
+    }
+
+    /**
+     * Removes the temporary files this process left beside the target (on Ctrl-C during the
+     * write): the target itself is either the old file or the complete new one.
+     */
+    static void removeTemporaryFiles(Path out) {
+        Path target = out.toAbsolutePath();
+        Path dir = target.getParent();
+        String prefix = Renderer.temporaryPrefix(target);
+        try (java.nio.file.DirectoryStream<Path> ds = Files.newDirectoryStream(dir, p ->
+                p.getFileName().toString().startsWith(prefix))) {
+            for (Path p : ds) {
+                Files.deleteIfExists(p);
+            }
+        } catch (IOException | RuntimeException e) {
+            // best effort while the JVM stops
+        }
     }
 
     static String defaultSceneText() {

@@ -80,7 +80,22 @@ public final class ObjectReader {
         if (!(v instanceof NumberNode)) {
             throw wrongType(field, "a number", v);
         }
-        return ((NumberNode) v).value();
+        return checkMagnitude((NumberNode) v, "field '" + field + "' of " + type.getName());
+    }
+
+    /**
+     * The largest magnitude of a number in a scene file: squares and products of two
+     * such numbers stay finite in double precision.
+     */
+    public static final double MAX_MAGNITUDE = 1e100;
+
+    private static double checkMagnitude(NumberNode n, String what) {
+        double v = n.value();
+        if (!(Math.abs(v) <= MAX_MAGNITUDE)) {
+            throw new SceneException(n.position(), what + ": " + n.text() + " is out of range (numbers in a scene "
+                    + "must lie within ±1e100)");
+        }
+        return v;
     }
 
     /**
@@ -90,7 +105,11 @@ public final class ObjectReader {
      * @return its value
      */
     public int integer(String field) {
-        double d = number(field);
+        SceneNode v = required(field);
+        if (!(v instanceof NumberNode)) {
+            throw wrongType(field, "an integer", v);
+        }
+        double d = ((NumberNode) v).value();
         if (!(Math.abs(d) < 2147483648.0)) {
             throw new SceneException(position(field), "field '" + field + "' of " + type.getName()
                     + " expects an integer, found " + ((NumberNode) required(field)).text() + ", out of range");
@@ -157,7 +176,7 @@ public final class ObjectReader {
         }
         SceneNode v = required(field);
         if (v instanceof NumberNode) {
-            double n = ((NumberNode) v).value();
+            double n = checkMagnitude((NumberNode) v, "field '" + field + "' of " + type.getName());
             if (!(n >= 0)) {
                 throw new SceneException(v.position(), "field '" + field + "' of " + type.getName()
                         + " must be a non-negative grey level, found " + ((NumberNode) v).text());
@@ -244,7 +263,7 @@ public final class ObjectReader {
         List<NumberNode> ns = node.numbers();
         double[] out = new double[ns.size()];
         for (int i = 0; i < out.length; i++) {
-            out[i] = ns.get(i).value();
+            out[i] = checkMagnitude(ns.get(i), type.getName() + " number " + (i + 1));
         }
         return out;
     }

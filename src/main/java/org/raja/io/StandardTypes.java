@@ -55,7 +55,7 @@ final class StandardTypes {
                                 r.list("lights", LightSource.class, List.of()),
                                 r.object("backgroundLight", RGB.class, RGB.BLACK),
                                 r.object("ambiantLight", RGB.class, RGB.BLACK),
-                                r.object("ambiantVolume", Volume.class, IsotropicVolume.VACUUM))))
+                                ambientVolume(r))))
                         .writer((x, w) -> w.object("solid", x.getSolid()).list("lights", x.getLights())
                                 .object("backgroundLight", x.getBackgroundLight())
                                 .object("ambiantLight", x.getAmbiantLight())
@@ -81,8 +81,18 @@ final class StandardTypes {
                         .build(),
                 ObjectType.builder("raja.shape.BasicSolid", BasicSolid.class)
                         .fields("texturedForm", "volume")
-                        .reader(r -> new BasicSolid(r.object("texturedForm", TexturedForm.class),
-                                r.object("volume", Volume.class, IsotropicVolume.VACUUM), r.label()))
+                        .reader(r -> {
+                            TexturedForm form = r.object("texturedForm", TexturedForm.class);
+                            Volume volume = r.object("volume", Volume.class, IsotropicVolume.VACUUM);
+                            if (volume instanceof IsotropicVolume && ((IsotropicVolume) volume).getIndex() <= 0
+                                    && Transparency.mayTransmit(form)) {
+                                throw new SceneException(r.position("volume"), "refractive index must be positive "
+                                        + "for a solid that transmits light, was "
+                                        + ((IsotropicVolume) volume).getIndex()
+                                        + " (the original's opaque solids may keep 0)");
+                            }
+                            return new BasicSolid(form, volume, r.label());
+                        })
                         .writer((s, w) -> w.object("texturedForm", s.getTexturedForm()).object("volume", s.getVolume()))
                         .build(),
                 ObjectType.builder("raja.shape.BasicTexturedForm", BasicTexturedForm.class)
@@ -216,6 +226,15 @@ final class StandardTypes {
                         })
                         .writer((c, w) -> w.numbers(c.getRed(), c.getGreen(), c.getBlue()))
                         .build());
+    }
+
+    private static Volume ambientVolume(ObjectReader r) {
+        Volume v = r.object("ambiantVolume", Volume.class, IsotropicVolume.VACUUM);
+        if (v instanceof IsotropicVolume && ((IsotropicVolume) v).getIndex() <= 0) {
+            throw new SceneException(r.position("ambiantVolume"), "ambiantVolume must have a positive refractive "
+                    + "index, was " + ((IsotropicVolume) v).getIndex());
+        }
+        return v;
     }
 
     private static LocalTexture localTexture(ObjectReader r) {

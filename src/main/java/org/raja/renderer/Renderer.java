@@ -59,12 +59,43 @@ public final class Renderer {
      * @return the image, 8-bit RGB
      */
     public BufferedImage render(Scene scene, TraceStatistics statistics, ProgressListener listener) {
+        checkMemory(options);
         int w = options.getWidth();
         int h = options.getHeight();
         int[] rgb = renderPixels(scene, statistics, listener);
         BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
         image.setRGB(0, 0, w, h, rgb, 0, w);
         return image;
+    }
+
+    /**
+     * Checks that the heap can hold the image of a render: its pixels are held twice (the
+     * packed pixels and the image).
+     *
+     * @param options the settings
+     * @throws IllegalArgumentException when the image would not fit in the free heap
+     */
+    public static void checkMemory(RenderOptions options) {
+        long pixels = (long) options.getWidth() * options.getHeight();
+        long need = pixels * 8 + (16L << 20);
+        Runtime rt = Runtime.getRuntime();
+        long free = rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
+        if (need > free) {
+            throw new IllegalArgumentException("image size " + options.getWidth() + "x" + options.getHeight()
+                    + " needs about " + (need >> 20) + " MB, more than the " + (free >> 20)
+                    + " MB the heap has free (raise -Xmx or render a smaller image)");
+        }
+    }
+
+    /**
+     * The prefix of the temporary files this process writes beside a target: a hidden name
+     * with the target's name and the process id, so that a shutdown hook can remove them.
+     *
+     * @param target the file to be written
+     * @return the prefix
+     */
+    public static String temporaryPrefix(Path target) {
+        return "." + target.getFileName() + "." + ProcessHandle.current().pid() + ".";
     }
 
     /**
@@ -98,7 +129,7 @@ public final class Renderer {
             if (dir != null && !Files.isDirectory(dir)) {
                 throw new IOException("directory " + dir + " does not exist");
             }
-            tmp = Files.createTempFile(dir, "." + target.getFileName() + ".", ".tmp");
+            tmp = Files.createTempFile(dir, temporaryPrefix(target), ".tmp");
             if (!ImageIO.write(image, "png", tmp.toFile())) {
                 throw new IOException("no PNG writer available");
             }
@@ -218,9 +249,9 @@ public final class Renderer {
                 }
             };
         }
-        if (workers.length == 1) {
-            workers[0].run();
-        } else {
+        {
+            // Render threads get a deep stack: the tracer recurses to the maximum depth and
+            // through nested shapes (the calling thread's stack may be small).
             Thread[] th = new Thread[workers.length];
             for (int t = 0; t < th.length; t++) {
                 th[t] = new Thread(null, workers[t], "raja-render-" + t, 64L << 20);

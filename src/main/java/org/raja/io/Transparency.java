@@ -1,0 +1,54 @@
+package org.raja.io;
+
+import java.util.ArrayDeque;
+import java.util.Deque;
+import org.raja.texture.DamierTexture;
+import org.raja.texture.PlainTexture;
+import org.raja.texture.Texture;
+import org.raja.texturedform.BasicTexturedForm;
+import org.raja.texturedform.Complement;
+import org.raja.texturedform.CompositeForm;
+import org.raja.texturedform.TexturedForm;
+
+/** Whether a textured form may let light through (for the validation of refractive indices). */
+final class Transparency {
+    private Transparency() {
+    }
+
+    /**
+     * @param form a textured form
+     * @return false only when every leaf's textures are known to have no global transmission
+     */
+    static boolean mayTransmit(TexturedForm form) {
+        Deque<TexturedForm> todo = new ArrayDeque<>();
+        todo.push(form);
+        while (!todo.isEmpty()) {
+            TexturedForm f = todo.pop();
+            if (f instanceof BasicTexturedForm) {
+                BasicTexturedForm b = (BasicTexturedForm) f;
+                if (mayTransmit(b.getTextureIn()) || mayTransmit(b.getTextureOut())) {
+                    return true;
+                }
+            } else if (f instanceof Complement) {
+                todo.push(((Complement) f).getTexturedForm());
+            } else if (f instanceof CompositeForm) {
+                for (TexturedForm m : ((CompositeForm) f).getTexturedForms()) {
+                    todo.push(m);
+                }
+            } else {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private static boolean mayTransmit(Texture t) {
+        if (t instanceof PlainTexture) {
+            return !((PlainTexture) t).getLocalTexture().getKtg().isBlack();
+        }
+        if (t instanceof DamierTexture) {
+            return !((DamierTexture) t).getKt().isBlack();
+        }
+        return true;
+    }
+}
