@@ -33,6 +33,7 @@ public final class Bvh {
     private final byte[] axis;      // split axis of an interior node
     private final int[] items;
     private final int depth;
+    private final double[] itemBoxes; // 6 per item, in item order
 
     /**
      * Builds the hierarchy.
@@ -59,6 +60,7 @@ public final class Bvh {
                 c[3 * i + k] = 0.5 * (b[6 * i + k] + b[6 * i + 3 + k]);
             }
         }
+        this.itemBoxes = b;
         Builder builder = new Builder(b, c, n);
         this.items = builder.order;
         this.box = Arrays.copyOf(builder.box, 6 * builder.nodes);
@@ -230,6 +232,47 @@ public final class Bvh {
         System.arraycopy(s, stack + HEADER + depth + 2, s, base, found);
         state.releaseInts(base + found);
         return found;
+    }
+
+    /**
+     * For each item, how many other items have a box that meets its own (closed boxes:
+     * touching counts), found by querying the hierarchy with each box.
+     *
+     * @return the counts, indexed by item
+     */
+    public int[] overlapCounts() {
+        int n = items.length;
+        double[] own = itemBoxes;
+        int[] result = new int[n];
+        int[] stack = new int[depth + 2];
+        for (int i = 0; i < n; i++) {
+            int sp = 0;
+            stack[sp++] = 0;
+            int o = 6 * i;
+            while (sp > 0) {
+                int e = stack[--sp];
+                if (disjoint(box, 6 * e, own, o)) {
+                    continue;
+                }
+                if (count[e] > 0) {
+                    for (int k = 0; k < count[e]; k++) {
+                        int j = items[first[e] + k];
+                        if (j != i && !disjoint(own, 6 * j, own, o)) {
+                            result[i]++;
+                        }
+                    }
+                } else {
+                    stack[sp++] = e + 1;
+                    stack[sp++] = first[e];
+                }
+            }
+        }
+        return result;
+    }
+
+    private static boolean disjoint(double[] a, int i, double[] b, int j) {
+        return a[i] > b[j + 3] || a[i + 3] < b[j] || a[i + 1] > b[j + 4] || a[i + 4] < b[j + 1]
+                || a[i + 2] > b[j + 5] || a[i + 5] < b[j + 2];
     }
 
     /** The SAH builder. */

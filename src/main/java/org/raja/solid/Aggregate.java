@@ -25,6 +25,9 @@ public final class Aggregate implements Solid {
     private final Bvh bvh;
     private final int[] bvhMember;
     private final Bounds bounds;
+    // isolated[m]: no other bounded member's box meets m's box, so a point on m's boundary
+    // can only be inside unbounded members.
+    private final boolean[] isolated;
 
     /**
      * @param solids the members, each at most once
@@ -75,6 +78,13 @@ public final class Aggregate implements Solid {
         this.unbounded = free.stream().mapToInt(Integer::intValue).toArray();
         this.bvhMember = boxed.stream().mapToInt(Integer::intValue).toArray();
         this.bvh = boxed.isEmpty() ? null : new Bvh(boxes.toArray(new Bounds[0]));
+        this.isolated = new boolean[n];
+        if (bvh != null) {
+            int[] overlaps = bvh.overlapCounts();
+            for (int k = 0; k < bvhMember.length; k++) {
+                isolated[bvhMember[k]] = overlaps[k] == 0;
+            }
+        }
     }
 
     /**
@@ -229,13 +239,14 @@ public final class Aggregate implements Solid {
      * the main solid's own, in order, then that one.
      */
     private boolean walk(Ray ray, double tMax, IntersectionState state, Hit first, int main, Hit out) {
+        if (first.getMember() == main) {
+            // The main solid's own hit is the nearest of all: the walk ends there at once.
+            return answerOnMain(ray, state, first, main, out);
+        }
         int wb = state.pushHits(1);
         Hit mainHit = state.hit(wb);
         boolean mainFound;
-        if (first.getMember() == main) {
-            mainHit.copyFrom(first);
-            mainFound = true;
-        } else {
+        {
             mainFound = solids[main].nearestHit(ray, tMax, state, mainHit);
             mainHit.setMember(main);
         }
@@ -282,17 +293,7 @@ public final class Aggregate implements Solid {
                 double hy = o.getY() + h.getT() * d.getY();
                 double hz = o.getZ() + h.getT() * d.getZ();
                 if (m == main) {
-                    out.copyFrom(h);
-                    if (h.normalDot(hx, hy, hz, d.getX(), d.getY(), d.getZ()) > 0) {
-                        int ib = state.pushInts(0);
-                        try {
-                            int k2 = strictlyContaining(state, hx, hy, hz, h.getForm(), m);
-                            out.setOuter(k2 == 0 ? null : solids[main(state.ints(), ib, k2, hx, hy, hz)]);
-                        } finally {
-                            state.releaseInts(ib);
-                        }
-                    }
-                    return true;
+                    return answerOnMain(ray, state, h, main, out);
                 } else if (over(m, main)) {
                     out.copyFrom(h);
                     out.setOuter(solids[main]);
@@ -306,6 +307,29 @@ public final class Aggregate implements Solid {
         } finally {
             state.releaseHits(wb);
         }
+    }
+
+    /**
+     * A hit on the main solid is the answer; leaving it, the outer volume is the main member
+     * still strictly containing the point (undefined if none).
+     */
+    private boolean answerOnMain(Ray ray, IntersectionState state, Hit h, int main, Hit out) {
+        out.copyFrom(h);
+        Point3D o = ray.getOrigin();
+        Vector3D d = ray.getDirection();
+        double hx = o.getX() + h.getT() * d.getX();
+        double hy = o.getY() + h.getT() * d.getY();
+        double hz = o.getZ() + h.getT() * d.getZ();
+        if (h.normalDot(hx, hy, hz, d.getX(), d.getY(), d.getZ()) > 0) {
+            int ib = state.pushInts(0);
+            try {
+                int k = strictlyContaining(state, hx, hy, hz, h.getForm(), main);
+                out.setOuter(k == 0 ? null : solids[main(state.ints(), ib, k, hx, hy, hz)]);
+            } finally {
+                state.releaseInts(ib);
+            }
+        }
+        return true;
     }
 
     private static boolean before(Hit a, Hit b) {
@@ -327,7 +351,7 @@ public final class Aggregate implements Solid {
                 c++;
             }
         }
-        if (bvh != null) {
+        if (bvh != null && (except < 0 || !isolated[except])) {
             int base = state.pushInts(0);
             int n = bvh.itemsAt(state, x, y, z);
             // Filter in place: keep the members that really contain the point.
