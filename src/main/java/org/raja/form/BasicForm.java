@@ -138,7 +138,16 @@ public abstract class BasicForm implements Form {
      * @return true when the closed set holds the point
      */
     public final boolean contains(double x, double y, double z, BasicForm on) {
-        return on == this || closedContains(x, y, z);
+        return isOn(this, on) || closedContains(x, y, z);
+    }
+
+    /**
+     * @param form a basic form
+     * @param on the form (or {@link CoincidentForms}) a point is known to lie on, or null
+     * @return whether the point is known to lie on {@code form}
+     */
+    public static boolean isOn(BasicForm form, BasicForm on) {
+        return on == form || (on instanceof CoincidentForms && ((CoincidentForms) on).has(form));
     }
 
     /**
@@ -151,7 +160,7 @@ public abstract class BasicForm implements Form {
      * @return true when the interior holds the point
      */
     public final boolean strictlyContains(double x, double y, double z, BasicForm on) {
-        return on != this && openContains(x, y, z);
+        return !isOn(this, on) && openContains(x, y, z);
     }
 
     /**

@@ -96,7 +96,9 @@ public final class Cone extends BasicForm {
         }
         u = u.normalize();
         double s = u.dot(direction) >= 0 ? -csc : csc;
-        return new Vector3D(cot * u.getX() + s * ax, cot * u.getY() + s * ay, cot * u.getZ() + s * az);
+        // The original's formula, normalised: it is unit only for points exactly on the cone,
+        // and rounding near the apex moves them off it.
+        return new Vector3D(cot * u.getX() + s * ax, cot * u.getY() + s * ay, cot * u.getZ() + s * az).normalize();
     }
 
     private double excess(double x, double y, double z) {

@@ -16,6 +16,8 @@ public final class Cylinder extends BasicForm {
     private final double ax;
     private final double ay;
     private final double az;
+    /** Below this, the part of a unit direction perpendicular to the axis is rounding noise. */
+    private static final double PARALLEL = 8 * 0x1p-52;
 
     /**
      * @param origin a point of the axis
@@ -76,8 +78,10 @@ public final class Cylinder extends BasicForm {
         double py = dy - da * ay;
         double pz = dz - da * az;
         double len = Math.sqrt(px * px + py * py + pz * pz);
-        if (len == 0) {
-            return 0; // parallel to the axis
+        if (len <= PARALLEL) {
+            // Parallel to the axis, up to the rounding of d - (d·a)a: a crossing would lie
+            // beyond 1e14 radii, where it means nothing.
+            return 0;
         }
         px /= len;
         py /= len;
@@ -98,7 +102,12 @@ public final class Cylinder extends BasicForm {
         double fy = y - origin.getY();
         double fz = z - origin.getZ();
         double fa = fx * ax + fy * ay + fz * az;
-        return new Vector3D(fx - fa * ax, fy - fa * ay, fz - fa * az).normalize();
+        Vector3D w = new Vector3D(fx - fa * ax, fy - fa * ay, fz - fa * az);
+        if (w.norm() == 0) {
+            // Only a point the rounding put on the axis: any perpendicular will do.
+            w = Math.abs(ax) < 0.9 ? new Vector3D(0, az, -ay) : new Vector3D(-az, 0, ax);
+        }
+        return w.normalize();
     }
 
     private double perpendicular2(double x, double y, double z) {

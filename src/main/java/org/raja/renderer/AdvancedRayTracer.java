@@ -194,11 +194,11 @@ public final class AdvancedRayTracer {
             double nt = inside ? g.getOuterIndex() : g.getInnerIndex();
             double k = ni / nt;
             double cosI = Math.min(1, Math.abs(s));
-            double sinI = Math.sqrt(1 - cosI * cosI);
-            double sinT = k * sinI;
-            double cosT = sinT <= 1 ? Math.sqrt(1 - sinT * sinT) : Double.NaN;
-            double r = sinT <= 1 ? fresnel(cosI, sinI, cosT, sinT, ni, nt) : Double.NaN;
-            if (!(r >= 0 && r <= 1) || !Double.isFinite(k)) {
+            // cos²θt = 1 - k² sin²θi, written so that it keeps its digits at grazing incidence.
+            double cos2T = (1 - k) * (1 + k) + k * k * cosI * cosI;
+            double r = cos2T >= 0 && Double.isFinite(k) ? fresnel(cosI, Math.sqrt(cos2T), ni, nt) : Double.NaN;
+            double cosT = cos2T >= 0 ? Math.sqrt(cos2T) : 0;
+            if (!(r >= 0 && r <= 1)) {
                 // Total internal reflection (or an index that admits no refracted ray).
                 rr += tr;
                 rg += tg;
@@ -233,32 +233,32 @@ public final class AdvancedRayTracer {
     }
 
     /**
-     * The unpolarised Fresnel reflectance, with its limit at normal incidence.
+     * The unpolarised Fresnel reflectance {@code (Rs + Rp)/2} from the amplitude
+     * coefficients: the same value as the original's
+     * {@code ½ sin²(θi−θt)/sin²(θi+θt) · (1 + cos²(θi+θt)/cos²(θi−θt))}, but defined at
+     * normal incidence (where it is {@code ((nI − nT)/(nI + nT))²}, the limit of the
+     * original's formula) and exactly 0 between equal indices.
      *
      * @param cosI cosine of the incidence angle, in [0, 1]
-     * @param sinI its sine
-     * @param cosT cosine of the refraction angle
-     * @param sinT its sine
+     * @param cosT cosine of the refraction angle, in [0, 1]
      * @param ni index of the side the ray comes from
      * @param nt index of the other side
      * @return the reflectance, or NaN when it is undefined
      */
-    static double fresnel(double cosI, double sinI, double cosT, double sinT, double ni, double nt) {
-        // sin(θi ± θt) and cos(θi ± θt) from the sines and cosines: no inverse trigonometry.
-        double sinSum = sinI * cosT + cosI * sinT;
-        if (sinSum == 0) {
-            double q = (ni - nt) / (ni + nt);
-            return q * q; // normal incidence: the limit of the formula
+    static double fresnel(double cosI, double cosT, double ni, double nt) {
+        if (ni == nt) {
+            return 0; // no interface, even at grazing incidence
         }
-        double sinDiff = sinI * cosT - cosI * sinT;
-        double cosSum = cosI * cosT - sinI * sinT;
-        double cosDiff = cosI * cosT + sinI * sinT;
-        double rs = sinDiff * sinDiff / (sinSum * sinSum);
-        if (cosDiff == 0) {
-            return 1; // grazing incidence onto an index-0 side: everything is reflected
+        double a = ni * cosI;
+        double b = nt * cosT;
+        double c = nt * cosI;
+        double d = ni * cosT;
+        double rs = (a - b) / (a + b);
+        double rp = (c - d) / (c + d);
+        if (a + b == 0 || c + d == 0) {
+            return 1; // grazing onto a side of index 0: everything is reflected
         }
-        double r = 0.5 * rs * (1 + cosSum * cosSum / (cosDiff * cosDiff));
-        return Math.min(1, r);
+        return Math.min(1, 0.5 * (rs * rs + rp * rp));
     }
 
     /**
@@ -271,12 +271,12 @@ public final class AdvancedRayTracer {
      */
     public static double reflectance(double cosI, double ni, double nt) {
         double c = Math.min(1, Math.abs(cosI));
-        double sinI = Math.sqrt(1 - c * c);
-        double sinT = ni / nt * sinI;
-        if (!(sinT <= 1)) {
+        double k = ni / nt;
+        double cos2T = (1 - k) * (1 + k) + k * k * c * c;
+        if (!(cos2T >= 0) || !Double.isFinite(k)) {
             return 1;
         }
-        double r = fresnel(c, sinI, Math.sqrt(1 - sinT * sinT), sinT, ni, nt);
+        double r = fresnel(c, Math.sqrt(cos2T), ni, nt);
         return r >= 0 && r <= 1 ? r : 1;
     }
 }

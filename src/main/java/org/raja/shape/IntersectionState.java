@@ -2,6 +2,7 @@ package org.raja.shape;
 
 import java.util.Arrays;
 import org.raja.form.BasicForm;
+import org.raja.form.CoincidentForms;
 
 /**
  * Per-thread scratch space of phase one: a buffer of roots, a stack of candidate hits
@@ -18,6 +19,7 @@ public final class IntersectionState {
     private int hitTop;
     private int[] ints = new int[32];
     private int intTop;
+    private final CoincidentForms coincident = new CoincidentForms();
 
     /** Creates empty scratch space. */
     public IntersectionState() {
@@ -35,6 +37,11 @@ public final class IntersectionState {
             roots = new double[Math.max(size, 2 * roots.length)];
         }
         return roots;
+    }
+
+    /** @return the reusable set of coincident forms of this thread */
+    public CoincidentForms coincidentForms() {
+        return coincident;
     }
 
     /** @return the current top of the candidate stack, to pass to {@link #releaseCandidates} */

@@ -88,7 +88,7 @@ public final class BasicTexturedForm implements TexturedForm {
 
     @Override
     public boolean boundary(double x, double y, double z, BasicForm on, Hit out) {
-        if (on != form) {
+        if (!BasicForm.isOn(form, on)) {
             return false;
         }
         out.setSurface(form, this, false);

@@ -5,6 +5,7 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
+import org.raja.form.CoincidentForms;
 import org.raja.shape.Hit;
 import org.raja.shape.IntersectionState;
 
@@ -61,15 +62,30 @@ public abstract class CompositeForm implements TexturedForm {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
         try {
-            for (int i = mark; i < top; i++) {
+            for (int i = mark; i < top;) {
                 double t = state.candidateT(i);
                 double x = o.getX() + t * d.getX();
                 double y = o.getY() + t * d.getY();
                 double z = o.getZ() + t * d.getZ();
-                if (boundary(x, y, z, state.candidateForm(i), out)) {
+                int j = i + 1;
+                while (j < top && state.candidateT(j) == t) {
+                    j++;
+                }
+                BasicForm on = state.candidateForm(i);
+                if (j > i + 1) {
+                    // Several leaves cross the ray at this very point: it lies on all of them.
+                    CoincidentForms group = state.coincidentForms();
+                    group.clear();
+                    for (int k = i; k < j; k++) {
+                        group.add(state.candidateForm(k));
+                    }
+                    on = group;
+                }
+                if (boundary(x, y, z, on, out)) {
                     out.setT(t);
                     return true;
                 }
+                i = j;
             }
             return false;
         } finally {
