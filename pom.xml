@@ -58,6 +58,19 @@
       <version>${junit.version}</version>
       <scope>test</scope>
     </dependency>
+    <!-- Micro-benchmarks of the kernels (src/test/java/org/raja/bench, run by scripts/jmh.sh). -->
+    <dependency>
+      <groupId>org.openjdk.jmh</groupId>
+      <artifactId>jmh-core</artifactId>
+      <version>1.37</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.openjdk.jmh</groupId>
+      <artifactId>jmh-generator-annprocess</artifactId>
+      <version>1.37</version>
+      <scope>test</scope>
+    </dependency>
     <!-- Property-based fuzzing of the scene reader and the renderer (issue 4). -->
     <dependency>
       <groupId>net.jqwik</groupId>

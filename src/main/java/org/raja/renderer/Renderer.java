@@ -183,7 +183,7 @@ public final class Renderer {
         Sampler sampler = options.getSampler();
         int[] rgb = new int[w * h];
         List<TraceContext> contexts = new ArrayList<>();
-        int threads = Math.min(options.getThreads(), w);
+        int threads = Math.max(1, Math.min(options.getThreads(), (w * h + TILE * TILE - 1) / (TILE * TILE)));
         for (int t = 0; t < threads; t++) {
             contexts.add(new TraceContext());
         }
@@ -202,24 +202,38 @@ public final class Renderer {
         for (int step = top; step >= 1; step /= 2) {
             int pass = step;
             boolean first = pass == top;
-            int rows = (h + pass - 1) / pass;
-            runColumns(contexts, (w + pass - 1) / pass, (ctx, col) -> {
+            // Tiles of TILE x TILE points of this pass's grid, claimed by the threads in a
+            // fixed order; every pixel depends only on its position.
+            int gw = (w + pass - 1) / pass;
+            int gh = (h + pass - 1) / pass;
+            int tilesX = (gw + TILE - 1) / TILE;
+            int tilesY = (gh + TILE - 1) / TILE;
+            runTiles(contexts, tilesX * tilesY, (ctx, tile) -> {
                 Sampler.SampleTracer st = (x, y, acc) -> tracer.trace(camera.ray(x, y), ctx, acc);
                 double[] c = new double[3];
-                int i = col * pass;
-                for (int j = 0; j < h; j += pass) {
-                    if (!first && i % (2 * pass) == 0 && j % (2 * pass) == 0) {
-                        continue; // computed in a coarser pass
-                    }
-                    sampler.pixel(i, j, w, h, st, c);
-                    int p = toPixel(c);
-                    for (int bj = j; bj < Math.min(h, j + pass); bj++) {
-                        for (int bi = i; bi < Math.min(w, i + pass); bi++) {
-                            rgb[bj * w + bi] = p;
+                int gx0 = (tile % tilesX) * TILE;
+                int gy0 = (tile / tilesX) * TILE;
+                int gx1 = Math.min(gw, gx0 + TILE);
+                int gy1 = Math.min(gh, gy0 + TILE);
+                long count = 0;
+                for (int gy = gy0; gy < gy1; gy++) {
+                    int j = gy * pass;
+                    for (int gx = gx0; gx < gx1; gx++) {
+                        int i = gx * pass;
+                        count++;
+                        if (!first && i % (2 * pass) == 0 && j % (2 * pass) == 0) {
+                            continue; // computed in a coarser pass
+                        }
+                        sampler.pixel(i, j, w, h, st, c);
+                        int p = toPixel(c);
+                        for (int bj = j; bj < Math.min(h, j + pass); bj++) {
+                            for (int bi = i; bi < Math.min(w, i + pass); bi++) {
+                                rgb[bj * w + bi] = p;
+                            }
                         }
                     }
                 }
-                listener.progress(done.addAndGet(rows), all);
+                listener.progress(done.addAndGet(count), all);
             });
         }
         for (TraceContext ctx : contexts) {
@@ -228,12 +242,15 @@ public final class Renderer {
         return rgb;
     }
 
+    /** The side of a tile, in points of a pass's grid. */
+    private static final int TILE = 32;
+
     @FunctionalInterface
-    private interface ColumnJob {
-        void run(TraceContext ctx, int column);
+    private interface TileJob {
+        void run(TraceContext ctx, int tile);
     }
 
-    private static void runColumns(List<TraceContext> contexts, int columns, ColumnJob job) {
+    private static void runTiles(List<TraceContext> contexts, int columns, TileJob job) {
         AtomicInteger next = new AtomicInteger();
         AtomicReference<Throwable> failure = new AtomicReference<>();
         Runnable[] workers = new Runnable[contexts.size()];
