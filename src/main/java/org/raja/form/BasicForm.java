@@ -96,6 +96,9 @@ public abstract class BasicForm implements Form {
 
     /**
      * The acne-corrected boundary crossings with {@code 0 < t < tMax}, in ascending order.
+     * For a ray that starts on a hit point of this very form the crossings come from
+     * {@link #rootsFromOwnSurface}, which removes the starting point; otherwise from
+     * {@link #roots}.
      *
      * @param ray the ray
      * @param tMax the exclusive upper bound (may be infinite)
@@ -103,6 +106,44 @@ public abstract class BasicForm implements Form {
      * @return the number of crossings written to {@code out}
      */
     public final int intersections(Ray ray, double tMax, double[] out) {
+        int n;
+        if (ray.getOriginForm() == this) {
+            n = rootsFromOwnSurface(ray, out);
+        } else {
+            Point3D o = ray.getOrigin();
+            Vector3D d = ray.getDirection();
+            n = roots(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(), out);
+        }
+        int k = 0;
+        for (int i = 0; i < n; i++) {
+            double t = out[i];
+            if (!(t > 0) || !(t < tMax)) {
+                continue;
+            }
+            out[k++] = t;
+        }
+        return k;
+    }
+
+    /**
+     * The crossings of a ray that starts on a hit point of this very form
+     * ({@code ray.getOriginForm() == this}), with the starting point removed: in ascending
+     * order, at most {@link #maxRoots()} of them; roots with {@code t <= 0} may be left in,
+     * {@link #intersections} keeps only {@code 0 < t < tMax}.
+     *
+     * <p>The default is the exact acne correction of the package documentation: the roots of
+     * {@link #roots}, less every root {@code t > 0} whose outer normal faces the same way as
+     * the normal at the start ({@code ray.getOriginDot() * normalDot(candidate) > 0}). It is
+     * exact for forms that a line crosses at most twice, with opposite orientations (planes
+     * and quadrics). A form that a line may cross more often overrides this method, since a
+     * genuine crossing further along may face the same way as the start:
+     * {@link Torus} removes the start by deflating its quartic instead.
+     *
+     * @param ray a ray whose origin lies on this form
+     * @param out a buffer of length at least {@link #maxRoots()}
+     * @return the number of roots written to {@code out}
+     */
+    protected int rootsFromOwnSurface(Ray ray, double[] out) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
         double ox = o.getX();
@@ -112,15 +153,11 @@ public abstract class BasicForm implements Form {
         double dy = d.getY();
         double dz = d.getZ();
         int n = roots(ox, oy, oz, dx, dy, dz, out);
-        boolean self = ray.getOriginForm() == this;
         double originDot = ray.getOriginDot();
         int k = 0;
         for (int i = 0; i < n; i++) {
             double t = out[i];
-            if (!(t > 0) || !(t < tMax)) {
-                continue;
-            }
-            if (self && originDot * normalDot(ox + t * dx, oy + t * dy, oz + t * dz, dx, dy, dz) > 0) {
+            if (t > 0 && originDot * normalDot(ox + t * dx, oy + t * dy, oz + t * dz, dx, dy, dz) > 0) {
                 continue; // the starting point found again
             }
             out[k++] = t;

@@ -8,7 +8,9 @@ import org.raja.form.BasicForm;
 import org.raja.form.Cone;
 import org.raja.form.Cylinder;
 import org.raja.form.Plane;
+import org.raja.form.QuarticSolver;
 import org.raja.form.Sphere;
+import org.raja.form.Torus;
 import org.raja.light.DirectionalLightSource;
 import org.raja.light.LightSource;
 import org.raja.light.PointLightSource;
@@ -33,7 +35,8 @@ import org.raja.volume.Volume;
 
 /**
  * The classes of the original Raja, under their original names, with the defaults of
- * {@code docs/scene-format.md} (the original had none: every field was required).
+ * {@code docs/scene-format.md} (the original had none: every field was required), and the
+ * torus ({@code raja.shape.Torus}), which the original did not have.
  */
 final class StandardTypes {
     /** Default highlight exponent where a file gives none. */
@@ -156,6 +159,19 @@ final class StandardTypes {
                                 r.number("angle"))))
                         .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getGivenDirection())
                                 .number("angle", c.getAngle()))
+                        .build(),
+                // Not in the original (issue 8): solver = 0 (fast, the default) or 1 (robust).
+                ObjectType.builder("raja.shape.Torus", Torus.class)
+                        .fields("center", "axis", "majorRadius", "minorRadius", "solver")
+                        .reader(r -> {
+                            QuarticSolver solver = r.build(() -> QuarticSolver.ofCode(r.number("solver",
+                                    QuarticSolver.FAST.code())));
+                            return r.build(() -> new Torus(r.point("center"), r.vector("axis"),
+                                    r.number("majorRadius"), r.number("minorRadius"), solver));
+                        })
+                        .writer((t, w) -> w.object("center", t.getCenter()).object("axis", t.getGivenAxis())
+                                .number("majorRadius", t.getMajorRadius()).number("minorRadius", t.getMinorRadius())
+                                .integer("solver", t.getSolver().code()))
                         .build(),
                 ObjectType.builder("raja.shape.IsotropicVolume", IsotropicVolume.class)
                         .positional(1)

@@ -8,7 +8,7 @@ import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
 import org.raja.shape.Bounds;
-import org.raja.shape.Bvh;
+import org.raja.shape.MemberIndex;
 import org.raja.shape.Hit;
 import org.raja.shape.IntersectionState;
 
@@ -21,13 +21,7 @@ public final class Aggregate implements Solid {
     private final DirectedGraph<Solid> priorities;
     private final boolean[] over; // over[a * n + b]: a >> b
     private final String label;
-    private final int[] unbounded;
-    private final Bvh bvh;
-    private final int[] bvhMember;
-    private final Bounds bounds;
-    // isolated[m]: no other bounded member's box meets m's box, so a point on m's boundary
-    // can only be inside unbounded members.
-    private final boolean[] isolated;
+    private final MemberIndex index;
 
     /**
      * @param solids the members, each at most once
@@ -41,50 +35,30 @@ public final class Aggregate implements Solid {
         this.priorities = priorities;
         this.label = label;
         int n = this.solids.length;
-        Map<Solid, Integer> index = new IdentityHashMap<>();
+        Map<Solid, Integer> position = new IdentityHashMap<>();
         for (int i = 0; i < n; i++) {
             if (this.solids[i] == null) {
                 throw new IllegalArgumentException("aggregate member " + (i + 1) + " is null");
             }
-            if (index.put(this.solids[i], i) != null) {
+            if (position.put(this.solids[i], i) != null) {
                 throw new IllegalArgumentException(describe(i) + " appears twice in the aggregate");
             }
         }
         this.over = new boolean[n * n];
         for (DirectedGraph.Edge<Solid> e : priorities.getEdges()) {
-            Integer a = index.get(e.getMajor());
-            Integer b = index.get(e.getMinor());
+            Integer a = position.get(e.getMajor());
+            Integer b = position.get(e.getMinor());
             if (a == null || b == null) {
                 Solid stranger = a == null ? e.getMajor() : e.getMinor();
                 throw new IllegalArgumentException("priority names " + stranger + ", which is not a member of the aggregate");
             }
             over[a * n + b] = true;
         }
-        Bounds all = Bounds.EMPTY;
-        java.util.List<Integer> free = new java.util.ArrayList<>();
-        java.util.List<Integer> boxed = new java.util.ArrayList<>();
-        java.util.List<Bounds> boxes = new java.util.ArrayList<>();
+        Bounds[] bounds = new Bounds[n];
         for (int i = 0; i < n; i++) {
-            Bounds b = this.solids[i].bounds();
-            all = all.union(b);
-            if (b.isFinite() && !b.isEmpty()) {
-                boxed.add(i);
-                boxes.add(b);
-            } else if (!b.isEmpty()) {
-                free.add(i);
-            }
+            bounds[i] = this.solids[i].bounds();
         }
-        this.bounds = all;
-        this.unbounded = free.stream().mapToInt(Integer::intValue).toArray();
-        this.bvhMember = boxed.stream().mapToInt(Integer::intValue).toArray();
-        this.bvh = boxed.isEmpty() ? null : new Bvh(boxes.toArray(new Bounds[0]));
-        this.isolated = new boolean[n];
-        if (bvh != null) {
-            int[] overlaps = bvh.overlapCounts();
-            for (int k = 0; k < bvhMember.length; k++) {
-                isolated[bvhMember[k]] = overlaps[k] == 0;
-            }
-        }
+        this.index = new MemberIndex(bounds);
     }
 
     /**
@@ -125,34 +99,16 @@ public final class Aggregate implements Solid {
 
     @Override
     public Bounds bounds() {
-        return bounds;
+        return index.bounds();
     }
 
-    /**
-     * Opens an iteration over the members the ray may meet: the unbounded ones first, then
-     * those of the hierarchy, nearest boxes first. The cursor lives on the integer stack.
-     */
     private int openMembers(IntersectionState state) {
-        int c = state.pushInts(1);
-        state.ints()[c] = 0;
-        if (bvh != null) {
-            bvh.open(state); // at c + 1
-        }
-        return c;
+        return index.open(state);
     }
 
     private int nextMember(IntersectionState state, int c, double ox, double oy, double oz, double ix, double iy,
             double iz, double limit) {
-        int u = state.ints()[c];
-        if (u < unbounded.length) {
-            state.ints()[c] = u + 1;
-            return unbounded[u];
-        }
-        if (bvh == null) {
-            return -1;
-        }
-        int item = bvh.next(state, c + 1, ox, oy, oz, ix, iy, iz, limit);
-        return item < 0 ? -1 : bvhMember[item];
+        return index.next(state, c, ox, oy, oz, ix, iy, iz, limit);
     }
 
     /**
@@ -343,29 +299,19 @@ public final class Aggregate implements Solid {
      * @return how many were pushed
      */
     private int strictlyContaining(IntersectionState state, double x, double y, double z, BasicForm on, int except) {
-        int c = 0;
-        for (int m : unbounded) {
+        int base = state.pushInts(0);
+        int n = index.at(state, x, y, z, except >= 0 && index.isIsolated(except));
+        // Filter in place: keep the members that really contain the point.
+        int[] s = state.ints();
+        int kept = 0;
+        for (int i = 0; i < n; i++) {
+            int m = s[base + i];
             if (m != except && solids[m].strictlyContains(x, y, z, on)) {
-                int slot = state.pushInts(1);
-                state.ints()[slot] = m;
-                c++;
+                s[base + kept++] = m;
             }
         }
-        if (bvh != null && (except < 0 || !isolated[except])) {
-            int base = state.pushInts(0);
-            int n = bvh.itemsAt(state, x, y, z);
-            // Filter in place: keep the members that really contain the point.
-            int kept = 0;
-            for (int i = 0; i < n; i++) {
-                int m = bvhMember[state.ints()[base + i]];
-                if (m != except && solids[m].strictlyContains(x, y, z, on)) {
-                    state.ints()[base + kept++] = m;
-                }
-            }
-            state.releaseInts(base + kept);
-            c += kept;
-        }
-        return c;
+        state.releaseInts(base + kept);
+        return kept;
     }
 
     /**

@@ -6,8 +6,10 @@ import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
 import org.raja.form.CoincidentForms;
+import org.raja.shape.Bounds;
 import org.raja.shape.Hit;
 import org.raja.shape.IntersectionState;
+import org.raja.shape.MemberIndex;
 
 /**
  * A textured form made of a list of members: the base of {@link Union} and
@@ -16,6 +18,9 @@ import org.raja.shape.IntersectionState;
  */
 public abstract class CompositeForm implements TexturedForm {
     private final TexturedForm[] members;
+    /** Members at which a union starts using a hierarchy instead of a scan. */
+    static final int INDEX_THRESHOLD = 8;
+    private MemberIndex index;
 
     /**
      * @param members the members, at least one
@@ -31,6 +36,23 @@ public abstract class CompositeForm implements TexturedForm {
                 throw new IllegalArgumentException(getClass().getSimpleName() + " members must not be null");
             }
         }
+    }
+
+    /**
+     * Builds the hierarchy of the members (for subclasses with many members, after
+     * construction).
+     */
+    protected final void buildIndex() {
+        Bounds[] b = new Bounds[members.length];
+        for (int i = 0; i < b.length; i++) {
+            b[i] = members[i].bounds();
+        }
+        index = new MemberIndex(b);
+    }
+
+    /** @return the hierarchy of the members, or null when they are scanned */
+    protected final MemberIndex index() {
+        return index;
     }
 
     /** @return the members, in order */
@@ -54,9 +76,7 @@ public abstract class CompositeForm implements TexturedForm {
     @Override
     public final boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
         int mark = state.candidateMark();
-        for (TexturedForm m : members) {
-            m.collectCandidates(ray, tMax, state);
-        }
+        collectCandidates(ray, tMax, state);
         state.sortCandidates(mark);
         int top = state.candidateTop();
         Point3D o = ray.getOrigin();
@@ -95,8 +115,24 @@ public abstract class CompositeForm implements TexturedForm {
 
     @Override
     public final void collectCandidates(Ray ray, double tMax, IntersectionState state) {
-        for (TexturedForm m : members) {
-            m.collectCandidates(ray, tMax, state);
+        if (index == null) {
+            for (TexturedForm m : members) {
+                m.collectCandidates(ray, tMax, state);
+            }
+            return;
+        }
+        Point3D o = ray.getOrigin();
+        Vector3D d = ray.getDirection();
+        double ix = 1 / d.getX();
+        double iy = 1 / d.getY();
+        double iz = 1 / d.getZ();
+        int c = index.open(state);
+        try {
+            for (int m; (m = index.next(state, c, o.getX(), o.getY(), o.getZ(), ix, iy, iz, tMax)) >= 0;) {
+                members[m].collectCandidates(ray, tMax, state);
+            }
+        } finally {
+            state.releaseInts(c);
         }
     }
 }

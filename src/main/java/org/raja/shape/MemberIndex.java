@@ -1,0 +1,142 @@
+package org.raja.shape;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * The acceleration structure of a list of members (the solids of an aggregate, the
+ * textured forms of a union): members with finite bounds go in a {@link Bvh}; unbounded
+ * ones (planes, infinite cylinders and cones, complements) are kept on the side and always
+ * visited. Members with empty bounds hold nothing and are never visited. Immutable and
+ * thread-safe; iteration state lives on the caller's {@link IntersectionState}.
+ */
+public final class MemberIndex {
+    private final int[] unbounded;
+    private final Bvh bvh;
+    private final int[] bvhMember;
+    // isolated[m]: no other bounded member's box meets m's box, so a point on m's boundary
+    // can only be inside unbounded members (or m itself).
+    private final boolean[] isolated;
+    private final Bounds bounds;
+
+    /**
+     * @param bounds the bounds of each member
+     */
+    public MemberIndex(Bounds[] bounds) {
+        int n = bounds.length;
+        Bounds all = Bounds.EMPTY;
+        List<Integer> free = new ArrayList<>();
+        List<Integer> boxed = new ArrayList<>();
+        List<Bounds> boxes = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            Bounds b = bounds[i];
+            all = all.union(b);
+            if (b.isEmpty()) {
+                continue;
+            }
+            if (b.isFinite()) {
+                boxed.add(i);
+                boxes.add(b);
+            } else {
+                free.add(i);
+            }
+        }
+        this.bounds = all;
+        this.unbounded = free.stream().mapToInt(Integer::intValue).toArray();
+        this.bvhMember = boxed.stream().mapToInt(Integer::intValue).toArray();
+        this.bvh = boxed.isEmpty() ? null : new Bvh(boxes.toArray(new Bounds[0]));
+        this.isolated = new boolean[n];
+        if (bvh != null) {
+            int[] overlaps = bvh.overlapCounts();
+            for (int k = 0; k < bvhMember.length; k++) {
+                isolated[bvhMember[k]] = overlaps[k] == 0;
+            }
+        }
+    }
+
+    /** @return the union of the members' bounds */
+    public Bounds bounds() {
+        return bounds;
+    }
+
+    /**
+     * @param m a member
+     * @return whether no other bounded member's box meets its own
+     */
+    public boolean isIsolated(int m) {
+        return isolated[m];
+    }
+
+    /**
+     * Opens an iteration over the members a ray may meet: the unbounded ones first, then
+     * those of the hierarchy, nearest boxes first.
+     *
+     * @param state the calling thread's scratch space
+     * @return the cursor, to release with {@code state.releaseInts(cursor)}
+     */
+    public int open(IntersectionState state) {
+        int c = state.pushInts(1);
+        state.ints()[c] = 0;
+        if (bvh != null) {
+            bvh.open(state); // at c + 1
+        }
+        return c;
+    }
+
+    /**
+     * @param state the calling thread's scratch space
+     * @param c a cursor of {@link #open}
+     * @param ox ray origin x
+     * @param oy ray origin y
+     * @param oz ray origin z
+     * @param ix inverse direction x
+     * @param iy inverse direction y
+     * @param iz inverse direction z
+     * @param limit the current bound on the distance
+     * @return the next member, or -1 at the end
+     */
+    public int next(IntersectionState state, int c, double ox, double oy, double oz, double ix, double iy,
+            double iz, double limit) {
+        int u = state.ints()[c];
+        if (u < unbounded.length) {
+            state.ints()[c] = u + 1;
+            return unbounded[u];
+        }
+        if (bvh == null) {
+            return -1;
+        }
+        int item = bvh.next(state, c + 1, ox, oy, oz, ix, iy, iz, limit);
+        return item < 0 ? -1 : bvhMember[item];
+    }
+
+    /**
+     * Pushes on the integer stack the members whose bounds may hold a point: every
+     * unbounded member, and the bounded ones whose box holds it (only those when
+     * {@code skipBounded} is false).
+     *
+     * @param state the calling thread's scratch space
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param skipBounded whether to leave out the bounded members
+     * @return how many were pushed, at {@code state.ints()[top .. top + count)}
+     */
+    public int at(IntersectionState state, double x, double y, double z, boolean skipBounded) {
+        int c = 0;
+        for (int m : unbounded) {
+            int slot = state.pushInts(1);
+            state.ints()[slot] = m;
+            c++;
+        }
+        if (bvh != null && !skipBounded) {
+            int base = state.pushInts(0);
+            int n = bvh.itemsAt(state, x, y, z);
+            int[] s = state.ints();
+            for (int i = 0; i < n; i++) {
+                s[base + i] = bvhMember[s[base + i]];
+            }
+            c += n;
+        }
+        return c;
+    }
+}
