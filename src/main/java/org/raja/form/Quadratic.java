@@ -24,15 +24,12 @@ final class Quadratic {
         if (q == 0) {
             return 0; // a tangent contact at t = 0
         }
-        double t0 = c / q / scale;
-        double t1 = q / scale;
-        if (t0 <= t1) {
-            out[0] = t0;
-            out[1] = t1;
-        } else {
-            out[0] = t1;
-            out[1] = t0;
-        }
+        return ordered(c / q / scale, q / scale, out);
+    }
+
+    private static int ordered(double t0, double t1, double[] out) {
+        out[0] = Math.min(t0, t1);
+        out[1] = Math.max(t0, t1);
         return 2;
     }
 
@@ -64,15 +61,6 @@ final class Quadratic {
             out[1] = 0;
             return 2;
         }
-        double t0 = q / a;
-        double t1 = c / q;
-        if (t0 <= t1) {
-            out[0] = t0;
-            out[1] = t1;
-        } else {
-            out[0] = t1;
-            out[1] = t0;
-        }
-        return 2;
+        return ordered(q / a, c / q, out);
     }
 }

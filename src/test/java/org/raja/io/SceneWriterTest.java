@@ -220,11 +220,16 @@ class SceneWriterTest {
 
     @Test
     void negativeZeroAndExtremeNumbersRoundTrip() {
-        Point3D p1 = new Point3D(-0.0, Double.MIN_VALUE, -Double.MAX_VALUE);
+        // The largest magnitude a scene accepts is 1e100 (ObjectReader.MAX_MAGNITUDE).
+        Point3D p1 = new Point3D(-0.0, Double.MIN_VALUE, -ObjectReader.MAX_MAGNITUDE);
         Point3D p2 = roundTrip(p1, Point3D.class);
         assertEquals(Double.doubleToRawLongBits(-0.0), Double.doubleToRawLongBits(p2.getX()));
         assertEquals(Double.MIN_VALUE, p2.getY());
-        assertEquals(-Double.MAX_VALUE, p2.getZ());
+        assertEquals(-ObjectReader.MAX_MAGNITUDE, p2.getZ());
+        // Beyond it, the written text is refused when read back, with the position.
+        String text = WRITER.write(new Point3D(0, 0, -Double.MAX_VALUE));
+        SceneException e = assertThrows(SceneException.class, () -> READER.read(text, "big.raj", Point3D.class));
+        assertTrue(e.getMessage().startsWith("big.raj:1:") && e.getMessage().contains("out of range"), e.getMessage());
     }
 
     @Test
