@@ -39,6 +39,11 @@ import org.raja.volume.Volume;
  * torus ({@code raja.shape.Torus}), which the original did not have.
  */
 final class StandardTypes {
+    /** The most basic forms one solid's shape may expand to (uses of shared parts counted). */
+    static final long MAX_CSG_LEAVES = 100_000;
+    /** The most basic forms a world may expand to. */
+    static final long MAX_WORLD_LEAVES = 10_000_000;
+
     /** Default highlight exponent where a file gives none. */
     static final int DEFAULT_NS = 10;
 
@@ -54,7 +59,7 @@ final class StandardTypes {
                         .build(),
                 ObjectType.builder("raja.renderer.World", World.class)
                         .fields("solid", "lights", "backgroundLight", "ambiantLight", "ambiantVolume")
-                        .reader(r -> r.build(() -> new World(r.object("solid", Solid.class),
+                        .reader(r -> r.build(() -> new World(worldSolid(r),
                                 r.list("lights", LightSource.class, List.of()),
                                 r.object("backgroundLight", RGB.class, RGB.BLACK),
                                 r.object("ambiantLight", RGB.class, RGB.BLACK),
@@ -86,6 +91,12 @@ final class StandardTypes {
                         .fields("texturedForm", "volume")
                         .reader(r -> {
                             TexturedForm form = r.object("texturedForm", TexturedForm.class);
+                            if (form.leafCount() > MAX_CSG_LEAVES) {
+                                throw new SceneException(r.position("texturedForm"), "the shape of this solid expands "
+                                        + "to " + (form.leafCount() == Long.MAX_VALUE ? "more than 2^63" : form.leafCount())
+                                        + " basic forms (each use of a shared part counts), more than the limit of "
+                                        + MAX_CSG_LEAVES);
+                            }
                             Volume volume = r.object("volume", Volume.class, IsotropicVolume.VACUUM);
                             if (volume instanceof IsotropicVolume && ((IsotropicVolume) volume).getIndex() <= 0
                                     && Transparency.mayTransmit(form)) {
@@ -242,6 +253,16 @@ final class StandardTypes {
                         })
                         .writer((c, w) -> w.numbers(c.getRed(), c.getGreen(), c.getBlue()))
                         .build());
+    }
+
+    private static Solid worldSolid(ObjectReader r) {
+        Solid s = r.object("solid", Solid.class);
+        if (s.leafCount() > MAX_WORLD_LEAVES) {
+            throw new SceneException(r.position("solid"), "the world expands to "
+                    + (s.leafCount() == Long.MAX_VALUE ? "more than 2^63" : s.leafCount())
+                    + " basic forms (each use of a shared part counts), more than the limit of " + MAX_WORLD_LEAVES);
+        }
+        return s;
     }
 
     private static Volume ambientVolume(ObjectReader r) {

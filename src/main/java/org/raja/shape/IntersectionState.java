@@ -76,6 +76,10 @@ public final class IntersectionState {
      * @param mark a value of {@link #candidateMark}
      */
     public void sortCandidates(int mark) {
+        if (candidates - mark > 32) {
+            mergeSort(mark, candidates);
+            return;
+        }
         for (int i = mark + 1; i < candidates; i++) {
             double t = candidateT[i];
             BasicForm f = candidateForm[i];
@@ -88,6 +92,55 @@ public final class IntersectionState {
             candidateT[j + 1] = t;
             candidateForm[j + 1] = f;
         }
+    }
+
+    private double[] sortT = new double[0];
+    private BasicForm[] sortForm = new BasicForm[0];
+
+    /** A stable bottom-up merge sort of the candidates in [lo, hi): O(k log k). */
+    private void mergeSort(int lo, int hi) {
+        int n = hi - lo;
+        if (sortT.length < n) {
+            sortT = new double[n];
+            sortForm = new BasicForm[n];
+        }
+        double[] at = candidateT;
+        BasicForm[] af = candidateForm;
+        double[] bt = sortT;
+        BasicForm[] bf = sortForm;
+        int aOff = lo;
+        int bOff = 0;
+        for (int width = 1; width < n; width *= 2) {
+            for (int left = 0; left < n; left += 2 * width) {
+                int mid = Math.min(left + width, n);
+                int right = Math.min(left + 2 * width, n);
+                int i = left;
+                int j = mid;
+                for (int k = left; k < right; k++) {
+                    if (i < mid && (j >= right || at[aOff + i] <= at[aOff + j])) {
+                        bt[bOff + k] = at[aOff + i];
+                        bf[bOff + k] = af[aOff + i++];
+                    } else {
+                        bt[bOff + k] = at[aOff + j];
+                        bf[bOff + k] = af[aOff + j++];
+                    }
+                }
+            }
+            double[] tt = at;
+            at = bt;
+            bt = tt;
+            BasicForm[] tf = af;
+            af = bf;
+            bf = tf;
+            int to = aOff;
+            aOff = bOff;
+            bOff = to;
+        }
+        if (at != candidateT) {
+            System.arraycopy(at, aOff, candidateT, lo, n);
+            System.arraycopy(af, aOff, candidateForm, lo, n);
+        }
+        java.util.Arrays.fill(sortForm, null);
     }
 
     /**

@@ -22,6 +22,7 @@ public final class Aggregate implements Solid {
     private final boolean[] over; // over[a * n + b]: a >> b
     private final String label;
     private final MemberIndex index;
+    private final long leaves;
 
     /**
      * @param solids the members, each at most once
@@ -55,9 +56,13 @@ public final class Aggregate implements Solid {
             over[a * n + b] = true;
         }
         Bounds[] bounds = new Bounds[n];
+        long l = 0;
         for (int i = 0; i < n; i++) {
             bounds[i] = this.solids[i].bounds();
+            long k = this.solids[i].leafCount();
+            l = l > Long.MAX_VALUE - k ? Long.MAX_VALUE : l + k;
         }
+        this.leaves = l;
         this.index = new MemberIndex(bounds);
     }
 
@@ -95,6 +100,11 @@ public final class Aggregate implements Solid {
     private String describe(int i) {
         String l = solids[i].getLabel();
         return l != null ? "@" + l : "solid #" + (i + 1) + " (" + solids[i].getClass().getSimpleName() + ")";
+    }
+
+    @Override
+    public long leafCount() {
+        return leaves;
     }
 
     @Override

@@ -55,6 +55,11 @@ public final class BasicSolid implements Solid {
     }
 
     @Override
+    public long leafCount() {
+        return texturedForm.leafCount();
+    }
+
+    @Override
     public Bounds bounds() {
         return texturedForm.bounds();
     }

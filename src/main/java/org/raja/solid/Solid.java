@@ -52,6 +52,14 @@ public interface Solid extends Shape3D, Volume {
     Bounds bounds();
 
     /**
+     * @return the number of basic-form leaves the solid expands to, every use of a shared
+     *         part counted, saturating at {@link Long#MAX_VALUE}
+     */
+    default long leafCount() {
+        return 1;
+    }
+
+    /**
      * Phase one for shadows: whether any resolved hit lies before {@code tMax}. The
      * default asks {@link #nearestHit}; an aggregate answers sooner when it can.
      *

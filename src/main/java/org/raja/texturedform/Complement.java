@@ -32,6 +32,11 @@ public final class Complement implements TexturedForm {
     }
 
     @Override
+    public long leafCount() {
+        return texturedForm.leafCount();
+    }
+
+    @Override
     public boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
         if (!texturedForm.nearestHit(ray, tMax, state, out)) {
             return false;

@@ -21,6 +21,8 @@ public abstract class CompositeForm implements TexturedForm {
     /** Members at which a union starts using a hierarchy instead of a scan. */
     static final int INDEX_THRESHOLD = 8;
     private MemberIndex index;
+    private final long leaves;
+    private Bounds bounds;
 
     /**
      * @param members the members, at least one
@@ -31,11 +33,15 @@ public abstract class CompositeForm implements TexturedForm {
             throw new IllegalArgumentException(getClass().getSimpleName() + " needs at least one member");
         }
         this.members = members.toArray(new TexturedForm[0]);
+        long l = 0;
         for (TexturedForm m : this.members) {
             if (m == null) {
                 throw new IllegalArgumentException(getClass().getSimpleName() + " members must not be null");
             }
+            long k = m.leafCount();
+            l = l > Long.MAX_VALUE - k ? Long.MAX_VALUE : l + k;
         }
+        this.leaves = l;
     }
 
     /**
@@ -54,6 +60,25 @@ public abstract class CompositeForm implements TexturedForm {
     protected final MemberIndex index() {
         return index;
     }
+
+    @Override
+    public final long leafCount() {
+        return leaves;
+    }
+
+    /** @return the members' bounds combined by the set operation, computed once */
+    @Override
+    public final Bounds bounds() {
+        Bounds b = bounds;
+        if (b == null) {
+            b = computeBounds();
+            bounds = b;
+        }
+        return b;
+    }
+
+    /** @return the bounds of the set operation of the members' bounds */
+    protected abstract Bounds computeBounds();
 
     /** @return the members, in order */
     public final List<TexturedForm> getTexturedForms() {

@@ -18,7 +18,7 @@ public final class Intersection extends CompositeForm {
     }
 
     @Override
-    public Bounds bounds() {
+    protected Bounds computeBounds() {
         Bounds b = Bounds.INFINITE;
         for (int i = 0; i < size(); i++) {
             b = b.intersection(member(i).bounds());

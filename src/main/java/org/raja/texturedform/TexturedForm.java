@@ -33,6 +33,16 @@ public interface TexturedForm extends Shape3D {
     Bounds bounds();
 
     /**
+     * The number of leaves the shape expands to when every use of a shared sub-shape is
+     * counted (what a ray may have to visit), saturating at {@link Long#MAX_VALUE}.
+     *
+     * @return the number of leaves
+     */
+    default long leafCount() {
+        return 1;
+    }
+
+    /**
      * Pushes every acne-corrected crossing of every leaf with {@code 0 < t < tMax} on the
      * candidate stack of {@code state}.
      *

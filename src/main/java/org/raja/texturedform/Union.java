@@ -21,7 +21,7 @@ public final class Union extends CompositeForm {
     }
 
     @Override
-    public Bounds bounds() {
+    protected Bounds computeBounds() {
         Bounds b = Bounds.EMPTY;
         for (int i = 0; i < size(); i++) {
             b = b.union(member(i).bounds());
