@@ -485,8 +485,13 @@ public enum QuarticSolver {
                 }
                 return;
             }
-            int vm = changes(m);
             double fm = eval(p[0], m);
+            while (fm == 0 && m < b) {
+                // A zero at the split would hide the sign on one side: split beside it instead.
+                m = Math.nextUp(m);
+                fm = eval(p[0], m);
+            }
+            int vm = changes(m);
             isolate(a, m, va, vm, fa, fm, level + 1);
             isolate(m, b, vm, vb, fm, fb, level + 1);
         }

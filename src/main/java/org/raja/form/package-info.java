@@ -2,11 +2,13 @@
  * Forms: closed point sets with an outer unit normal on their boundary.
  * {@link org.raja.form.BasicForm} is the base of the elementary forms
  * ({@link org.raja.form.Plane}, {@link org.raja.form.Sphere},
- * {@link org.raja.form.Cylinder}, {@link org.raja.form.Cone}) and of users' own.
+ * {@link org.raja.form.Cylinder}, {@link org.raja.form.Cone}, and the quartic
+ * {@link org.raja.form.Torus} with its {@link org.raja.form.QuarticSolver}) and of users' own
+ * ({@code docs/extending.md} walks through one).
  *
  * <h2>Contract of a basic form</h2>
- * An implementation supplies four things, all on primitive coordinates so that the hot
- * path allocates nothing:
+ * An implementation supplies these, all on primitive coordinates so that the hot path
+ * allocates nothing:
  * <ol>
  * <li>{@link org.raja.form.BasicForm#roots roots}: every parameter t at which the line
  *     {@code o + t d} (d a unit vector) crosses the boundary, in ascending order, at most
@@ -17,19 +19,42 @@
  * <li>{@link org.raja.form.BasicForm#closedContains closedContains} and
  *     {@link org.raja.form.BasicForm#openContains openContains}: membership of the closed
  *     set and of its interior, which must agree with the roots: between two consecutive
- *     roots the line is either inside or outside.</li>
+ *     roots the line is either inside or outside;</li>
+ * <li>{@link org.raja.form.BasicForm#bounds bounds}: a box holding the whole form, finite
+ *     when the form is bounded, so that the acceleration structures can skip it
+ *     ({@link org.raja.shape.Bounds#INFINITE}, the default, is always correct);</li>
+ * <li>for a form that a line may cross more than twice,
+ *     {@link org.raja.form.BasicForm#rootsFromOwnSurface rootsFromOwnSurface}: see below.</li>
  * </ol>
  *
  * <h2>Exact acne correction</h2>
  * There is no epsilon. {@link org.raja.form.BasicForm#intersections} keeps the roots with
- * {@code 0 < t < tMax}; when the ray starts on a hit point of this very form (the same
- * object) it also rejects a root whose outer normal faces the same way as the normal at
- * the start, relative to the direction (the product of the two dot products is positive):
- * that root is the starting point found again. The rule is exact for forms that a line
- * crosses at most twice with opposite orientations (planes and quadrics); a form that a
- * line may cross more often must make sure the crossing it starts from is the only one
- * near t = 0 with that orientation, or override the filtering. A ray starting on a plane
- * never hits that plane.
+ * {@code 0 < t < tMax}. When the ray starts on a hit point of this very form (the same
+ * object), the roots come from {@link org.raja.form.BasicForm#rootsFromOwnSurface}, whose
+ * job is to remove the starting point. Its default is the original rule: reject a root whose
+ * outer normal faces the same way as the normal at the start, relative to the direction
+ * (the product of the two dot products is positive): that root is the starting point found
+ * again. A ray starting on a plane never hits that plane.
+ *
+ * <h2>The rule generalised</h2>
+ * The orientation rule is exact only for forms that a line crosses at most twice, with
+ * opposite orientations (planes and quadrics): there the only other crossing faces the other
+ * way. A line may cross a quartic four times, and orientations alternate along it (in, out,
+ * in, out), so a genuine crossing further along may face the same way as the start: a ray
+ * leaving a torus's tube into the hole enters the far side and leaves it again, and that
+ * last crossing faces like the start. What holds for every form is this:
+ * <ol>
+ * <li>t = 0 is a root of the line's equation written from the ray's own origin. Remove it
+ *     exactly: for a polynomial, set the constant coefficient to zero and divide by t
+ *     (deflation); the remaining roots are the other crossings, whatever their
+ *     orientation;</li>
+ * <li>since crossings alternate, the first crossing ahead cannot face the way the start does.
+ *     If it does, it is the other half of a near-double root at a start where the ray
+ *     leaves almost tangentially: reject it, and only it.</li>
+ * </ol>
+ * For a quadric the two steps give the original rule. {@link org.raja.form.Torus} overrides
+ * {@code rootsFromOwnSurface} with them; a user's form that a line may cross more than twice
+ * should do the same (or otherwise make sure the start is removed and nothing else).
  *
  * <p>Containment of a form's own hit points is decided by identity, not arithmetic:
  * {@code contains} is true and {@code strictlyContains} false for a

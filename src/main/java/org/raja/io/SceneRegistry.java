@@ -30,7 +30,7 @@ public final class SceneRegistry {
         }
     }
 
-    /** @return the registry of the original's classes (and the extensions' short names) */
+    /** @return the registry of the original's classes, plus the built-in {@code raja.shape.Torus} */
     public static SceneRegistry standard() {
         return STANDARD;
     }

@@ -1,5 +1,6 @@
 package org.raja.io;
 
+import java.nio.file.Path;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
@@ -38,7 +39,7 @@ public final class TorusSolverOverride {
      * @return the scene
      * @throws SceneException on any error in the file
      */
-    public static Scene read(SceneReader reader, java.nio.file.Path file, QuarticSolver solver) {
+    public static Scene read(SceneReader reader, Path file, QuarticSolver solver) {
         return reader.bind(apply(SceneParser.parse(file), reader.getRegistry(), solver), Scene.class);
     }
 

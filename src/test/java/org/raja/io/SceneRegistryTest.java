@@ -144,6 +144,12 @@ public class SceneRegistryTest {
             "raja.shape.IsotropicVolume", "raja.shape.PlainTexture", "raja.shape.LocalTexture",
             "raja.test.DamierTexture", "raja.light.PointLightSource", "raja.light.DirectionalLightSource",
             "raja.Point3D", "raja.Vector3D", "raja.RGB");
+    /** The standard registry: the original's classes and the torus (issue 8), which it did not have. */
+    static final Set<String> STANDARD_CLASSES = new TreeSet<>(List.of("raja.shape.Torus"));
+
+    static {
+        STANDARD_CLASSES.addAll(ORIGINAL_CLASSES);
+    }
 
     private static Set<String> names(SceneRegistry r) {
         Set<String> out = new TreeSet<>();
@@ -156,9 +162,9 @@ public class SceneRegistryTest {
     // ------------------------------------------------------------------ the standard registry
 
     @Test
-    void standardRegistryKnowsExactlyTheOriginalClasses() {
-        assertEquals(new TreeSet<>(ORIGINAL_CLASSES), names(SceneRegistry.standard()));
-        assertEquals(ORIGINAL_CLASSES.size(), SceneRegistry.standard().getTypes().size(), "no name twice");
+    void standardRegistryKnowsExactlyTheStandardClasses() {
+        assertEquals(STANDARD_CLASSES, names(SceneRegistry.standard()));
+        assertEquals(STANDARD_CLASSES.size(), SceneRegistry.standard().getTypes().size(), "no name twice");
         assertSame(SceneRegistry.standard(), SceneReader.standard().getRegistry());
     }
 
@@ -215,7 +221,7 @@ public class SceneRegistryTest {
         assertEquals(SLAB, extended.find("Slab").getName());
         assertNull(standard.find(SLAB));
         assertNull(standard.find("Slab"));
-        assertEquals(ORIGINAL_CLASSES.size() + 1, extended.getTypes().size());
+        assertEquals(STANDARD_CLASSES.size() + 1, extended.getTypes().size());
         assertEquals(SLAB, extended.getTypes().get(extended.getTypes().size() - 1).getName(), "registration order");
         // the original classes still resolve in the extended registry
         assertSame(standard.find("raja.shape.Sphere"), extended.find("Sphere"));
@@ -360,7 +366,7 @@ public class SceneRegistryTest {
             SceneRegistry r = SceneRegistry.withInstalledExtensions(loader);
             assertEquals(SLAB, r.find("Slab").getName());
             assertTrue(names(r).containsAll(ORIGINAL_CLASSES));
-            assertEquals(ORIGINAL_CLASSES.size() + 1, r.getTypes().size());
+            assertEquals(STANDARD_CLASSES.size() + 1, r.getTypes().size());
             assertInstanceOf(Slab.class, new SceneReader(r).read(SLAB_TEXT, "t.raj", Object.class));
         }
     }
