@@ -43,6 +43,14 @@
       <version>4.7.7</version>
       <optional>true</optional>
     </dependency>
+    <!-- The chart of "raja tradeoff" (org.raja.cli.TradeoffCommand): error against time
+         with the Pareto front. Command line only, so optional like picocli. -->
+    <dependency>
+      <groupId>org.knowm.xchart</groupId>
+      <artifactId>xchart</artifactId>
+      <version>3.8.8</version>
+      <optional>true</optional>
+    </dependency>
     <!-- The progress bar of the command line: a well-kept library rather than our own
          terminal code (it handles widths, ETA and redraws). Optional, like picocli. -->
     <dependency>

@@ -6,7 +6,8 @@ import picocli.CommandLine.Command;
 /** {@code raja}: the top-level command. */
 @Command(name = "raja", mixinStandardHelpOptions = true, versionProvider = RajaCommand.Version.class,
         description = "Raja: a ray tracer faithful to the 2001 Raja, for the Raja object notation (.raj).",
-        subcommands = {RenderCommand.class, CheckCommand.class, CommandLine.HelpCommand.class},
+        subcommands = {RenderCommand.class, CheckCommand.class, MergeCommand.class, TradeoffCommand.class,
+            CommandLine.HelpCommand.class},
         footer = {"", "Exit codes: 0 success, 2 usage error or bad scene, 1 failure while rendering or writing."})
 final class RajaCommand implements Runnable {
     @CommandLine.Spec
@@ -14,7 +15,7 @@ final class RajaCommand implements Runnable {
 
     @Override
     public void run() {
-        throw new CommandLine.ParameterException(spec.commandLine(), "a command is required: render or check");
+        throw new CommandLine.ParameterException(spec.commandLine(), "a command is required: render, check, merge or tradeoff");
     }
 
     /** The version from the jar's manifest. */

@@ -8,8 +8,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.concurrent.Callable;
+import org.raja.form.QuarticSolver;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
+import org.raja.io.TorusSolverOverride;
+import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.BasicSampler;
 import org.raja.renderer.DiadicSampler;
 import org.raja.renderer.GridSampler;
@@ -17,6 +20,7 @@ import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.Sampler;
 import org.raja.renderer.Scene;
+import org.raja.renderer.SobolSampler;
 import org.raja.renderer.TraceStatistics;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -51,6 +55,56 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = {"-D", "--diadic"}, description = "diadic sampler: coarse-to-fine order, same image as -a 0 (overrides -a)")
     private boolean diadic;
 
+    // --- samplers (issue 7): --sampler and --threshold; -a alone stays the grid, -D diadic ---
+    @Option(names = "--sampler", paramLabel = "basic|grid|diadic|adaptive|sobol",
+            description = "how pixels are sampled: basic (1 ray), grid (-a x -a rays), diadic (basic, coarse to fine), "
+                    + "adaptive (corners and centre, cut up to -a levels where they differ by more than --threshold; "
+                    + "-a 0 means 3) or sobol (-a x -a quasi-random rays, rotated per pixel; -a 0 means 2) "
+                    + "(default: grid with -a, else basic)")
+    private String samplerName;
+
+    @Option(names = "--threshold", paramLabel = "T",
+            description = "adaptive sampler: the largest channel difference (0 to 1) a square keeps uncut (default: "
+                    + AdaptiveSampler.DEFAULT_THRESHOLD + ")")
+    private Double threshold;
+
+    private Sampler selectSampler() {
+        String name = samplerName != null ? samplerName.trim().toLowerCase(java.util.Locale.ROOT)
+                : diadic ? "diadic" : level == 0 ? "basic" : "grid";
+        if (threshold != null && !name.equals("adaptive")) {
+            throw new UsageException("--threshold applies to --sampler adaptive only");
+        }
+        if (diadic && !name.equals("diadic")) {
+            throw new UsageException("-D (diadic) cannot be combined with --sampler " + name);
+        }
+        switch (name) {
+            case "basic":
+                if (level > 1) {
+                    throw new UsageException("--sampler basic traces one ray per pixel: drop -a " + level);
+                }
+                return BasicSampler.INSTANCE;
+            case "diadic":
+                return DiadicSampler.INSTANCE; // overrides -a, as -D always did
+            case "grid":
+                return level <= 1 ? BasicSampler.INSTANCE : new GridSampler(level);
+            case "adaptive":
+                double t = threshold != null ? threshold : AdaptiveSampler.DEFAULT_THRESHOLD;
+                if (!(t >= 0 && t <= 1)) {
+                    throw new UsageException("invalid value for --threshold: must lie in 0..1, was " + t);
+                }
+                if (level > AdaptiveSampler.MAX_LEVEL) {
+                    throw new UsageException("invalid value for -a: the adaptive level must be at most "
+                            + AdaptiveSampler.MAX_LEVEL + ", was " + level);
+                }
+                return new AdaptiveSampler(level == 0 ? 3 : level, t);
+            case "sobol":
+                return new SobolSampler(level == 0 ? 2 : level);
+            default:
+                throw new UsageException("invalid value for --sampler: expected basic, grid, diadic, adaptive or sobol, "
+                        + "found '" + samplerName + "'");
+        }
+    }
+
     @Option(names = {"-e", "--exact"}, description = "exact mode: no cut level (accuracy 0)")
     private boolean exact;
 
@@ -61,6 +115,119 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = "--threads", paramLabel = "N", description = "render threads (default: the available processors)")
     private Integer threads;
 
+    @Option(names = "--solver", paramLabel = "fast|robust",
+            description = "the quartic solver of every Torus, whatever the scene says (default: the scene's own)")
+    private String solver;
+
+    // --- production output (issue 9): regions, tiles, formats, statistics ---
+    @Option(names = "--region", paramLabel = "X,Y,W,H",
+            description = "render only this window of the image (pixels exactly as in the full render); writes a WxH image")
+    private String region;
+
+    @Option(names = "--tile", paramLabel = "I/N",
+            description = "render band I (0..N-1) of N horizontal bands of the image, for `raja merge`")
+    private String tile;
+
+    @Option(names = "--format", paramLabel = "png|png16|pfm",
+            description = "output format: 8-bit PNG, 16-bit PNG (clamped, no gamma) or PFM (linear floats); "
+                    + "default: pfm for a .pfm output, png otherwise")
+    private String format;
+
+    @Option(names = "--alpha", description = "add an alpha channel: the fraction of a pixel's camera rays that hit a solid")
+    private boolean alpha;
+
+    @Option(names = "--gamma", paramLabel = "linear|srgb", defaultValue = "linear",
+            description = "transfer function of PNG outputs (default: ${DEFAULT-VALUE}, the original's)")
+    private String gamma;
+
+    @Option(names = "--stats", description = "print parse, build and render times, rays by kind, rays/s and peak memory on stderr")
+    private boolean printStats;
+
+    private org.raja.renderer.ImageOutput.Format outputFormat() {
+        if (format == null) {
+            return output != null ? org.raja.renderer.ImageOutput.Format.ofFile(output)
+                    : org.raja.renderer.ImageOutput.Format.PNG;
+        }
+        try {
+            return org.raja.renderer.ImageOutput.Format.ofName(format);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException("invalid value for --format: " + e.getMessage());
+        }
+    }
+
+    private org.raja.renderer.ImageOutput.Gamma outputGamma() {
+        try {
+            return org.raja.renderer.ImageOutput.Gamma.ofName(gamma);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException("invalid value for --gamma: " + e.getMessage());
+        }
+    }
+
+    /** The options with the window of --region or --tile, checked against the image. */
+    private RenderOptions withWindow(RenderOptions o) {
+        if (region != null && tile != null) {
+            throw new UsageException("--region and --tile cannot be combined");
+        }
+        org.raja.renderer.ImageOutput.Format f = outputFormat();
+        org.raja.renderer.ImageOutput.Gamma g = outputGamma();
+        if (f == org.raja.renderer.ImageOutput.Format.PFM && (alpha || g != org.raja.renderer.ImageOutput.Gamma.LINEAR)) {
+            throw new UsageException("PFM holds linear RGB only: --alpha and --gamma srgb need a PNG format");
+        }
+        org.raja.renderer.Region r = null;
+        try {
+            if (region != null) {
+                r = org.raja.renderer.Region.parse(region);
+            } else if (tile != null) {
+                String[] p = tile.split("/", -1);
+                if (p.length != 2) {
+                    throw new IllegalArgumentException("expected I/N, found '" + tile + "'");
+                }
+                int i;
+                int n;
+                try {
+                    i = Integer.parseInt(p[0].trim());
+                    n = Integer.parseInt(p[1].trim());
+                } catch (NumberFormatException e) {
+                    throw new IllegalArgumentException("expected I/N with integers, found '" + tile + "'");
+                }
+                r = org.raja.renderer.Region.band(i, n, o.getWidth(), o.getHeight());
+            }
+        } catch (IllegalArgumentException e) {
+            throw new UsageException("invalid value for " + (region != null ? "--region" : "--tile") + ": " + e.getMessage());
+        }
+        if (r == null) {
+            return o;
+        }
+        try {
+            return o.toBuilder().region(r).build();
+        } catch (IllegalArgumentException e) {
+            throw new UsageException("invalid value for " + (region != null ? "--region" : "--tile") + ": " + e.getMessage());
+        }
+    }
+
+    /** Renders and writes the output in its format, filling the statistics. */
+    private void renderOutput(Renderer renderer, Scene s, org.raja.renderer.RenderStatistics rs,
+            org.raja.renderer.ProgressListener progress, Path out) {
+        org.raja.renderer.ImageOutput.Format f = outputFormat();
+        org.raja.renderer.ImageOutput.Gamma g = outputGamma();
+        RenderOptions o = renderer.getOptions();
+        if (f == org.raja.renderer.ImageOutput.Format.PNG && !alpha && g == org.raja.renderer.ImageOutput.Gamma.LINEAR) {
+            // the original's 8-bit output, with no float raster in memory
+            java.awt.image.BufferedImage image = renderer.render(s, rs, progress);
+            org.raja.renderer.ImageOutput.writePng(image, out,
+                    org.raja.renderer.ImageOutput.tileText(o.getWindow(), o.getWidth(), o.getHeight()));
+        } else {
+            try {
+                Renderer.checkMemory(o, 24);
+            } catch (IllegalArgumentException e) {
+                throw new UsageException(e.getMessage());
+            }
+            org.raja.renderer.FloatRaster raster = renderer.renderRaster(s, rs, progress);
+            org.raja.renderer.ImageOutput.write(raster, out, f, alpha, g);
+        }
+    }
+    // --- end of production output ---
+
     @Option(names = {"-q", "--quiet"}, description = "no progress bar and no summary")
     private boolean quiet;
 
@@ -70,9 +237,9 @@ final class RenderCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         int[] size = parseResolution(resolution);
-        RenderOptions options = options(size);
+        RenderOptions options = withWindow(options(size));
         String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
-        Path out = output != null ? output : Paths.get(baseName(sceneName) + ".png");
+        Path out = output != null ? output : Paths.get(baseName(sceneName) + outputFormat().suffix());
         if (scene != null && Files.exists(out) && Files.exists(scene) && sameFile(scene, out)) {
             throw new UsageException("refusing to write the image over the scene file " + scene);
         }
@@ -80,11 +247,13 @@ final class RenderCommand implements Callable<Integer> {
         Scene s = readScene();
         TraceStatistics stats = new TraceStatistics();
         long t1 = System.nanoTime();
+        org.raja.renderer.RenderStatistics renderStats = new org.raja.renderer.RenderStatistics();
+        renderStats.setParseNanos(t1 - t0);
         Thread cleanup = new Thread(() -> removeTemporaryFiles(out), "raja-cleanup");
         Runtime.getRuntime().addShutdownHook(cleanup);
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
-            Renderer.writePng(renderer.render(s, stats, progress), out);
+            renderOutput(renderer, s, renderStats, progress, out);
         } finally {
             try {
                 Runtime.getRuntime().removeShutdownHook(cleanup);
@@ -93,6 +262,10 @@ final class RenderCommand implements Callable<Integer> {
             }
         }
         long t2 = System.nanoTime();
+        stats.add(renderStats.getRays());
+        if (printStats) {
+            System.err.println(renderStats);
+        }
         if (!quiet) {
             System.err.printf("%s: %dx%d, %s, depth %d, %s in %.2f s (read %.2f s) -> %s%n", sceneName,
                     size[0], size[1], options.getSampler(), options.getDepth(),
@@ -110,7 +283,7 @@ final class RenderCommand implements Callable<Integer> {
             throw new UsageException("invalid value for -a: the supersampling level must be at most "
                     + GridSampler.MAX_LEVEL + ", was " + level);
         }
-        Sampler sampler = diadic ? DiadicSampler.INSTANCE : level == 0 ? BasicSampler.INSTANCE : new GridSampler(level);
+        Sampler sampler = selectSampler();
         try {
             RenderOptions.Builder b = RenderOptions.builder().size(size[0], size[1]).depth(depth)
                     .accuracy(exact ? 0 : accuracy).sampler(sampler);
@@ -127,6 +300,16 @@ final class RenderCommand implements Callable<Integer> {
 
     private Scene readScene() {
         SceneReader reader = new SceneReader(SceneRegistry.withInstalledExtensions(RenderCommand.class.getClassLoader()));
+        if (solver != null) {
+            QuarticSolver s;
+            try {
+                s = QuarticSolver.ofId(solver);
+            } catch (IllegalArgumentException e) {
+                throw new UsageException("invalid value for --solver: expected fast or robust, found '" + solver + "'");
+            }
+            return scene != null ? TorusSolverOverride.read(reader, scene, s)
+                    : TorusSolverOverride.read(reader, defaultSceneText(), DEFAULT_SCENE, s);
+        }
         if (scene != null) {
             return reader.read(scene);
         }

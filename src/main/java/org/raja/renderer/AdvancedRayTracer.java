@@ -140,6 +140,9 @@ public final class AdvancedRayTracer {
             acc[2] += background.getBlue() * wb;
             return;
         }
+        if (depth == maxDepth) {
+            ctx.countPrimaryHit(); // only primary rays start at the maximum depth
+        }
         SolidLocalGeometry g = SolidLocalGeometry.fromHit(ray, hit, ambientIndex);
         Vector3D n = g.getNormal();
         Vector3D dir = ray.getDirection();

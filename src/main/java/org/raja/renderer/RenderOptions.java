@@ -4,7 +4,7 @@ import java.util.Objects;
 
 /**
  * The settings of a render: image size, maximum depth, accuracy (cut-level factor; 0 is
- * exact), sampler and thread count. Immutable; build with {@link #builder()}.
+ * exact), sampler, thread count, and an optional region (a window of the image). Immutable; build with {@link #builder()}.
  */
 public final class RenderOptions {
     /** The largest number of pixels of an image (2^28). */
@@ -18,6 +18,7 @@ public final class RenderOptions {
     private final double accuracy;
     private final Sampler sampler;
     private final int threads;
+    private final Region region;
 
     private RenderOptions(Builder b) {
         if (b.width < 1 || b.height < 1) {
@@ -42,6 +43,11 @@ public final class RenderOptions {
         this.accuracy = b.accuracy;
         this.sampler = Objects.requireNonNull(b.sampler, "sampler");
         this.threads = b.threads;
+        if (b.region != null && !b.region.fitsIn(b.width, b.height)) {
+            throw new IllegalArgumentException("region " + b.region + " does not lie inside the "
+                    + b.width + "x" + b.height + " image");
+        }
+        this.region = b.region;
     }
 
     /** @return a builder with the original's defaults (256x192, depth 5, accuracy 1, basic sampler) */
@@ -56,7 +62,8 @@ public final class RenderOptions {
 
     /** @return a builder starting from these settings */
     public Builder toBuilder() {
-        return new Builder().size(width, height).depth(depth).accuracy(accuracy).sampler(sampler).threads(threads);
+        return new Builder().size(width, height).depth(depth).accuracy(accuracy).sampler(sampler).threads(threads)
+                .region(region);
     }
 
     /** @return the image width */
@@ -89,6 +96,19 @@ public final class RenderOptions {
         return threads;
     }
 
+    /**
+     * @return the window of the image to render, if only part of it is rendered (the
+     *     width and height stay those of the full image)
+     */
+    public java.util.Optional<Region> getRegion() {
+        return java.util.Optional.ofNullable(region);
+    }
+
+    /** @return the window that is rendered: the region, or the full image */
+    public Region getWindow() {
+        return region != null ? region : new Region(0, 0, width, height);
+    }
+
     /** Builds {@link RenderOptions}. */
     public static final class Builder {
         private int width = 256;
@@ -97,6 +117,7 @@ public final class RenderOptions {
         private double accuracy = 1;
         private Sampler sampler = BasicSampler.INSTANCE;
         private int threads = Runtime.getRuntime().availableProcessors();
+        private Region region;
 
         private Builder() {
         }
@@ -151,6 +172,27 @@ public final class RenderOptions {
         public Builder threads(int threads) {
             this.threads = threads;
             return this;
+        }
+
+        /**
+         * @param region the window of the full image to render (must lie inside it), or
+         *     null for the full image
+         * @return this builder
+         */
+        public Builder region(Region region) {
+            this.region = region;
+            return this;
+        }
+
+        /**
+         * @param x first column
+         * @param y first row
+         * @param w columns
+         * @param h rows
+         * @return this builder, rendering only that window of the full image
+         */
+        public Builder region(int x, int y, int w, int h) {
+            return region(new Region(x, y, w, h));
         }
 
         /**

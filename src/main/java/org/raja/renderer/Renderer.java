@@ -9,13 +9,20 @@ import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
+import java.util.concurrent.CancellationException;
+import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.atomic.AtomicReference;
 import javax.imageio.ImageIO;
 
 /**
  * Renders scenes to images with the {@link AdvancedRayTracer}, in parallel. The pixels do
- * not depend on the number of threads: each pixel is computed from its position alone.
+ * not depend on the number of threads: each pixel is computed from its position alone
+ * (so a {@linkplain RenderOptions#getRegion() region} renders exactly the same pixels as
+ * the full image). Renders block ({@link #render}, {@link #renderRaster} for linear
+ * floats with coverage) or run as a {@link RenderJob} ({@link #start}, {@link #startInto})
+ * that can be watched and cancelled. No global state: renders may run concurrently.
  * Immutable and thread-safe.
  *
  * <pre>{@code
@@ -60,12 +67,165 @@ public final class Renderer {
      */
     public BufferedImage render(Scene scene, TraceStatistics statistics, ProgressListener listener) {
         checkMemory(options);
-        int w = options.getWidth();
-        int h = options.getHeight();
-        int[] rgb = renderPixels(scene, statistics, listener);
-        BufferedImage image = new BufferedImage(w, h, BufferedImage.TYPE_INT_RGB);
-        image.setRGB(0, 0, w, h, rgb, 0, w);
+        Region win = options.getWindow();
+        int[] rgb = new int[win.getWidth() * win.getHeight()];
+        RenderStatistics rs = new RenderStatistics();
+        renderCore(scene, (p, c, a) -> rgb[p] = toPixel(c), null, listener, RenderProgress.Listener.NONE,
+                new AtomicBoolean(), rs);
+        statistics.add(rs.getRays());
+        BufferedImage image = new BufferedImage(win.getWidth(), win.getHeight(), BufferedImage.TYPE_INT_RGB);
+        image.setRGB(0, 0, win.getWidth(), win.getHeight(), rgb, 0, win.getWidth());
         return image;
+    }
+
+    /**
+     * Renders to an 8-bit image and fills in the figures of the render.
+     *
+     * @param scene the scene
+     * @param statistics receives the times, rays and peak memory
+     * @param listener told of the progress, from the render threads
+     * @return the image, 8-bit RGB, of the region's size when there is one
+     */
+    public BufferedImage render(Scene scene, RenderStatistics statistics, ProgressListener listener) {
+        checkMemory(options);
+        Region win = options.getWindow();
+        int[] rgb = new int[win.getWidth() * win.getHeight()];
+        renderCore(scene, (p, c, a) -> rgb[p] = toPixel(c), null, listener, RenderProgress.Listener.NONE,
+                new AtomicBoolean(), statistics);
+        BufferedImage image = new BufferedImage(win.getWidth(), win.getHeight(), BufferedImage.TYPE_INT_RGB);
+        image.setRGB(0, 0, win.getWidth(), win.getHeight(), rgb, 0, win.getWidth());
+        return image;
+    }
+
+    /**
+     * Renders to linear, unclamped floats with coverage. {@link FloatRaster#toImage()} of
+     * the result equals {@link #render(Scene)}.
+     *
+     * @param scene the scene
+     * @return the raster, of the region's size when there is one
+     */
+    public FloatRaster renderRaster(Scene scene) {
+        return renderRaster(scene, new RenderStatistics(), ProgressListener.NONE);
+    }
+
+    /**
+     * @param scene the scene
+     * @param statistics receives the times, rays and peak memory
+     * @param listener told of the progress, from the render threads
+     * @return the raster, of the region's size when there is one
+     */
+    public FloatRaster renderRaster(Scene scene, RenderStatistics statistics, ProgressListener listener) {
+        checkMemory(options, RASTER_BYTES);
+        FloatRaster raster = newRaster();
+        renderCore(scene, rasterSink(raster), null, listener, RenderProgress.Listener.NONE, new AtomicBoolean(),
+                statistics);
+        return raster;
+    }
+
+    /**
+     * Starts a render to a {@link FloatRaster} on its own threads.
+     *
+     * @param scene the scene
+     * @param listener told of the progress after every tile
+     * @return the job
+     */
+    public RenderJob<FloatRaster> start(Scene scene, RenderProgress.Listener listener) {
+        checkMemory(options, RASTER_BYTES);
+        FloatRaster raster = newRaster();
+        return launch(scene, rasterSink(raster), null, listener, () -> raster);
+    }
+
+    /**
+     * Starts a render to a {@link FloatRaster} on its own threads, with no listener.
+     *
+     * @param scene the scene
+     * @return the job
+     */
+    public RenderJob<FloatRaster> start(Scene scene) {
+        return start(scene, RenderProgress.Listener.NONE);
+    }
+
+    /**
+     * Starts a render into a caller-supplied image on its own threads: each tile is
+     * written into the image (under a lock on it) as soon as it is done, so the image can
+     * be shown while it fills. The pixels are those of {@link #render(Scene)}.
+     *
+     * @param scene the scene
+     * @param target an image of the size of the render (the region's, when there is one),
+     *     of any type {@link BufferedImage#setRGB} can write
+     * @param listener told of the progress after every tile
+     * @return the job, whose result is {@code target}
+     * @throws IllegalArgumentException when the image has the wrong size
+     */
+    public RenderJob<BufferedImage> startInto(Scene scene, BufferedImage target, RenderProgress.Listener listener) {
+        Region win = options.getWindow();
+        if (target.getWidth() != win.getWidth() || target.getHeight() != win.getHeight()) {
+            throw new IllegalArgumentException("the target image is " + target.getWidth() + "x" + target.getHeight()
+                    + ", the render " + win.getWidth() + "x" + win.getHeight());
+        }
+        checkMemory(options);
+        int[] rgb = new int[win.getWidth() * win.getHeight()];
+        int w = win.getWidth();
+        TileSink copy = (x0, y0, x1, y1) -> {
+            synchronized (target) {
+                target.setRGB(x0, y0, x1 - x0, y1 - y0, rgb, y0 * w + x0, w);
+            }
+        };
+        return launch(scene, (p, c, a) -> rgb[p] = 0xff000000 | toPixel(c), copy, listener, () -> target);
+    }
+
+    private <T> RenderJob<T> launch(Scene scene, PixelSink sink, TileSink tiles, RenderProgress.Listener listener,
+            java.util.function.Supplier<T> value) {
+        Objects.requireNonNull(scene, "scene");
+        Objects.requireNonNull(listener, "listener");
+        RenderJob<T> job = new RenderJob<>();
+        RenderProgress.Listener both = p -> {
+            job.setProgress(p);
+            listener.progress(p);
+        };
+        Thread t = new Thread(null, () -> {
+            T v = null;
+            Throwable failure = null;
+            try {
+                renderCore(scene, sink, tiles, ProgressListener.NONE, both, job.cancelFlag(), job.getStatistics());
+                v = value.get();
+            } catch (RuntimeException | Error e) {
+                failure = e;
+            }
+            job.finish(v, failure);
+        }, "raja-job", 1L << 20);
+        t.start();
+        return job;
+    }
+
+    private FloatRaster newRaster() {
+        return new FloatRaster(options.getWindow(), options.getWidth(), options.getHeight());
+    }
+
+    private static PixelSink rasterSink(FloatRaster raster) {
+        float[] f = raster.getRgb();
+        float[] al = raster.getAlpha();
+        return (p, c, a) -> {
+            f[3 * p] = (float) c[0];
+            f[3 * p + 1] = (float) c[1];
+            f[3 * p + 2] = (float) c[2];
+            al[p] = a;
+        };
+    }
+
+    /** Bytes per pixel of a raster render: 3 colour floats and an alpha float, and an 8-bit image. */
+    private static final int RASTER_BYTES = 24;
+
+    /** Receives the pixels of a render, by index in the window. */
+    @FunctionalInterface
+    private interface PixelSink {
+        void set(int index, double[] colour, float alpha);
+    }
+
+    /** Told of the window-relative pixel rectangle [x0, x1) × [y0, y1) a tile has filled. */
+    @FunctionalInterface
+    private interface TileSink {
+        void done(int x0, int y0, int x1, int y1);
     }
 
     /**
@@ -76,12 +236,25 @@ public final class Renderer {
      * @throws IllegalArgumentException when the image would not fit in the free heap
      */
     public static void checkMemory(RenderOptions options) {
-        long pixels = (long) options.getWidth() * options.getHeight();
-        long need = pixels * 8 + (16L << 20);
+        checkMemory(options, 8);
+    }
+
+    /**
+     * Checks that the heap can hold a render of the given bytes per pixel (of the region,
+     * when there is one).
+     *
+     * @param options the settings
+     * @param bytesPerPixel the bytes each pixel needs
+     * @throws IllegalArgumentException when the image would not fit in the free heap
+     */
+    public static void checkMemory(RenderOptions options, int bytesPerPixel) {
+        Region win = options.getWindow();
+        long pixels = (long) win.getWidth() * win.getHeight();
+        long need = pixels * bytesPerPixel + (16L << 20);
         Runtime rt = Runtime.getRuntime();
         long free = rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
         if (need > free) {
-            throw new IllegalArgumentException("image size " + options.getWidth() + "x" + options.getHeight()
+            throw new IllegalArgumentException("image size " + win.getWidth() + "x" + win.getHeight()
                     + " needs about " + (need >> 20) + " MB, more than the " + (free >> 20)
                     + " MB the heap has free (raise -Xmx or render a smaller image)");
         }
@@ -175,18 +348,26 @@ public final class Renderer {
         return toChannel(c[0]) << 16 | toChannel(c[1]) << 8 | toChannel(c[2]);
     }
 
-    private int[] renderPixels(Scene scene, TraceStatistics statistics, ProgressListener listener) {
-        int w = options.getWidth();
-        int h = options.getHeight();
+    private void renderCore(Scene scene, PixelSink sink, TileSink tiles, ProgressListener listener,
+            RenderProgress.Listener jobListener, AtomicBoolean cancel, RenderStatistics rs) {
+        long t0 = System.nanoTime();
+        int fw = options.getWidth();
+        int fh = options.getHeight();
+        Region win = options.getWindow();
+        int ox = win.getX();
+        int oy = win.getY();
+        int w = win.getWidth();
+        int h = win.getHeight();
         AdvancedRayTracer tracer = new AdvancedRayTracer(scene.getWorld(), options.getDepth(), options.getAccuracy());
         Camera camera = scene.getCamera();
         Sampler sampler = options.getSampler();
-        int[] rgb = new int[w * h];
         List<TraceContext> contexts = new ArrayList<>();
         int threads = Math.max(1, Math.min(options.getThreads(), (w * h + TILE * TILE - 1) / (TILE * TILE)));
         for (int t = 0; t < threads; t++) {
             contexts.add(new TraceContext());
         }
+        // A progressive sampler fills the window coarse to fine, on grids of the window;
+        // every pixel is still computed from its position in the full image alone.
         int top = 1;
         if (sampler.isProgressive()) {
             while (top * 2 < Math.max(w, h)) {
@@ -194,11 +375,21 @@ public final class Renderer {
             }
         }
         long total = 0;
+        int allTiles = 0;
         for (int step = top; step >= 1; step /= 2) {
-            total += (long) ((w + step - 1) / step) * ((h + step - 1) / step);
+            int gw = (w + step - 1) / step;
+            int gh = (h + step - 1) / step;
+            total += (long) gw * gh;
+            allTiles += ((gw + TILE - 1) / TILE) * ((gh + TILE - 1) / TILE);
         }
         long all = total;
-        java.util.concurrent.atomic.AtomicLong done = new java.util.concurrent.atomic.AtomicLong();
+        int tileCount = allTiles;
+        AtomicLong done = new AtomicLong();
+        AtomicInteger tilesDone = new AtomicInteger();
+        AtomicLong heapPeak = new AtomicLong();
+        java.lang.management.MemoryMXBean memory = java.lang.management.ManagementFactory.getMemoryMXBean();
+        long t1 = System.nanoTime();
+        jobListener.progress(new RenderProgress(0, tileCount, 0, all, 0));
         for (int step = top; step >= 1; step /= 2) {
             int pass = step;
             boolean first = pass == top;
@@ -208,8 +399,12 @@ public final class Renderer {
             int gh = (h + pass - 1) / pass;
             int tilesX = (gw + TILE - 1) / TILE;
             int tilesY = (gh + TILE - 1) / TILE;
-            runTiles(contexts, tilesX * tilesY, (ctx, tile) -> {
-                Sampler.SampleTracer st = (x, y, acc) -> tracer.trace(camera.ray(x, y), ctx, acc);
+            runTiles(contexts, tilesX * tilesY, cancel, (ctx, tile) -> {
+                long[] samples = new long[1];
+                Sampler.SampleTracer st = (x, y, acc) -> {
+                    samples[0]++;
+                    tracer.trace(camera.ray(x, y), ctx, acc);
+                };
                 double[] c = new double[3];
                 int gx0 = (tile % tilesX) * TILE;
                 int gy0 = (tile / tilesX) * TILE;
@@ -219,27 +414,42 @@ public final class Renderer {
                 for (int gy = gy0; gy < gy1; gy++) {
                     int j = gy * pass;
                     for (int gx = gx0; gx < gx1; gx++) {
+                        if (cancel.get()) {
+                            throw new CancellationException("render cancelled");
+                        }
                         int i = gx * pass;
                         count++;
                         if (!first && i % (2 * pass) == 0 && j % (2 * pass) == 0) {
                             continue; // computed in a coarser pass
                         }
-                        sampler.pixel(i, j, w, h, st, c);
-                        int p = toPixel(c);
+                        long s0 = samples[0];
+                        long h0 = ctx.getPrimaryHits();
+                        sampler.pixel(ox + i, oy + j, fw, fh, st, c);
+                        long n = samples[0] - s0;
+                        float alpha = n == 0 ? 0f : (float) ((double) (ctx.getPrimaryHits() - h0) / n);
                         for (int bj = j; bj < Math.min(h, j + pass); bj++) {
                             for (int bi = i; bi < Math.min(w, i + pass); bi++) {
-                                rgb[bj * w + bi] = p;
+                                sink.set(bj * w + bi, c, alpha);
                             }
                         }
                     }
                 }
-                listener.progress(done.addAndGet(count), all);
+                if (tiles != null) {
+                    tiles.done(gx0 * pass, gy0 * pass, Math.min(w, gx1 * pass), Math.min(h, gy1 * pass));
+                }
+                long d = done.addAndGet(count);
+                int td = tilesDone.incrementAndGet();
+                heapPeak.accumulateAndGet(memory.getHeapMemoryUsage().getUsed(), Math::max);
+                listener.progress(d, all);
+                jobListener.progress(new RenderProgress(td, tileCount, d, all, System.nanoTime() - t1));
             });
         }
+        long t2 = System.nanoTime();
+        TraceStatistics traced = new TraceStatistics();
         for (TraceContext ctx : contexts) {
-            statistics.add(ctx.getStatistics());
+            traced.add(ctx.getStatistics());
         }
-        return rgb;
+        rs.record(t1 - t0, t2 - t1, (long) w * h, threads, traced, heapPeak.get());
     }
 
     /** The side of a tile, in points of a pass's grid. */
@@ -250,7 +460,7 @@ public final class Renderer {
         void run(TraceContext ctx, int tile);
     }
 
-    private static void runTiles(List<TraceContext> contexts, int columns, TileJob job) {
+    private static void runTiles(List<TraceContext> contexts, int columns, AtomicBoolean cancel, TileJob job) {
         AtomicInteger next = new AtomicInteger();
         AtomicReference<Throwable> failure = new AtomicReference<>();
         Runnable[] workers = new Runnable[contexts.size()];
@@ -258,7 +468,8 @@ public final class Renderer {
             TraceContext ctx = contexts.get(t);
             workers[t] = () -> {
                 try {
-                    for (int c = next.getAndIncrement(); c < columns && failure.get() == null; c = next.getAndIncrement()) {
+                    for (int c = next.getAndIncrement(); c < columns && failure.get() == null && !cancel.get();
+                            c = next.getAndIncrement()) {
                         job.run(ctx, c);
                     }
                 } catch (RuntimeException | Error e) {
@@ -287,6 +498,9 @@ public final class Renderer {
             }
         }
         Throwable f = failure.get();
+        if (f == null && cancel.get()) {
+            f = new CancellationException("render cancelled");
+        }
         if (f instanceof RuntimeException) {
             throw (RuntimeException) f;
         } else if (f instanceof Error) {

@@ -12,6 +12,7 @@ public final class TraceContext {
     private final TraceStatistics statistics = new TraceStatistics();
     private Hit[] hits = new Hit[0];
     private final Hit shadowHit = new Hit();
+    private long covered;
 
     /** Creates fresh per-thread state. */
     public TraceContext() {
@@ -26,6 +27,18 @@ public final class TraceContext {
     /** @return the ray counts of this thread */
     public TraceStatistics getStatistics() {
         return statistics;
+    }
+
+    /**
+     * @return how many primary rays traced with this context hit a solid (the coverage
+     *     count; the difference of two readings counts the hits of the rays in between)
+     */
+    public long getPrimaryHits() {
+        return covered;
+    }
+
+    void countPrimaryHit() {
+        covered++;
     }
 
     Hit hit(int depth) {

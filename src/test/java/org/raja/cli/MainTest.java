@@ -125,7 +125,7 @@ class MainTest {
     void noCommandIsAUsageError() {
         Run r = run();
         assertEquals(2, r.code(), r::toString);
-        assertTrue(r.err().contains("a command is required: render or check"), r::toString);
+        assertTrue(r.err().contains("a command is required: render, check, merge or tradeoff"), r::toString);
         assertTrue(r.err().contains("--help"), r::toString);
         r.assertNoStackTrace();
     }

@@ -1,0 +1,164 @@
+package org.raja.cli;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import org.raja.io.SceneReader;
+import org.raja.io.SceneRegistry;
+import org.raja.renderer.GridSampler;
+import org.raja.renderer.RenderOptions;
+import org.raja.renderer.Scene;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/**
+ * {@code raja tradeoff}: measures the trade of speed for accuracy. For each scene it renders
+ * a reference (16x16 grid, depth 16, exact by default), then a sweep of depths, accuracies,
+ * samplers and levels, and writes {@code tradeoff.csv}, {@code tradeoff.md} and one chart
+ * per scene ({@code tradeoff.png} for the first, {@code tradeoff-SCENE.png} for each).
+ */
+@Command(versionProvider = RajaCommand.Version.class, name = "tradeoff", mixinStandardHelpOptions = true,
+        description = {"Measures speed against accuracy: renders a high-quality reference of each scene, then a "
+            + "sweep of depths, accuracies, samplers and levels, each timed (median of repeats after a warm-up, "
+            + "settings interleaved) and compared with the reference (filtered PSNR, maximum error, share of "
+            + "pixels off by more than 2/255, rays traced).",
+            "Writes DIR/tradeoff.csv, DIR/tradeoff.md and DIR/tradeoff.png (PSNR against time, Pareto front)."})
+final class TradeoffCommand implements Callable<Integer> {
+    @Parameters(arity = "0..*", paramLabel = "SCENE", description = "the scene files")
+    private List<Path> scenes;
+
+    @Option(names = {"-r", "--resolution"}, paramLabel = "WxH", defaultValue = "320x240",
+            description = "image size in pixels (default: ${DEFAULT-VALUE})")
+    private String resolution;
+
+    @Option(names = "--out", paramLabel = "DIR", defaultValue = "tradeoff",
+            description = "the directory of the outputs (default: ${DEFAULT-VALUE})")
+    private Path out;
+
+    @Option(names = "--repeats", paramLabel = "N", defaultValue = "3",
+            description = "timed renders per setting, after one warm-up; the median is reported (default: ${DEFAULT-VALUE})")
+    private int repeats;
+
+    @Option(names = "--sweep", paramLabel = "full|quick", defaultValue = "full",
+            description = "the settings: full (depth 1-8, accuracy 0-16, grid 2-4, adaptive 2-4 x 3 thresholds, "
+                    + "sobol 2 and 4) or quick (5 cheap settings) (default: ${DEFAULT-VALUE})")
+    private String sweep;
+
+    @Option(names = "--setting", paramLabel = "SPEC",
+            description = "measure these settings instead of a sweep (repeatable): "
+                    + "SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY], e.g. grid:4 or adaptive:4:t0.1:d5")
+    private List<String> settings;
+
+    @Option(names = "--reference-level", paramLabel = "L", defaultValue = "16",
+            description = "grid level of the reference (default: ${DEFAULT-VALUE})")
+    private int referenceLevel;
+
+    @Option(names = "--reference-depth", paramLabel = "D", defaultValue = "16",
+            description = "depth of the reference, rendered exact (default: ${DEFAULT-VALUE})")
+    private int referenceDepth;
+
+    @Option(names = "--reuse-reference",
+            description = "read the reference from DIR/reference-SCENE-WxH-aL-dD.png when it exists (it is always written there)")
+    private boolean reuseReference;
+
+    @Option(names = "--redraw", description = "render nothing: redraw the charts from DIR/tradeoff.csv")
+    private boolean redraw;
+
+    @Option(names = "--threads", paramLabel = "N", description = "render threads (default: the available processors)")
+    private Integer threads;
+
+    @Option(names = {"-v", "--debug"}, description = "show stack traces of errors")
+    private boolean debug;
+
+    @Override
+    public Integer call() {
+        if (redraw) {
+            List<TradeoffStudy.Result> all = TradeoffStudy.readCsv(out.resolve("tradeoff.csv"));
+            System.setProperty("java.awt.headless", "true");
+            List<String> names = new ArrayList<>();
+            all.forEach(r -> {
+                if (!names.contains(r.scene)) {
+                    names.add(r.scene);
+                }
+            });
+            for (String name : names) {
+                List<TradeoffStudy.Result> results = new ArrayList<>();
+                all.stream().filter(r -> r.scene.equals(name)).forEach(results::add);
+                String title = name + ": filtered PSNR against time";
+                TradeoffStudy.writeChart(out.resolve("tradeoff-" + name + ".png"), results, title);
+                if (name.equals(names.get(0))) {
+                    TradeoffStudy.writeChart(out.resolve("tradeoff.png"), results, title);
+                }
+            }
+            return Main.OK;
+        }
+        if (scenes == null || scenes.isEmpty()) {
+            throw new UsageException("a SCENE is required (or --redraw)");
+        }
+        int[] size = RenderCommand.parseResolution(resolution);
+        if (repeats < 1) {
+            throw new UsageException("invalid value for --repeats: must be at least 1, was " + repeats);
+        }
+        if (referenceLevel < 1 || referenceLevel > GridSampler.MAX_LEVEL) {
+            throw new UsageException("invalid value for --reference-level: must lie in 1.." + GridSampler.MAX_LEVEL);
+        }
+        if (referenceDepth < 1 || referenceDepth > RenderOptions.MAX_DEPTH) {
+            throw new UsageException("invalid value for --reference-depth: must lie in 1.." + RenderOptions.MAX_DEPTH);
+        }
+        List<TradeoffStudy.Setting> list = new ArrayList<>();
+        if (settings != null && !settings.isEmpty()) {
+            for (String s : settings) {
+                list.add(TradeoffStudy.Setting.parse(s));
+            }
+        } else if (sweep.equals("full")) {
+            list.addAll(TradeoffStudy.fullSweep());
+        } else if (sweep.equals("quick")) {
+            list.addAll(TradeoffStudy.quickSweep());
+        } else {
+            throw new UsageException("invalid value for --sweep: expected full or quick, found '" + sweep + "'");
+        }
+        SceneReader reader = new SceneReader(SceneRegistry.withInstalledExtensions(TradeoffCommand.class.getClassLoader()));
+        List<Scene> read = new ArrayList<>();
+        for (Path p : scenes) {
+            read.add(reader.read(p));
+        }
+        try {
+            Files.createDirectories(out);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        System.setProperty("java.awt.headless", "true");
+        TradeoffStudy study = new TradeoffStudy(size[0], size[1], referenceLevel, referenceDepth, repeats, threads,
+                System.err).referenceCache(out, reuseReference);
+        List<TradeoffStudy.Result> all = new ArrayList<>();
+        for (int k = 0; k < read.size(); k++) {
+            String name = RenderCommand.baseName(scenes.get(k).getFileName().toString());
+            List<TradeoffStudy.Result> results = study.run(name, read.get(k), list);
+            all.addAll(results);
+            String title = String.format(Locale.ROOT, "%s, %dx%d: filtered PSNR against time", name, size[0], size[1]);
+            TradeoffStudy.writeChart(out.resolve("tradeoff-" + name + ".png"), results, title);
+            if (k == 0) {
+                TradeoffStudy.writeChart(out.resolve("tradeoff.png"), results, title);
+            }
+            // written after each scene, so that a long study leaves its finished part
+            TradeoffStudy.writeCsv(out.resolve("tradeoff.csv"), all);
+            TradeoffStudy.writeMarkdown(out.resolve("tradeoff.md"), all, header(size));
+        }
+        System.err.println("wrote " + out.resolve("tradeoff.csv") + ", " + out.resolve("tradeoff.md") + " and charts");
+        return Main.OK;
+    }
+
+    private String header(int[] size) {
+        return String.format(Locale.ROOT, "# Speed against accuracy%n%n%dx%d, %d threads; reference: %dx%d grid, depth %d, "
+                + "exact. Time: median of %d in-process renders after a warm-up, settings interleaved. PSNR after "
+                + "a 2x2 box filter; \"off\": some channel differs by more than 2/255.%n", size[0], size[1],
+                threads != null ? threads : Runtime.getRuntime().availableProcessors(), referenceLevel, referenceLevel,
+                referenceDepth, repeats);
+    }
+}

@@ -1,0 +1,420 @@
+package org.raja.cli;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import org.knowm.xchart.AnnotationText;
+import org.knowm.xchart.BitmapEncoder;
+import org.knowm.xchart.XYChart;
+import org.knowm.xchart.XYChartBuilder;
+import org.knowm.xchart.XYSeries;
+import org.knowm.xchart.style.markers.SeriesMarkers;
+import org.raja.renderer.AdaptiveSampler;
+import org.raja.renderer.BasicSampler;
+import org.raja.renderer.GridSampler;
+import org.raja.renderer.ImageComparison;
+import org.raja.renderer.RenderOptions;
+import org.raja.renderer.Renderer;
+import org.raja.renderer.Sampler;
+import org.raja.renderer.Scene;
+import org.raja.renderer.SobolSampler;
+import org.raja.renderer.TraceStatistics;
+
+/**
+ * The speed-for-accuracy study of {@code raja tradeoff}: renders a reference, then each
+ * setting of a sweep (timed in-process, median of repeats after a warm-up, the settings
+ * interleaved), compares it with the reference and writes a CSV, a markdown table and a
+ * chart of filtered PSNR against time with the Pareto front.
+ */
+final class TradeoffStudy {
+    /** PSNR plotted for images equal to the reference. */
+    static final double PSNR_CAP = 99;
+    /** Channel difference (in 1/255) beyond which a pixel counts as off. */
+    static final int OFF_TOLERANCE = 2;
+
+    /** One point of a sweep: a sampler, a depth and an accuracy. */
+    static final class Setting {
+        final String family;
+        final String sampler;
+        final int level;
+        final double threshold;
+        final int depth;
+        final double accuracy;
+
+        Setting(String family, String sampler, int level, double threshold, int depth, double accuracy) {
+            this.family = family;
+            this.sampler = sampler;
+            this.level = level;
+            this.threshold = threshold;
+            this.depth = depth;
+            this.accuracy = accuracy;
+            toSampler(); // validates
+        }
+
+        /**
+         * Parses {@code SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY]}, e.g.
+         * {@code adaptive:4:t0.1:d5:a1}; depth 5 and accuracy 1 by default.
+         */
+        static Setting parse(String spec) {
+            String[] t = spec.trim().split(":");
+            String s = t[0].toLowerCase(Locale.ROOT);
+            int level = s.equals("basic") ? 1 : s.equals("adaptive") ? 3 : 2;
+            double threshold = AdaptiveSampler.DEFAULT_THRESHOLD;
+            int depth = 5;
+            double accuracy = 1;
+            try {
+                for (int k = 1; k < t.length; k++) {
+                    String x = t[k].trim();
+                    if (x.startsWith("t")) {
+                        threshold = Double.parseDouble(x.substring(1));
+                    } else if (x.startsWith("d")) {
+                        depth = Integer.parseInt(x.substring(1));
+                    } else if (x.startsWith("a")) {
+                        accuracy = Double.parseDouble(x.substring(1));
+                    } else {
+                        level = Integer.parseInt(x);
+                    }
+                }
+                return new Setting(s, s, level, threshold, depth, accuracy);
+            } catch (IllegalArgumentException e) {
+                throw new UsageException("invalid setting '" + spec + "': " + e.getMessage()
+                        + " (expected SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY])");
+            }
+        }
+
+        Sampler toSampler() {
+            switch (sampler) {
+                case "basic":
+                    return BasicSampler.INSTANCE;
+                case "grid":
+                    return level == 1 ? BasicSampler.INSTANCE : new GridSampler(level);
+                case "adaptive":
+                    return new AdaptiveSampler(level, threshold);
+                case "sobol":
+                    return new SobolSampler(level);
+                default:
+                    throw new IllegalArgumentException("unknown sampler " + sampler);
+            }
+        }
+
+        String label() {
+            StringBuilder b = new StringBuilder(sampler);
+            if (!sampler.equals("basic")) {
+                b.append(' ').append(level);
+            }
+            if (sampler.equals("adaptive")) {
+                b.append(" t").append(fmt(threshold));
+            }
+            b.append(" d").append(depth).append(" acc ").append(fmt(accuracy));
+            return b.toString();
+        }
+    }
+
+    /** The measures of one setting on one scene. */
+    static final class Result {
+        final String scene;
+        final Setting setting;
+        final double medianSeconds;
+        final double minSeconds;
+        final ImageComparison comparison;
+        final TraceStatistics rays;
+        final long pixels;
+        boolean pareto;
+
+        Result(String scene, Setting setting, double medianSeconds, double minSeconds, ImageComparison comparison,
+                TraceStatistics rays, long pixels) {
+            this.scene = scene;
+            this.setting = setting;
+            this.medianSeconds = medianSeconds;
+            this.minSeconds = minSeconds;
+            this.comparison = comparison;
+            this.rays = rays;
+            this.pixels = pixels;
+        }
+
+        double plottedPsnr() {
+            return Math.min(PSNR_CAP, comparison.getFilteredPsnr());
+        }
+    }
+
+    /** The full sweep of issue 7: depth, accuracy, then samplers and levels. */
+    static List<Setting> fullSweep() {
+        List<Setting> l = new ArrayList<>();
+        for (int d : new int[] {1, 2, 3, 5, 8}) {
+            l.add(new Setting("depth", "basic", 1, 0, d, 1));
+        }
+        for (double a : new double[] {0, 4, 16}) {
+            l.add(new Setting("accuracy", "basic", 1, 0, 5, a));
+        }
+        for (int lv : new int[] {2, 3, 4}) {
+            l.add(new Setting("grid", "grid", lv, 0, 5, 1));
+        }
+        for (int lv : new int[] {2, 3, 4}) {
+            for (double t : new double[] {0.03, 0.1, 0.3}) {
+                l.add(new Setting("adaptive", "adaptive", lv, t, 5, 1));
+            }
+        }
+        for (int lv : new int[] {2, 4}) {
+            l.add(new Setting("sobol", "sobol", lv, 0, 5, 1));
+        }
+        return l;
+    }
+
+    /** A sweep of a few cheap settings, for tests and quick looks. */
+    static List<Setting> quickSweep() {
+        return Arrays.asList(new Setting("depth", "basic", 1, 0, 1, 1), new Setting("depth", "basic", 1, 0, 5, 1),
+                new Setting("grid", "grid", 2, 0, 5, 1), new Setting("adaptive", "adaptive", 2, 0.1, 5, 1),
+                new Setting("sobol", "sobol", 2, 0, 5, 1));
+    }
+
+    private final int width;
+    private final int height;
+    private final int referenceLevel;
+    private final int referenceDepth;
+    private final int repeats;
+    private final Integer threads;
+    private final PrintStream log;
+    private Path referenceDir;
+    private boolean reuseReference;
+
+    /**
+     * Writes each reference into a directory, and reads it back from there instead of
+     * rendering it again when {@code reuse} is set and the file exists.
+     */
+    TradeoffStudy referenceCache(Path dir, boolean reuse) {
+        this.referenceDir = dir;
+        this.reuseReference = reuse;
+        return this;
+    }
+
+    TradeoffStudy(int width, int height, int referenceLevel, int referenceDepth, int repeats, Integer threads,
+            PrintStream log) {
+        this.width = width;
+        this.height = height;
+        this.referenceLevel = referenceLevel;
+        this.referenceDepth = referenceDepth;
+        this.repeats = repeats;
+        this.threads = threads;
+        this.log = log;
+    }
+
+    private RenderOptions options(Sampler sampler, int depth, double accuracy) {
+        RenderOptions.Builder b = RenderOptions.builder().size(width, height).depth(depth).accuracy(accuracy)
+                .sampler(sampler);
+        if (threads != null) {
+            b.threads(threads);
+        }
+        return b.build();
+    }
+
+    /**
+     * Measures every setting on one scene.
+     *
+     * @param name the scene's name in the outputs
+     * @param scene the scene
+     * @param sweep the settings
+     * @return one result per setting, in sweep order, with the Pareto front marked
+     */
+    List<Result> run(String name, Scene scene, List<Setting> sweep) {
+        long t0 = System.nanoTime();
+        BufferedImage reference = null;
+        Path cached = referenceDir == null ? null : referenceDir.resolve(String.format(Locale.ROOT,
+                "reference-%s-%dx%d-a%d-d%d.png", name, width, height, referenceLevel, referenceDepth));
+        if (cached != null && reuseReference && Files.isRegularFile(cached)) {
+            try {
+                reference = javax.imageio.ImageIO.read(cached.toFile());
+            } catch (IOException e) {
+                throw new UncheckedIOException(e);
+            }
+            log.printf(Locale.ROOT, "%s: reference read from %s%n", name, cached);
+        }
+        if (reference == null || reference.getWidth() != width || reference.getHeight() != height) {
+            reference = new Renderer(options(new GridSampler(referenceLevel), referenceDepth, 0)).render(scene);
+            log.printf(Locale.ROOT, "%s: reference (grid %d, depth %d, exact) in %.1f s%n", name, referenceLevel,
+                    referenceDepth, (System.nanoTime() - t0) / 1e9);
+            if (cached != null) {
+                Renderer.writePng(reference, cached);
+            }
+        }
+        int n = sweep.size();
+        ImageComparison[] cmp = new ImageComparison[n];
+        TraceStatistics[] stats = new TraceStatistics[n];
+        double[][] times = new double[n][repeats];
+        for (int k = 0; k < n; k++) { // the warm-up render gives the image and the ray counts
+            Setting s = sweep.get(k);
+            stats[k] = new TraceStatistics();
+            BufferedImage img = new Renderer(options(s.toSampler(), s.depth, s.accuracy)).render(scene, stats[k]);
+            cmp[k] = ImageComparison.compare(reference, img, OFF_TOLERANCE);
+        }
+        for (int r = 0; r < repeats; r++) { // interleaved, so that load changes hit every setting
+            for (int k = 0; k < n; k++) {
+                Setting s = sweep.get(k);
+                Renderer renderer = new Renderer(options(s.toSampler(), s.depth, s.accuracy));
+                long a = System.nanoTime();
+                renderer.render(scene);
+                times[k][r] = (System.nanoTime() - a) / 1e9;
+            }
+        }
+        List<Result> out = new ArrayList<>();
+        for (int k = 0; k < n; k++) {
+            double[] t = times[k].clone();
+            Arrays.sort(t);
+            double median = t.length % 2 == 1 ? t[t.length / 2] : (t[t.length / 2 - 1] + t[t.length / 2]) / 2;
+            Result res = new Result(name, sweep.get(k), median, t[0], cmp[k], stats[k], (long) width * height);
+            out.add(res);
+            log.printf(Locale.ROOT, "%s: %-32s %8.3f s  %s%n", name, res.setting.label(), median, cmp[k]);
+        }
+        markPareto(out);
+        return out;
+    }
+
+    /** Marks the results no other result beats in both time and PSNR. */
+    static void markPareto(List<Result> results) {
+        for (Result a : results) {
+            a.pareto = true;
+            for (Result b : results) {
+                if (b != a && b.medianSeconds <= a.medianSeconds && b.plottedPsnr() >= a.plottedPsnr()
+                        && (b.medianSeconds < a.medianSeconds || b.plottedPsnr() > a.plottedPsnr())) {
+                    a.pareto = false;
+                    break;
+                }
+            }
+        }
+    }
+
+    static final String CSV_HEADER = "scene,setting,family,sampler,level,threshold,depth,accuracy,median_s,min_s,"
+            + "filtered_psnr_db,max_error,share_off_2,rays_total,rays_primary,rays_per_pixel,pareto";
+
+    static void writeCsv(Path file, List<Result> results) {
+        StringBuilder b = new StringBuilder(CSV_HEADER).append('\n');
+        for (Result r : results) {
+            Setting s = r.setting;
+            b.append(String.join(",", r.scene, s.label(), s.family, s.sampler, Integer.toString(s.level),
+                    s.sampler.equals("adaptive") ? fmt(s.threshold) : "", Integer.toString(s.depth), fmt(s.accuracy),
+                    String.format(Locale.ROOT, "%.4f", r.medianSeconds), String.format(Locale.ROOT, "%.4f", r.minSeconds),
+                    psnr(r.comparison.getFilteredPsnr()), Integer.toString(r.comparison.getMaxDifference()),
+                    String.format(Locale.ROOT, "%.5f", r.comparison.getShareOff()),
+                    Long.toString(r.rays.getTotal()), Long.toString(r.rays.getPrimary()),
+                    String.format(Locale.ROOT, "%.2f", (double) r.rays.getTotal() / r.pixels),
+                    Boolean.toString(r.pareto))).append('\n');
+        }
+        write(file, b.toString());
+    }
+
+    /** Reads back the results of {@link #writeCsv} (for redrawing the charts). */
+    static List<Result> readCsv(Path file) {
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(file, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        if (lines.isEmpty() || !lines.get(0).equals(CSV_HEADER)) {
+            throw new UsageException(file + " is not a tradeoff.csv of this version");
+        }
+        List<Result> out = new ArrayList<>();
+        for (String line : lines.subList(1, lines.size())) {
+            String[] f = line.split(",", -1);
+            Setting s = new Setting(f[2], f[3], Integer.parseInt(f[4]),
+                    f[5].isEmpty() ? 0 : Double.parseDouble(f[5]), Integer.parseInt(f[6]), Double.parseDouble(f[7]));
+            TraceStatistics rays = new TraceStatistics();
+            Result r = new Result(f[0], s, Double.parseDouble(f[8]), Double.parseDouble(f[9]),
+                    ImageComparison.of(f[10].equals("inf") ? Double.POSITIVE_INFINITY : Double.parseDouble(f[10]),
+                            Integer.parseInt(f[11]), Double.parseDouble(f[12])), rays, 1);
+            r.pareto = Boolean.parseBoolean(f[16]);
+            out.add(r);
+        }
+        return out;
+    }
+
+    static void writeMarkdown(Path file, List<Result> results, String header) {
+        StringBuilder b = new StringBuilder(header);
+        String scene = null;
+        for (Result r : results) {
+            if (!r.scene.equals(scene)) {
+                scene = r.scene;
+                b.append("\n## ").append(scene).append("\n\n")
+                        .append("| setting | median time (s) | filtered PSNR (dB) | max error | pixels off > 2/255 "
+                                + "| rays per pixel | Pareto |\n")
+                        .append("|---|---:|---:|---:|---:|---:|:---:|\n");
+            }
+            b.append(String.format(Locale.ROOT, "| %s | %.3f | %s | %d | %.2f%% | %.1f | %s |%n", r.setting.label(),
+                    r.medianSeconds, psnr(r.comparison.getFilteredPsnr()), r.comparison.getMaxDifference(),
+                    100 * r.comparison.getShareOff(), (double) r.rays.getTotal() / r.pixels, r.pareto ? "**yes**" : ""));
+        }
+        write(file, b.toString());
+    }
+
+    /** Draws filtered PSNR against time (logarithmic) for one scene, the Pareto front as a line. */
+    static void writeChart(Path file, List<Result> results, String title) {
+        XYChart chart = new XYChartBuilder().width(900).height(600).title(title).xAxisTitle("median render time (s)")
+                .yAxisTitle("filtered PSNR against the reference (dB)").build();
+        double lo = results.stream().mapToDouble(r -> r.medianSeconds).min().orElse(1);
+        double hi = results.stream().mapToDouble(r -> r.medianSeconds).max().orElse(1);
+        chart.getStyler().setXAxisLogarithmic(lo > 0 && hi / lo > 10); // a log axis needs a decade for its ticks
+        chart.getStyler().setMarkerSize(9);
+        chart.getStyler().setLegendPosition(org.knowm.xchart.style.Styler.LegendPosition.InsideSE);
+        for (String family : new String[] {"depth", "accuracy", "grid", "adaptive", "sobol"}) {
+            List<Double> x = new ArrayList<>();
+            List<Double> y = new ArrayList<>();
+            for (Result r : results) {
+                if (r.setting.family.equals(family)) {
+                    x.add(r.medianSeconds);
+                    y.add(r.plottedPsnr());
+                }
+            }
+            if (!x.isEmpty()) {
+                XYSeries s = chart.addSeries(family.equals("depth") ? "basic, depth sweep"
+                        : family.equals("accuracy") ? "basic, accuracy sweep" : family, x, y);
+                s.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
+            }
+        }
+        List<Result> front = new ArrayList<>();
+        for (Result r : results) {
+            if (r.pareto) {
+                front.add(r);
+            }
+        }
+        front.sort((a, b) -> Double.compare(a.medianSeconds, b.medianSeconds));
+        if (!front.isEmpty()) {
+            XYSeries s = chart.addSeries("Pareto front", front.stream().mapToDouble(r -> r.medianSeconds).toArray(),
+                    front.stream().mapToDouble(Result::plottedPsnr).toArray());
+            s.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Line);
+            s.setMarker(SeriesMarkers.NONE);
+            for (Result r : front) {
+                chart.addAnnotation(new AnnotationText(r.setting.label().replace(" d5 acc 1", ""), r.medianSeconds,
+                        r.plottedPsnr() + 0.015 * (front.get(front.size() - 1).plottedPsnr() - front.get(0).plottedPsnr() + 1),
+                        false));
+            }
+        }
+        try {
+            BitmapEncoder.saveBitmap(chart, file.toString(), BitmapEncoder.BitmapFormat.PNG);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    private static void write(Path file, String text) {
+        try {
+            Files.write(file, text.getBytes(StandardCharsets.UTF_8));
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    static String psnr(double v) {
+        return Double.isInfinite(v) ? "inf" : String.format(Locale.ROOT, "%.2f", v);
+    }
+
+    static String fmt(double v) {
+        return v == Math.rint(v) && Math.abs(v) < 1e9 ? Long.toString((long) v) : Double.toString(v);
+    }
+}
