@@ -37,33 +37,34 @@ time_cmd() {
   done
 }
 
-raja() { java ${RAJA_JAVA_OPTS:--Xmx4g} -jar "$jar" render "$@" -q; }
+# /usr/bin/time runs programs, not shell functions: spell the command out.
+raja=(java ${RAJA_JAVA_OPTS:--Xmx4g} -jar "$jar" render -q)
 
 tr="$shared/scenes/original/transparency.raj"
-time_cmd "raja transparency 1920x1440 a2" raja "$tr" -r 1920x1440 -a 2 -o "$work/a.png"
-time_cmd "raja transparency 1920x1440" raja "$tr" -r 1920x1440 -o "$work/a.png"
-time_cmd "raja transparency 1280x960" raja "$tr" -r 1280x960 -o "$work/a.png"
-time_cmd "raja transparency 1920x1440 threads1" raja "$tr" -r 1920x1440 --threads 1 -o "$work/a.png"
-time_cmd "raja transparency 1920x1440 threads2" raja "$tr" -r 1920x1440 --threads 2 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440 a2" "${raja[@]}" "$tr" -r 1920x1440 -a 2 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440" "${raja[@]}" "$tr" -r 1920x1440 -o "$work/a.png"
+time_cmd "raja transparency 1280x960" "${raja[@]}" "$tr" -r 1280x960 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440 threads1" "${raja[@]}" "$tr" -r 1920x1440 --threads 1 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440 threads2" "${raja[@]}" "$tr" -r 1920x1440 --threads 2 -o "$work/a.png"
 
 sizes="10 32 100 300 1000"
 [ "$quick" = 1 ] && sizes="10 100"
 for n in $sizes; do
   [ "$n" -gt "$gridmax" ] && continue
   python3 "$shared/bench/gen_grid.py" "$n" > "$work/grid$n.raj"
-  time_cmd "raja grid N=$n 320x240" raja "$work/grid$n.raj" -r 320x240 -o "$work/g.png"
+  time_cmd "raja grid N=$n 320x240" "${raja[@]}" "$work/grid$n.raj" -r 320x240 -o "$work/g.png"
 done
 
 if command -v povray >/dev/null 2>&1; then
-  pov() { povray "$@" -D +WT2 -GA +FN >/dev/null 2>&1; }
+  pov=(povray -D +WT2 -GA +FN)
   cp "$shared/bench/transparency.pov" "$work/"
-  time_cmd "povray transparency 1920x1440" pov "+I$work/transparency.pov" "+O$work/p.png" +W1920 +H1440
-  time_cmd "povray transparency 1920x1440 a2" pov "+I$work/transparency.pov" "+O$work/p.png" +W1920 +H1440 +A0.0 +AM1 +R2
+  time_cmd "povray transparency 1920x1440" "${pov[@]}" "+I$work/transparency.pov" "+O$work/p.png" +W1920 +H1440
+  time_cmd "povray transparency 1920x1440 a2" "${pov[@]}" "+I$work/transparency.pov" "+O$work/p.png" +W1920 +H1440 +A0.0 +AM1 +R2
   for n in $sizes; do
     [ "$n" -gt "$gridmax" ] && continue
     [ "$n" -gt 300 ] && continue
     python3 "$shared/bench/gen_grid_pov.py" "$n" > "$work/grid$n.pov"
-    time_cmd "povray grid N=$n 320x240" pov "+I$work/grid$n.pov" "+O$work/p.png" +W320 +H240
+    time_cmd "povray grid N=$n 320x240" "${pov[@]}" "+I$work/grid$n.pov" "+O$work/p.png" +W320 +H240
   done
 else
   echo "(POV-Ray not installed: apt-get install povray for the side-by-side figures)" >&2

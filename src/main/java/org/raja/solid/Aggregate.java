@@ -19,7 +19,8 @@ import org.raja.shape.IntersectionState;
 public final class Aggregate implements Solid {
     private final Solid[] solids;
     private final DirectedGraph<Solid> priorities;
-    private final boolean[] over; // over[a * n + b]: a >> b
+    // The edges a >> b as keys a * n + b: priorities are few, members may be millions.
+    private final java.util.Set<Long> over;
     private final String label;
     private final MemberIndex index;
     private final long leaves;
@@ -45,7 +46,7 @@ public final class Aggregate implements Solid {
                 throw new IllegalArgumentException(describe(i) + " appears twice in the aggregate");
             }
         }
-        this.over = new boolean[n * n];
+        this.over = new java.util.HashSet<>();
         for (DirectedGraph.Edge<Solid> e : priorities.getEdges()) {
             Integer a = position.get(e.getMajor());
             Integer b = position.get(e.getMinor());
@@ -53,7 +54,7 @@ public final class Aggregate implements Solid {
                 Solid stranger = a == null ? e.getMajor() : e.getMinor();
                 throw new IllegalArgumentException("priority names " + stranger + ", which is not a member of the aggregate");
             }
-            over[a * n + b] = true;
+            over.add((long) a * n + b);
         }
         Bounds[] bounds = new Bounds[n];
         long l = 0;
@@ -90,7 +91,7 @@ public final class Aggregate implements Solid {
     }
 
     private boolean over(int a, int b) {
-        return over[a * solids.length + b];
+        return !over.isEmpty() && over.contains((long) a * solids.length + b);
     }
 
     /**
