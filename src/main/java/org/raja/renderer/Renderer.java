@@ -364,7 +364,7 @@ public final class Renderer {
         List<TraceContext> contexts = new ArrayList<>();
         int threads = Math.max(1, Math.min(options.getThreads(), (w * h + TILE * TILE - 1) / (TILE * TILE)));
         for (int t = 0; t < threads; t++) {
-            contexts.add(new TraceContext());
+            contexts.add(null); // each render thread allocates its own (see runTiles)
         }
         // A progressive sampler fills the window coarse to fine, on grids of the window;
         // every pixel is still computed from its position in the full image alone.
@@ -447,7 +447,9 @@ public final class Renderer {
         long t2 = System.nanoTime();
         TraceStatistics traced = new TraceStatistics();
         for (TraceContext ctx : contexts) {
-            traced.add(ctx.getStatistics());
+            if (ctx != null) {
+                traced.add(ctx.getStatistics());
+            }
         }
         rs.record(t1 - t0, t2 - t1, (long) w * h, threads, traced, heapPeak.get());
     }
@@ -465,9 +467,18 @@ public final class Renderer {
         AtomicReference<Throwable> failure = new AtomicReference<>();
         Runnable[] workers = new Runnable[contexts.size()];
         for (int t = 0; t < workers.length; t++) {
-            TraceContext ctx = contexts.get(t);
+            int slot = t;
             workers[t] = () -> {
                 try {
+                    // The per-thread state is allocated by the thread that uses it, in its own
+                    // allocation buffer: contexts allocated side by side by one thread shared
+                    // cache lines, and the threads' counters and stack tops wrote over each
+                    // other's lines on every ray (false sharing).
+                    TraceContext ctx = contexts.get(slot);
+                    if (ctx == null) {
+                        ctx = new TraceContext();
+                        contexts.set(slot, ctx);
+                    }
                     for (int c = next.getAndIncrement(); c < columns && failure.get() == null && !cancel.get();
                             c = next.getAndIncrement()) {
                         job.run(ctx, c);
