@@ -30,7 +30,14 @@ public final class Main {
      * @return the exit code
      */
     public static int run(String... args) {
-        return commandLine().execute(args);
+        try {
+            return commandLine().execute(args);
+        } catch (OutOfMemoryError e) {
+            // Errors bypass picocli's handlers: report this one plainly, without a trace.
+            System.err.println("raja: out of memory (the JVM's heap is " + (Runtime.getRuntime().maxMemory() >> 20)
+                    + " MB; raise it with -Xmx, e.g. RAJA_JAVA_OPTS=-Xmx8g ./raja ..., or use a smaller scene or image)");
+            return FAILURE;
+        }
     }
 
     /** @return the configured picocli command line */
