@@ -199,8 +199,8 @@ public final class AdvancedRayTracer {
             double cosI = Math.min(1, Math.abs(s));
             // cos²θt = 1 - k² sin²θi, written so that it keeps its digits at grazing incidence.
             double cos2T = (1 - k) * (1 + k) + k * k * cosI * cosI;
-            double r = cos2T >= 0 && Double.isFinite(k) ? fresnel(cosI, Math.sqrt(cos2T), ni, nt) : Double.NaN;
             double cosT = cos2T >= 0 ? Math.sqrt(cos2T) : 0;
+            double r = cos2T >= 0 && Double.isFinite(k) ? fresnel(cosI, cosT, ni, nt) : Double.NaN;
             if (!(r >= 0 && r <= 1)) {
                 // Total internal reflection (or an index that admits no refracted ray).
                 rr += tr;
