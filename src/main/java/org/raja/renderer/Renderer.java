@@ -384,6 +384,7 @@ public final class Renderer {
         }
         long all = total;
         int tileCount = allTiles;
+        boolean blocks = top == 1;
         AtomicLong done = new AtomicLong();
         AtomicInteger tilesDone = new AtomicInteger();
         AtomicLong heapPeak = new AtomicLong();
@@ -411,25 +412,41 @@ public final class Renderer {
                 int gx1 = Math.min(gw, gx0 + TILE);
                 int gy1 = Math.min(gh, gy0 + TILE);
                 long count = 0;
-                for (int gy = gy0; gy < gy1; gy++) {
-                    int j = gy * pass;
-                    for (int gx = gx0; gx < gx1; gx++) {
+                if (blocks) {
+                    // One pass: the sampler fills the tile as a block, and may share rays
+                    // between its pixels.
+                    Sampler.CoverageTracer ct = (x, y, acc) -> {
                         if (cancel.get()) {
                             throw new CancellationException("render cancelled");
                         }
-                        int i = gx * pass;
-                        count++;
-                        if (!first && i % (2 * pass) == 0 && j % (2 * pass) == 0) {
-                            continue; // computed in a coarser pass
-                        }
-                        long s0 = samples[0];
                         long h0 = ctx.getPrimaryHits();
-                        sampler.pixel(ox + i, oy + j, fw, fh, st, c);
-                        long n = samples[0] - s0;
-                        float alpha = n == 0 ? 0f : (float) ((double) (ctx.getPrimaryHits() - h0) / n);
-                        for (int bj = j; bj < Math.min(h, j + pass); bj++) {
-                            for (int bi = i; bi < Math.min(w, i + pass); bi++) {
-                                sink.set(bj * w + bi, c, alpha);
+                        tracer.trace(camera.ray(x, y), ctx, acc);
+                        return ctx.getPrimaryHits() != h0;
+                    };
+                    sampler.block(ox + gx0, oy + gy0, ox + gx1, oy + gy1, fw, fh, ct,
+                            (i, j, colour, alpha) -> sink.set((j - oy) * w + (i - ox), colour, alpha));
+                    count = (long) (gx1 - gx0) * (gy1 - gy0);
+                } else {
+                    for (int gy = gy0; gy < gy1; gy++) {
+                        int j = gy * pass;
+                        for (int gx = gx0; gx < gx1; gx++) {
+                            if (cancel.get()) {
+                                throw new CancellationException("render cancelled");
+                            }
+                            int i = gx * pass;
+                            count++;
+                            if (!first && i % (2 * pass) == 0 && j % (2 * pass) == 0) {
+                                continue; // computed in a coarser pass
+                            }
+                            long s0 = samples[0];
+                            long h0 = ctx.getPrimaryHits();
+                            sampler.pixel(ox + i, oy + j, fw, fh, st, c);
+                            long n = samples[0] - s0;
+                            float alpha = n == 0 ? 0f : (float) ((double) (ctx.getPrimaryHits() - h0) / n);
+                            for (int bj = j; bj < Math.min(h, j + pass); bj++) {
+                                for (int bi = i; bi < Math.min(w, i + pass); bi++) {
+                                    sink.set(bj * w + bi, c, alpha);
+                                }
                             }
                         }
                     }

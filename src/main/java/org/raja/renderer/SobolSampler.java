@@ -14,8 +14,7 @@ public final class SobolSampler implements Sampler {
     public static final int MAX_LEVEL = 64;
 
     private final int level;
-    private final double[] xs;
-    private final double[] ys;
+    private final SobolPoints points;
 
     /**
      * @param level rays per pixel side (L² rays per pixel), from 1 to {@link #MAX_LEVEL}
@@ -26,15 +25,7 @@ public final class SobolSampler implements Sampler {
             throw new IllegalArgumentException("sobol level must lie in 1.." + MAX_LEVEL + ", was " + level);
         }
         this.level = level;
-        int n = level * level;
-        xs = new double[n];
-        ys = new double[n];
-        SobolSequenceGenerator g = new SobolSequenceGenerator(2);
-        for (int k = 0; k < n; k++) {
-            double[] p = g.nextVector();
-            xs[k] = p[0];
-            ys[k] = p[1];
-        }
+        points = new SobolPoints(level * level);
     }
 
     /** @return rays per pixel side */
@@ -47,32 +38,13 @@ public final class SobolSampler implements Sampler {
         out[0] = 0;
         out[1] = 0;
         out[2] = 0;
-        long h = mix(((long) i << 32) ^ (j & 0xffffffffL));
-        double ox = (h >>> 11) * 0x1.0p-53;
-        double oy = (mix(h) >>> 11) * 0x1.0p-53;
-        for (int k = 0; k < xs.length; k++) {
-            double u = xs[k] + ox;
-            double v = ys[k] + oy;
-            if (u >= 1) {
-                u -= 1;
-            }
-            if (v >= 1) {
-                v -= 1;
-            }
-            tracer.trace((i + u) / width, (j + v) / height, out);
-        }
-        double n = xs.length;
+        double[] shift = new double[2];
+        SobolPoints.shift(i, j, shift);
+        int n = points.size();
+        points.trace(0, n, i, j, width, height, shift, tracer, out);
         out[0] /= n;
         out[1] /= n;
         out[2] /= n;
-    }
-
-    /** SplitMix64's finaliser. */
-    private static long mix(long z) {
-        z += 0x9e3779b97f4a7c15L;
-        z = (z ^ (z >>> 30)) * 0xbf58476d1ce4e5b9L;
-        z = (z ^ (z >>> 27)) * 0x94d049bb133111ebL;
-        return z ^ (z >>> 31);
     }
 
     @Override
