@@ -48,29 +48,40 @@ final class RenderCommand implements Callable<Integer> {
             description = "maximum depth of the ray tree (default: ${DEFAULT-VALUE})")
     private int depth;
 
-    @Option(names = {"-a", "--antialias"}, paramLabel = "LEVEL", defaultValue = "0",
-            description = "naive supersampling: LEVEL x LEVEL rays per pixel; 0 is one ray (default: ${DEFAULT-VALUE})")
-    private int level;
+    @Option(names = {"-a", "--antialias"}, paramLabel = "LEVEL",
+            description = "supersampling level: LEVEL x LEVEL rays per pixel (the most, for adaptive); alone, the "
+                    + "original's naive grid (0 or 1: one ray); without -a or --sampler: --sampler adaptive -a "
+                    + DEFAULT_ADAPTIVE_LEVEL)
+    private Integer level;
 
     @Option(names = {"-D", "--diadic"}, description = "diadic sampler: coarse-to-fine order, same image as -a 0 (overrides -a)")
     private boolean diadic;
 
+    /**
+     * The level of the default sampler, adaptive: the knee of the speed-for-accuracy front
+     * measured in docs/tradeoff.md (the last setting before the decibels gained per doubling of
+     * time fall by half).
+     */
+    static final int DEFAULT_ADAPTIVE_LEVEL = 4;
+
     // --- samplers (issue 7): --sampler and --threshold; -a alone stays the grid, -D diadic ---
     @Option(names = "--sampler", paramLabel = "basic|grid|diadic|adaptive|sobol",
-            description = "how pixels are sampled: basic (1 ray), grid (-a x -a rays), diadic (basic, coarse to fine), "
-                    + "adaptive (corners and centre, cut up to -a levels where they differ by more than --threshold; "
-                    + "-a 0 means 3) or sobol (-a x -a quasi-random rays, rotated per pixel; -a 0 means 2) "
-                    + "(default: grid with -a, else basic)")
+            description = "how pixels are sampled: basic (1 ray, the original's default), grid (-a x -a rays), "
+                    + "diadic (basic, coarse to fine), adaptive (1 jittered ray per pixel, up to -a x -a Sobol rays "
+                    + "where neighbouring samples differ by more than --threshold; -a 0 means "
+                    + DEFAULT_ADAPTIVE_LEVEL + ") or sobol (-a x -a quasi-random rays, rotated per pixel; -a 0 means 2) "
+                    + "(default: grid with -a, else adaptive)")
     private String samplerName;
 
     @Option(names = "--threshold", paramLabel = "T",
-            description = "adaptive sampler: the largest channel difference (0 to 1) a square keeps uncut (default: "
-                    + AdaptiveSampler.DEFAULT_THRESHOLD + ")")
+            description = "adaptive sampler: the largest channel difference (0 to 1) between samples that needs no "
+                    + "more rays (default: " + AdaptiveSampler.DEFAULT_THRESHOLD + ")")
     private Double threshold;
 
     private Sampler selectSampler() {
+        int level = this.level == null ? 0 : this.level;
         String name = samplerName != null ? samplerName.trim().toLowerCase(java.util.Locale.ROOT)
-                : diadic ? "diadic" : level == 0 ? "basic" : "grid";
+                : diadic ? "diadic" : this.level == null ? "adaptive" : level <= 1 ? "basic" : "grid";
         if (threshold != null && !name.equals("adaptive")) {
             throw new UsageException("--threshold applies to --sampler adaptive only");
         }
@@ -96,7 +107,7 @@ final class RenderCommand implements Callable<Integer> {
                     throw new UsageException("invalid value for -a: the adaptive level must be at most "
                             + AdaptiveSampler.MAX_LEVEL + ", was " + level);
                 }
-                return new AdaptiveSampler(level == 0 ? 3 : level, t);
+                return new AdaptiveSampler(level == 0 ? DEFAULT_ADAPTIVE_LEVEL : level, t);
             case "sobol":
                 return new SobolSampler(level == 0 ? 2 : level);
             default:
@@ -276,6 +287,7 @@ final class RenderCommand implements Callable<Integer> {
     }
 
     private RenderOptions options(int[] size) {
+        int level = this.level == null ? 0 : this.level;
         if (level < 0) {
             throw new UsageException("invalid value for -a: the supersampling level must be 0 or more, was " + level);
         }

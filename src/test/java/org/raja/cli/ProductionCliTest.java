@@ -37,7 +37,7 @@ class ProductionCliTest {
 
     private int[] full(int level) {
         Scene s = SceneReader.standard().read(CSG);
-        RenderOptions.Builder b = RenderOptions.builder().size(67, 45);
+        RenderOptions.Builder b = RenderCommandTest.cli().size(67, 45); // the command line's default sampler
         if (level > 0) {
             b.sampler(new GridSampler(level));
         }
@@ -104,7 +104,8 @@ class ProductionCliTest {
 
     @Test
     void statsArePrintedOnStandardError() {
-        Run r = run("render", CSG.toString(), "-q", "--stats", "-r", "40x30", "-o", dir.resolve("s.png").toString());
+        Run r = run("render", CSG.toString(), "-q", "--stats", "--sampler", "basic", "-r", "40x30", "-o",
+                dir.resolve("s.png").toString());
         assertEquals(0, r.code(), r.err());
         for (String word : new String[] {"parse", "build", "render", "rays", "primary 1,200", "rays/s", "peak heap"}) {
             assertTrue(r.err().contains(word), word + " in:\n" + r.err());

@@ -25,6 +25,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.raja.cli.MainTest.Run;
 import org.raja.io.SceneReader;
+import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.BasicSampler;
 import org.raja.renderer.DiadicSampler;
 import org.raja.renderer.GridSampler;
@@ -55,6 +56,15 @@ class RenderCommandTest {
         BufferedImage image = ImageIO.read(p.toFile());
         assertNotNull(image, "not a readable image: " + p);
         return image;
+    }
+
+    /**
+     * The library's options with the command line's default sampler (adaptive, level 4): the
+     * library's own default stays the original's basic sampler.
+     */
+    static RenderOptions.Builder cli() {
+        return RenderOptions.builder()
+                .sampler(new AdaptiveSampler(RenderCommand.DEFAULT_ADAPTIVE_LEVEL, AdaptiveSampler.DEFAULT_THRESHOLD));
     }
 
     /** The pixels the library gives for these options (the command line must give the same). */
@@ -104,8 +114,8 @@ class RenderCommandTest {
         BufferedImage image = readPng(out);
         assertEquals(64, image.getWidth());
         assertEquals(48, image.getHeight());
-        assertArrayEquals(expected(nested, RenderOptions.builder().size(64, 48)), pixels(image),
-                "the library's image with the defaults: depth 5, accuracy 1, basic sampler");
+        assertArrayEquals(expected(nested, cli().size(64, 48)), pixels(image),
+                "the library's image with the command line's defaults: depth 5, accuracy 1, adaptive 4");
         assertEquals(List.of(out), filesIn(dir), "no temporary file is left behind");
     }
 
@@ -118,7 +128,7 @@ class RenderCommandTest {
         BufferedImage image = readPng(out);
         assertEquals(40, image.getWidth());
         assertEquals(30, image.getHeight());
-        assertArrayEquals(expected(nested, RenderOptions.builder().size(40, 30).depth(2)), pixels(image));
+        assertArrayEquals(expected(nested, cli().size(40, 30).depth(2)), pixels(image));
     }
 
     @Test
@@ -144,7 +154,7 @@ class RenderCommandTest {
         assertEquals(24, image.getHeight());
         Scene embedded = SceneReader.standard().read(RenderCommand.defaultSceneText(), RenderCommand.DEFAULT_SCENE);
         int[] px = pixels(image);
-        assertArrayEquals(expected(embedded, RenderOptions.builder().size(32, 24)), px);
+        assertArrayEquals(expected(embedded, cli().size(32, 24)), px);
         assertTrue(Arrays.stream(px).distinct().count() > 10, "a real picture, not a blank");
     }
 
@@ -181,7 +191,8 @@ class RenderCommandTest {
         Path basic = dir.resolve("basic.png");
         Path diadic = dir.resolve("diadic.png");
         Path both = dir.resolve("both.png");
-        assertEquals(0, render(NESTED.toString(), "-o", basic.toString(), "-r", "48x36", "-q").code());
+        assertEquals(0, render(NESTED.toString(), "-o", basic.toString(), "-r", "48x36", "-q", "--sampler", "basic")
+                .code());
         Run r = render(NESTED.toString(), "-o", diadic.toString(), "-r", "48x36", "-q", "-D");
         assertEquals(0, r.code(), r::toString);
         Run r2 = render(NESTED.toString(), "-o", both.toString(), "-r", "48x36", "-q", "-D", "-a", "3");
@@ -197,7 +208,7 @@ class RenderCommandTest {
         Path out = dir.resolve("exact.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "-e");
         assertEquals(0, r.code(), r::toString);
-        assertArrayEquals(expected(nested, RenderOptions.builder().size(32, 24).accuracy(0)), pixels(readPng(out)));
+        assertArrayEquals(expected(nested, cli().size(32, 24).accuracy(0)), pixels(readPng(out)));
         Path both = dir.resolve("exact2.png");
         assertEquals(0, render(NESTED.toString(), "-o", both.toString(), "-r", "32x24", "-q", "-e", "--accuracy", "5")
                 .code());
@@ -209,7 +220,7 @@ class RenderCommandTest {
         Path out = dir.resolve("acc.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "--accuracy", "0.5");
         assertEquals(0, r.code(), r::toString);
-        assertArrayEquals(expected(nested, RenderOptions.builder().size(32, 24).accuracy(0.5)), pixels(readPng(out)));
+        assertArrayEquals(expected(nested, cli().size(32, 24).accuracy(0.5)), pixels(readPng(out)));
     }
 
     @Test
@@ -217,7 +228,7 @@ class RenderCommandTest {
         Path out = dir.resolve("t1.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "--threads", "1");
         assertEquals(0, r.code(), r::toString);
-        assertArrayEquals(expected(nested, RenderOptions.builder().size(32, 24)), pixels(readPng(out)));
+        assertArrayEquals(expected(nested, cli().size(32, 24)), pixels(readPng(out)));
     }
 
     @Test
@@ -226,7 +237,7 @@ class RenderCommandTest {
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "-d", "3");
         assertEquals(0, r.code(), r::toString);
         int[] px = pixels(readPng(out));
-        assertArrayEquals(expected(nested, RenderOptions.builder().size(32, 24).depth(3)), px);
+        assertArrayEquals(expected(nested, cli().size(32, 24).depth(3)), px);
         Path one = dir.resolve("d1.png");
         assertEquals(0, render(NESTED.toString(), "-o", one.toString(), "-r", "32x24", "-q", "-d", "1").code());
         assertFalse(Arrays.equals(px, pixels(readPng(one))), "depth 1 has no reflection or refraction");
