@@ -7,6 +7,9 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
@@ -19,9 +22,11 @@ import picocli.CommandLine.Parameters;
 
 /**
  * {@code raja tradeoff}: measures the trade of speed for accuracy. For each scene it renders
- * a reference (16x16 grid, depth 16, exact by default), then a sweep of depths, accuracies,
- * samplers and levels, and writes {@code tradeoff.csv}, {@code tradeoff.md} and one chart
- * per scene ({@code tradeoff.png} for the first, {@code tradeoff-SCENE.png} for each).
+ * a reference (16x16 grid, depth 16, exact by default; a cost guard lowers the depth when a probe
+ * estimates the reference over {@code --reference-budget}, see {@link ReferenceGuard}), then a
+ * sweep of depths, accuracies, samplers and levels, and writes {@code tradeoff.csv},
+ * {@code tradeoff.md} and one chart per scene ({@code tradeoff.png} for the first,
+ * {@code tradeoff-SCENE.png} for each).
  */
 @Command(versionProvider = RajaCommand.Version.class, name = "tradeoff", mixinStandardHelpOptions = true,
         description = {"Measures speed against accuracy: renders a high-quality reference of each scene, then a "
@@ -60,11 +65,26 @@ final class TradeoffCommand implements Callable<Integer> {
     private int referenceLevel;
 
     @Option(names = "--reference-depth", paramLabel = "D", defaultValue = "16",
-            description = "depth of the reference, rendered exact (default: ${DEFAULT-VALUE})")
+            description = "depth of the reference, the most it is rendered at: the cost guard may lower it "
+                    + "(default: ${DEFAULT-VALUE})")
     private int referenceDepth;
 
+    @Option(names = "--reference-accuracy", paramLabel = "X", defaultValue = "0",
+            description = "cut-level factor of the reference, as render --accuracy; 0 is exact "
+                    + "(default: ${DEFAULT-VALUE})")
+    private double referenceAccuracy;
+
+    @Option(names = "--reference-budget", paramLabel = "SECONDS", defaultValue = "600",
+            description = "cost guard: a 16x12 probe estimates the reference's time, and its depth is lowered one "
+                    + "step at a time until the estimate fits these seconds (or depth 1); the depth used is logged "
+                    + "and in tradeoff.md and the reference's file name; 0 disables the guard "
+                    + "(default: ${DEFAULT-VALUE})")
+    private double referenceBudget;
+
     @Option(names = "--reuse-reference",
-            description = "read the reference from DIR/reference-SCENE-WxH-aL-dD.png when it exists (it is always written there)")
+            description = "read the reference from DIR/reference-SCENE-WxH-aL-dD[-accX].png when it exists (it is "
+                    + "always written there): first at the requested depth, without a probe; else the guard "
+                    + "chooses the depth and that depth's file is read, or rendered")
     private boolean reuseReference;
 
     @Option(names = "--redraw", description = "render nothing: redraw the charts from DIR/tradeoff.csv")
@@ -111,6 +131,14 @@ final class TradeoffCommand implements Callable<Integer> {
         if (referenceDepth < 1 || referenceDepth > RenderOptions.MAX_DEPTH) {
             throw new UsageException("invalid value for --reference-depth: must lie in 1.." + RenderOptions.MAX_DEPTH);
         }
+        if (!(referenceAccuracy >= 0) || Double.isInfinite(referenceAccuracy)) {
+            throw new UsageException("invalid value for --reference-accuracy: must be a finite number, at least 0 "
+                    + "(0: exact), was " + TradeoffStudy.plain(referenceAccuracy));
+        }
+        if (!(referenceBudget >= 0) || Double.isInfinite(referenceBudget)) {
+            throw new UsageException("invalid value for --reference-budget: must be a finite number of seconds, at "
+                    + "least 0 (0: no cost guard), was " + TradeoffStudy.plain(referenceBudget));
+        }
         List<TradeoffStudy.Setting> list = new ArrayList<>();
         if (settings != null && !settings.isEmpty()) {
             for (String s : settings) {
@@ -134,8 +162,8 @@ final class TradeoffCommand implements Callable<Integer> {
             throw new UncheckedIOException(e);
         }
         System.setProperty("java.awt.headless", "true");
-        TradeoffStudy study = new TradeoffStudy(size[0], size[1], referenceLevel, referenceDepth, repeats, threads,
-                System.err).referenceCache(out, reuseReference);
+        TradeoffStudy study = new TradeoffStudy(size[0], size[1], referenceLevel, referenceDepth, referenceAccuracy,
+                referenceBudget, repeats, threads, System.err).referenceCache(out, reuseReference);
         List<TradeoffStudy.Result> all = new ArrayList<>();
         for (int k = 0; k < read.size(); k++) {
             String name = RenderCommand.baseName(scenes.get(k).getFileName().toString());
@@ -148,17 +176,39 @@ final class TradeoffCommand implements Callable<Integer> {
             }
             // written after each scene, so that a long study leaves its finished part
             TradeoffStudy.writeCsv(out.resolve("tradeoff.csv"), all);
-            TradeoffStudy.writeMarkdown(out.resolve("tradeoff.md"), all, header(size));
+            TradeoffStudy.writeMarkdown(out.resolve("tradeoff.md"), all, header(size, study.references()));
         }
         System.err.println("wrote " + out.resolve("tradeoff.csv") + ", " + out.resolve("tradeoff.md") + " and charts");
         return Main.OK;
     }
 
-    private String header(int[] size) {
-        return String.format(Locale.ROOT, "# Speed against accuracy%n%n%dx%d, %d threads; reference: %dx%d grid, depth %d, "
-                + "exact. Time: median of %d in-process renders after a warm-up, settings interleaved. PSNR after "
+    private String header(int[] size, Map<String, TradeoffStudy.Reference> references) {
+        return String.format(Locale.ROOT, "# Speed against accuracy%n%n%dx%d, %d threads; reference: %dx%d grid, %s, "
+                + "%s. Time: median of %d in-process renders after a warm-up, settings interleaved. PSNR after "
                 + "a 2x2 box filter; \"off\": some channel differs by more than 2/255.%n", size[0], size[1],
                 threads != null ? threads : Runtime.getRuntime().availableProcessors(), referenceLevel, referenceLevel,
-                referenceDepth, repeats);
+                depths(references), TradeoffStudy.accuracyLabel(referenceAccuracy), repeats);
+    }
+
+    /**
+     * The reference depths of the header: "depth 16" when every scene used the requested depth,
+     * else each scene's, and why they are lower.
+     */
+    private String depths(Map<String, TradeoffStudy.Reference> references) {
+        Set<Integer> used = new TreeSet<>();
+        references.values().forEach(r -> used.add(r.depth));
+        boolean lowered = references.values().stream().anyMatch(r -> r.depth != r.requestedDepth);
+        if (!lowered) {
+            return "depth " + referenceDepth;
+        }
+        String why = String.format(Locale.ROOT, " (lowered from %d by the cost guard: estimated over "
+                + "--reference-budget %s s)", referenceDepth, TradeoffStudy.plain(referenceBudget));
+        if (used.size() == 1) {
+            return "depth " + used.iterator().next() + why;
+        }
+        StringBuilder b = new StringBuilder("depth");
+        references.forEach((name, r) -> b.append(b.length() > 5 ? ", " : " ").append(r.depth).append(" for ")
+                .append(name));
+        return b.append(why).toString();
     }
 }

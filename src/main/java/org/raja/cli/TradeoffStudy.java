@@ -9,8 +9,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.Collections;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import org.knowm.xchart.AnnotationText;
 import org.knowm.xchart.BitmapEncoder;
 import org.knowm.xchart.XYChart;
@@ -179,11 +182,42 @@ final class TradeoffStudy {
     private final int height;
     private final int referenceLevel;
     private final int referenceDepth;
+    private final double referenceAccuracy;
+    private final double referenceBudget;
     private final int repeats;
     private final Integer threads;
     private final PrintStream log;
     private Path referenceDir;
     private boolean reuseReference;
+
+    private final Map<String, Reference> references = new LinkedHashMap<>();
+
+    /** The reference a scene was compared with: its settings, and what the cost guard decided. */
+    static final class Reference {
+        /** The grid level. */
+        final int level;
+        /** The depth asked for. */
+        final int requestedDepth;
+        /** The depth rendered (or read from the cache) and compared with. */
+        final int depth;
+        /** The accuracy (0: exact). */
+        final double accuracy;
+        /** The guard's decision, or null when it did not run (disabled, or the reference was read back). */
+        final ReferenceGuard.Decision decision;
+
+        Reference(int level, int requestedDepth, int depth, double accuracy, ReferenceGuard.Decision decision) {
+            this.level = level;
+            this.requestedDepth = requestedDepth;
+            this.depth = depth;
+            this.accuracy = accuracy;
+            this.decision = decision;
+        }
+    }
+
+    /** @return "exact" for accuracy 0, else "accuracy X" */
+    static String accuracyLabel(double accuracy) {
+        return accuracy == 0 ? "exact" : "accuracy " + fmt(accuracy);
+    }
 
     /**
      * Writes each reference into a directory, and reads it back from there instead of
@@ -195,15 +229,115 @@ final class TradeoffStudy {
         return this;
     }
 
-    TradeoffStudy(int width, int height, int referenceLevel, int referenceDepth, int repeats, Integer threads,
-            PrintStream log) {
+    /**
+     * @param width the image width
+     * @param height the image height
+     * @param referenceLevel the reference's grid level
+     * @param referenceDepth the reference's depth, before the cost guard
+     * @param referenceAccuracy the reference's accuracy (0: exact)
+     * @param referenceBudget the seconds the reference may take by the guard's estimate; 0 disables the guard
+     * @param repeats timed renders per setting
+     * @param threads render threads, or null for the default
+     * @param log receives the progress lines
+     */
+    TradeoffStudy(int width, int height, int referenceLevel, int referenceDepth, double referenceAccuracy,
+            double referenceBudget, int repeats, Integer threads, PrintStream log) {
         this.width = width;
         this.height = height;
         this.referenceLevel = referenceLevel;
         this.referenceDepth = referenceDepth;
+        this.referenceAccuracy = referenceAccuracy;
+        this.referenceBudget = referenceBudget;
         this.repeats = repeats;
         this.threads = threads;
         this.log = log;
+    }
+
+    /** @return the reference of each scene run so far, by scene name, in run order */
+    Map<String, Reference> references() {
+        return Collections.unmodifiableMap(references);
+    }
+
+    /** @return the file a reference is cached in: the accuracy is in the name only when it is not 0 */
+    Path referenceFile(String name, int depth) {
+        return referenceDir == null ? null : referenceDir.resolve(String.format(Locale.ROOT,
+                "reference-%s-%dx%d-a%d-d%d%s.png", name, width, height, referenceLevel, depth,
+                referenceAccuracy == 0 ? "" : "-acc" + fmt(referenceAccuracy)));
+    }
+
+    private BufferedImage readCached(String name, int depth) {
+        Path cached = referenceFile(name, depth);
+        if (cached == null || !reuseReference || !Files.isRegularFile(cached)) {
+            return null;
+        }
+        BufferedImage image;
+        try {
+            image = javax.imageio.ImageIO.read(cached.toFile());
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        if (image == null || image.getWidth() != width || image.getHeight() != height) {
+            return null;
+        }
+        log.printf(Locale.ROOT, "%s: reference read from %s (grid %d, depth %d, %s)%n", name, cached, referenceLevel,
+                depth, accuracyLabel(referenceAccuracy));
+        return image;
+    }
+
+    /**
+     * The reference of a scene, in this order: read from the cache at the requested depth (with
+     * {@code --reuse-reference}); else the cost guard chooses the depth (unless the budget is 0);
+     * then read from the cache at that depth, or rendered and written there.
+     */
+    private BufferedImage reference(String name, Scene scene) {
+        BufferedImage image = readCached(name, referenceDepth);
+        if (image != null) {
+            references.put(name,
+                    new Reference(referenceLevel, referenceDepth, referenceDepth, referenceAccuracy, null));
+            return image;
+        }
+        int depth = referenceDepth;
+        ReferenceGuard.Decision decision = null;
+        if (referenceBudget > 0) {
+            decision = new ReferenceGuard(width, height, referenceLevel, referenceAccuracy, referenceBudget, threads)
+                    .decide(scene, referenceDepth);
+            depth = decision.depth;
+            log.println(describe(name, decision));
+        }
+        references.put(name, new Reference(referenceLevel, referenceDepth, depth, referenceAccuracy, decision));
+        image = depth == referenceDepth ? null : readCached(name, depth);
+        if (image != null) {
+            return image;
+        }
+        long t0 = System.nanoTime();
+        image = new Renderer(options(new GridSampler(referenceLevel), depth, referenceAccuracy)).render(scene);
+        log.printf(Locale.ROOT, "%s: reference (grid %d, depth %d, %s) in %.1f s%n", name, referenceLevel, depth,
+                accuracyLabel(referenceAccuracy), (System.nanoTime() - t0) / 1e9);
+        Path cached = referenceFile(name, depth);
+        if (cached != null) {
+            Renderer.writePng(image, cached);
+        }
+        return image;
+    }
+
+    /** The console line of the guard's decision. */
+    private String describe(String name, ReferenceGuard.Decision d) {
+        String acc = accuracyLabel(referenceAccuracy);
+        String probe = String.format(Locale.ROOT, "probe: %s rays per primary ray%s, %s of probes",
+                ReferenceGuard.count(d.requestedRaysPerPrimary),
+                d.atLeast ? " at depth " + d.probedDepth + ", deeper probes stopped" : "",
+                ReferenceGuard.duration(d.probeSeconds));
+        if (!d.lowered()) {
+            return String.format(Locale.ROOT, "%s: reference at depth %d, %s: about %s (%s), within "
+                    + "--reference-budget %s s", name, d.depth, acc, ReferenceGuard.duration(d.seconds), probe,
+                    plain(referenceBudget));
+        }
+        return String.format(Locale.ROOT, "%s: reference at depth %d, %s would take %s %s (%s); using depth %d "
+                + "(about %s%s). Choose with --reference-depth, --reference-accuracy, --reference-budget.", name,
+                d.requestedDepth, acc, d.atLeast ? "more than" : "about", ReferenceGuard.duration(d.requestedSeconds),
+                probe, d.depth, ReferenceGuard.duration(d.seconds),
+                d.seconds <= referenceBudget ? ", within --reference-budget " + plain(referenceBudget) + " s"
+                        : "; depth 1 is the least");
     }
 
     private RenderOptions options(Sampler sampler, int depth, double accuracy) {
@@ -224,26 +358,7 @@ final class TradeoffStudy {
      * @return one result per setting, in sweep order, with the Pareto front marked
      */
     List<Result> run(String name, Scene scene, List<Setting> sweep) {
-        long t0 = System.nanoTime();
-        BufferedImage reference = null;
-        Path cached = referenceDir == null ? null : referenceDir.resolve(String.format(Locale.ROOT,
-                "reference-%s-%dx%d-a%d-d%d.png", name, width, height, referenceLevel, referenceDepth));
-        if (cached != null && reuseReference && Files.isRegularFile(cached)) {
-            try {
-                reference = javax.imageio.ImageIO.read(cached.toFile());
-            } catch (IOException e) {
-                throw new UncheckedIOException(e);
-            }
-            log.printf(Locale.ROOT, "%s: reference read from %s%n", name, cached);
-        }
-        if (reference == null || reference.getWidth() != width || reference.getHeight() != height) {
-            reference = new Renderer(options(new GridSampler(referenceLevel), referenceDepth, 0)).render(scene);
-            log.printf(Locale.ROOT, "%s: reference (grid %d, depth %d, exact) in %.1f s%n", name, referenceLevel,
-                    referenceDepth, (System.nanoTime() - t0) / 1e9);
-            if (cached != null) {
-                Renderer.writePng(reference, cached);
-            }
-        }
+        BufferedImage reference = reference(name, scene);
         int n = sweep.size();
         ImageComparison[] cmp = new ImageComparison[n];
         TraceStatistics[] stats = new TraceStatistics[n];
@@ -412,6 +527,12 @@ final class TradeoffStudy {
 
     static String psnr(double v) {
         return Double.isInfinite(v) ? "inf" : String.format(Locale.ROOT, "%.2f", v);
+    }
+
+    /** @return a number as it was probably typed: "600", "0.5", "0.000001" */
+    static String plain(double v) {
+        return Double.isFinite(v) ? java.math.BigDecimal.valueOf(v).stripTrailingZeros().toPlainString()
+                : Double.toString(v);
     }
 
     static String fmt(double v) {

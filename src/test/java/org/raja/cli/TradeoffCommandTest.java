@@ -1,6 +1,7 @@
 package org.raja.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.raja.cli.MainTest.original;
@@ -73,6 +74,111 @@ class TradeoffCommandTest {
         assertEquals(0, again.code(), again::toString);
         assertTrue(again.err().contains("reference read from"), again::toString);
         assertEquals(3, Files.readAllLines(out.resolve("tradeoff.csv")).size());
+    }
+
+    /** The arguments of a one-setting study of nested.raj at 8x6 against a 2x2, depth-6 reference. */
+    private List<String> nested(Path out, String... more) {
+        List<String> args = new ArrayList<>(Arrays.asList("tradeoff", original("nested.raj").toString(), "-r", "8x6",
+                "--out", out.toString(), "--repeats", "1", "--setting", "basic:d3", "--reference-level", "2",
+                "--reference-depth", "6", "--threads", "1"));
+        args.addAll(Arrays.asList(more));
+        return args;
+    }
+
+    private static String header(Path out) throws Exception {
+        return Files.readAllLines(out.resolve("tradeoff.md"), StandardCharsets.UTF_8).get(2);
+    }
+
+    @Test
+    void absurdBudgetLowersTheDepthAndSaysSo() throws Exception {
+        Path out = dir.resolve("tiny");
+        MainTest.Run r = run(nested(out, "--reference-budget", "0.000000001").toArray(new String[0]));
+        assertEquals(0, r.code(), r::toString);
+        // no reference renders in a nanosecond: the guard goes down to depth 1 and says so
+        assertTrue(r.err().contains("nested: reference at depth 6, exact would take about"), r::toString);
+        assertTrue(r.err().contains("using depth 1 (about"), r::toString);
+        assertTrue(r.err().contains("Choose with --reference-depth, --reference-accuracy, --reference-budget."),
+                r::toString);
+        assertTrue(r.err().contains("nested: reference (grid 2, depth 1, exact) in"), r::toString);
+        String header = header(out);
+        assertTrue(header.contains("reference: 2x2 grid, depth 1 (lowered from 6 by the cost guard"), header);
+        assertTrue(header.contains("--reference-budget 0.000000001 s), exact."), header);
+        assertTrue(Files.isRegularFile(out.resolve("reference-nested-8x6-a2-d1.png")));
+        assertFalse(Files.exists(out.resolve("reference-nested-8x6-a2-d6.png")));
+        // reused: the requested depth has no cache, so the guard runs again and its depth's cache is read
+        MainTest.Run again = run(nested(out, "--reference-budget", "0.000000001", "--reuse-reference")
+                .toArray(new String[0]));
+        assertEquals(0, again.code(), again::toString);
+        assertTrue(again.err().contains("using depth 1"), again::toString);
+        assertTrue(again.err().contains("reference-nested-8x6-a2-d1.png (grid 2, depth 1, exact)"), again::toString);
+        assertFalse(again.err().contains("depth 1, exact) in"), again::toString);
+    }
+
+    @Test
+    void budgetZeroDisablesTheGuard() throws Exception {
+        Path out = dir.resolve("off");
+        MainTest.Run r = run(nested(out, "--reference-budget", "0").toArray(new String[0]));
+        assertEquals(0, r.code(), r::toString);
+        assertFalse(r.err().contains("reference at depth"), r::toString); // no probe, no estimate
+        assertTrue(r.err().contains("nested: reference (grid 2, depth 6, exact) in"), r::toString);
+        String header = header(out);
+        assertTrue(header.contains("reference: 2x2 grid, depth 6, exact."), header);
+        assertTrue(Files.isRegularFile(out.resolve("reference-nested-8x6-a2-d6.png")));
+        // a cache at the requested depth is read without a probe, whatever the budget
+        MainTest.Run again = run(nested(out, "--reference-budget", "0.000000001", "--reuse-reference")
+                .toArray(new String[0]));
+        assertEquals(0, again.code(), again::toString);
+        assertFalse(again.err().contains("reference at depth"), again::toString);
+        assertTrue(again.err().contains("reference-nested-8x6-a2-d6.png (grid 2, depth 6, exact)"), again::toString);
+        String reused = header(out);
+        assertTrue(reused.contains("reference: 2x2 grid, depth 6, exact."), reused);
+    }
+
+    @Test
+    void referenceAccuracyIsInTheHeaderAndTheFileName() throws Exception {
+        Path out = dir.resolve("acc");
+        MainTest.Run r = run(nested(out, "--reference-accuracy", "1").toArray(new String[0]));
+        assertEquals(0, r.code(), r::toString);
+        // the default budget of 600 s is ample at 8x6: the guard keeps the depth and says so
+        assertTrue(r.err().contains("nested: reference at depth 6, accuracy 1: about"), r::toString);
+        assertTrue(r.err().contains("within --reference-budget 600 s"), r::toString);
+        assertTrue(r.err().contains("nested: reference (grid 2, depth 6, accuracy 1) in"), r::toString);
+        String header = header(out);
+        assertTrue(header.contains("reference: 2x2 grid, depth 6, accuracy 1."), header);
+        assertTrue(Files.isRegularFile(out.resolve("reference-nested-8x6-a2-d6-acc1.png")));
+        assertFalse(Files.exists(out.resolve("reference-nested-8x6-a2-d6.png")));
+    }
+
+    @Test
+    void badReferenceOptionsAreUsageErrors() {
+        for (String[] bad : new String[][] {{"--reference-budget", "-1"}, {"--reference-budget", "NaN"},
+            {"--reference-budget", "Infinity"}, {"--reference-accuracy", "-0.5"}, {"--reference-accuracy", "NaN"}}) {
+            MainTest.Run r = run(nested(dir.resolve("bad"), bad).toArray(new String[0]));
+            assertEquals(2, r.code(), r::toString);
+            r.assertNoStackTrace();
+            assertTrue(r.err().contains("invalid value for " + bad[0]), r::toString);
+        }
+    }
+
+    @Test
+    void helpDescribesTheGuard() {
+        MainTest.Run r = run("tradeoff", "--help");
+        assertEquals(0, r.code(), r::toString);
+        assertTrue(r.out().contains("--reference-accuracy=X"), r::toString);
+        assertTrue(r.out().contains("--reference-budget=SECONDS"), r::toString);
+        assertTrue(r.out().replaceAll("\\s+", " ").contains("0 disables the guard"), r::toString);
+    }
+
+    @Test
+    void durationsAndCountsReadWell() {
+        assertEquals("0.50 s", ReferenceGuard.duration(0.5));
+        assertEquals("41 s", ReferenceGuard.duration(41));
+        assertEquals("7 min", ReferenceGuard.duration(420));
+        assertEquals("3.2 h", ReferenceGuard.duration(3.2 * 3600));
+        assertEquals("3.0", ReferenceGuard.count(3));
+        assertEquals("51", ReferenceGuard.count(51.2));
+        assertEquals("1.3e3", ReferenceGuard.count(1318.7));
+        assertEquals("1.0e4", ReferenceGuard.count(9999));
     }
 
     @Test

@@ -1,0 +1,265 @@
+package org.raja.cli;
+
+import java.util.Locale;
+import org.raja.renderer.BasicSampler;
+import org.raja.renderer.ProgressListener;
+import org.raja.renderer.RenderOptions;
+import org.raja.renderer.RenderStatistics;
+import org.raja.renderer.Renderer;
+import org.raja.renderer.Scene;
+
+/**
+ * The cost guard of the reference of {@code raja tradeoff}: estimates how long the reference
+ * would take from small probes and lowers its depth until the estimate fits a budget.
+ *
+ * <p>In exact mode nothing prunes the ray tree, so a scene of nested dielectrics (each hit
+ * reflects and refracts) can cost exponentially in the depth. The estimate is
+ * <em>seconds per ray</em> × <em>rays per primary ray</em> at the depth × width × height ×
+ * level² / threads:
+ * <ol>
+ * <li>rays per primary ray, for depth 1, 2, … up to the requested one, from a 16x12 probe
+ * (the reference's camera, basic sampler, the reference's accuracy); ray counts are exact.
+ * The climb goes upwards, so that no probe costs much more than the one before it (the
+ * ray tree at most doubles, or so, per level): it stops at the requested depth, when the
+ * count stops growing (then no ray reached the depth limit, and every deeper limit traces
+ * the same rays), or once one probe takes more than about a second;</li>
+ * <li>seconds per ray, on one thread (divided by the reference's threads), from a probe at
+ * the depth rendered again larger (twice the width and height each time, up to the
+ * reference's size) until it takes {@value #MIN_TIMED_SECONDS} s, so that the per-render
+ * overhead and the warm-up do not dominate. The deepest probed depth is timed first; while
+ * the estimate is over the budget, the depth goes down one step and that depth is timed in
+ * turn (deep rays cost more each: on nested.raj 0.8 µs at depth 16 against 0.4 µs at depth
+ * 13, so one time per ray would not do). Wall times are honest but noisy: the estimate is an
+ * order of magnitude, not a measurement.</li>
+ * </ol>
+ * The depth used is the deepest one whose estimate fits the budget, or 1.
+ */
+final class ReferenceGuard {
+    /** The width of the ray-count probe, in pixels (less when the image is smaller). */
+    static final int PROBE_WIDTH = 16;
+    /** The height of the ray-count probe, in pixels (less when the image is smaller). */
+    static final int PROBE_HEIGHT = 12;
+    /** The shortest probe render that is trusted for the seconds per ray. */
+    static final double MIN_TIMED_SECONDS = 0.3;
+    /** A ray-count probe longer than this (plus a share of the budget) ends the climb. */
+    static final double PROBE_CAP_SECONDS = 1;
+
+    /** What the guard found for one scene. */
+    static final class Decision {
+        /** The depth asked for. */
+        final int requestedDepth;
+        /** The depth to render the reference at. */
+        final int depth;
+        /** The estimated seconds of the reference at the requested depth (a lower bound when {@link #atLeast}). */
+        final double requestedSeconds;
+        /** Whether the requested depth was not probed (the probes grew too long): its estimate is a lower bound. */
+        final boolean atLeast;
+        /** The deepest depth probed. */
+        final int probedDepth;
+        /** The estimated seconds of the reference at {@link #depth}. */
+        final double seconds;
+        /** Rays per primary ray of the probe at the requested depth (at {@link #probedDepth} when {@link #atLeast}). */
+        final double requestedRaysPerPrimary;
+        /** Rays per primary ray of the probe at {@link #depth}. */
+        final double raysPerPrimary;
+        /** Seconds per ray on one thread, measured by the timed probe at {@link #depth}. */
+        final double secondsPerRay;
+        /** The wall time of all the probes, in seconds. */
+        final double probeSeconds;
+
+        Decision(int requestedDepth, int depth, double requestedSeconds, boolean atLeast, int probedDepth,
+                double seconds, double requestedRaysPerPrimary, double raysPerPrimary, double secondsPerRay,
+                double probeSeconds) {
+            this.requestedDepth = requestedDepth;
+            this.depth = depth;
+            this.requestedSeconds = requestedSeconds;
+            this.atLeast = atLeast;
+            this.probedDepth = probedDepth;
+            this.seconds = seconds;
+            this.requestedRaysPerPrimary = requestedRaysPerPrimary;
+            this.raysPerPrimary = raysPerPrimary;
+            this.secondsPerRay = secondsPerRay;
+            this.probeSeconds = probeSeconds;
+        }
+
+        /** @return whether the depth was lowered */
+        boolean lowered() {
+            return depth != requestedDepth;
+        }
+    }
+
+    private final int width;
+    private final int height;
+    private final int level;
+    private final double accuracy;
+    private final double budget;
+    private final Integer threads;
+
+    /**
+     * @param width the reference's width
+     * @param height the reference's height
+     * @param level the reference's grid level (level² rays per pixel)
+     * @param accuracy the reference's accuracy (0: exact)
+     * @param budget the seconds the reference may take, positive
+     * @param threads the render threads, or null for the default
+     */
+    ReferenceGuard(int width, int height, int level, double accuracy, double budget, Integer threads) {
+        this.width = width;
+        this.height = height;
+        this.level = level;
+        this.accuracy = accuracy;
+        this.budget = budget;
+        this.threads = threads;
+    }
+
+    /** One probe render. */
+    private static final class Probe {
+        final long rays;
+        final long primary;
+        final double seconds;
+
+        Probe(long rays, long primary, double seconds) {
+            this.rays = rays;
+            this.primary = primary;
+            this.seconds = seconds;
+        }
+    }
+
+    /** A probe runs on one thread: small renders split unevenly among threads, which made the times noisier. */
+    private RenderOptions options(int w, int h, int depth) {
+        return RenderOptions.builder().size(w, h).depth(depth).accuracy(accuracy).sampler(BasicSampler.INSTANCE)
+                .threads(1).build();
+    }
+
+    private Probe probe(Scene scene, int w, int h, int depth) {
+        RenderStatistics stats = new RenderStatistics();
+        Renderer renderer = new Renderer(options(w, h, depth));
+        long t0 = System.nanoTime();
+        renderer.render(scene, stats, ProgressListener.NONE);
+        double s = (System.nanoTime() - t0) / 1e9;
+        return new Probe(stats.getRays().getTotal(), stats.getRays().getPrimary(), s);
+    }
+
+    /** The threads the reference render will use (the renderer uses no more than one per 32x32 pixels). */
+    private int referenceThreads() {
+        int t = threads != null ? threads : RenderOptions.builder().build().getThreads();
+        return (int) Math.max(1, Math.min(t, ((long) width * height + 1023) / 1024));
+    }
+
+    /**
+     * Probes the scene and chooses the reference's depth.
+     *
+     * @param scene the scene
+     * @param requestedDepth the depth asked for, at least 1
+     * @return the decision
+     */
+    Decision decide(Scene scene, int requestedDepth) {
+        long t0 = System.nanoTime();
+        int pw = Math.min(PROBE_WIDTH, width);
+        int ph = Math.min(PROBE_HEIGHT, height);
+        double referencePrimary = (double) width * height * level * level;
+        // the cost of a probe is about that of the reference times this; a probe at a depth that fits the budget
+        // takes about budget * share: beyond ten times that (and a second), deeper probes cannot fit
+        double share = (double) pw * ph / referencePrimary;
+        double cap = PROBE_CAP_SECONDS + 10 * budget * share;
+        double[] raysPerPrimary = new double[requestedDepth + 1];
+        long previous = -1;
+        Probe last = null;
+        int lastDepth = 0;
+        int probed = 0;
+        for (int d = 1; d <= requestedDepth; d++) {
+            Probe p = probe(scene, pw, ph, d);
+            raysPerPrimary[d] = (double) p.rays / p.primary;
+            probed = d;
+            last = p;
+            lastDepth = d;
+            if (p.rays == previous) { // saturated: no ray reached the depth limit, so deeper limits trace the same
+                for (int e = d + 1; e <= requestedDepth; e++) {
+                    raysPerPrimary[e] = raysPerPrimary[d];
+                }
+                probed = requestedDepth;
+                break;
+            }
+            previous = p.rays;
+            if (p.seconds > cap) {
+                break;
+            }
+        }
+        // time the deepest probed depth; while its estimate is over the budget, go one depth down and time that one
+        // (timing each depth, not reusing the last seconds per ray: deep rays cost more each)
+        double perRayPrimary = referencePrimary / referenceThreads();
+        Probe timed = timed(scene, last, pw, ph, lastDepth, true);
+        double secondsPerRay = timed.seconds / Math.max(1, timed.rays);
+        double requestedSeconds = secondsPerRay * perRayPrimary * raysPerPrimary[probed];
+        int depth = probed;
+        double seconds = requestedSeconds;
+        while (seconds > budget && depth > 1) {
+            depth--;
+            timed = timed(scene, null, pw, ph, depth, false);
+            secondsPerRay = timed.seconds / Math.max(1, timed.rays);
+            seconds = secondsPerRay * perRayPrimary * raysPerPrimary[depth];
+        }
+        return new Decision(requestedDepth, depth, requestedSeconds, probed < requestedDepth, probed, seconds,
+                raysPerPrimary[probed], raysPerPrimary[depth], secondsPerRay, (System.nanoTime() - t0) / 1e9);
+    }
+
+    /**
+     * A probe long enough to time: the given one if it took {@value #MIN_TIMED_SECONDS} s, else
+     * probes of twice the width and height, up to the reference's size, until one does.
+     *
+     * @param again whether to render the last size once more and keep the quicker: the first
+     *     timing of a run comes while the JIT is still compiling (on csg.raj it alone made the
+     *     estimate three times the render)
+     */
+    private Probe timed(Scene scene, Probe first, int pw, int ph, int depth, boolean again) {
+        Probe p = first != null ? first : probe(scene, pw, ph, depth);
+        int w = pw;
+        int h = ph;
+        while (p.seconds < MIN_TIMED_SECONDS && (w < width || h < height)) {
+            w = Math.min(width, 2 * w);
+            h = Math.min(height, 2 * h);
+            p = probe(scene, w, h, depth);
+        }
+        if (again) {
+            Probe q = probe(scene, w, h, depth);
+            if (q.seconds < p.seconds) {
+                p = q;
+            }
+        }
+        return p;
+    }
+
+    /**
+     * @param seconds a duration
+     * @return it in words: "0.5 s", "41 s", "7 min", "3.2 h", "12 days"
+     */
+    static String duration(double seconds) {
+        if (seconds < 10) {
+            return String.format(Locale.ROOT, "%.2g s", seconds);
+        } else if (seconds < 90) {
+            return String.format(Locale.ROOT, "%.0f s", seconds);
+        } else if (seconds < 90 * 60) {
+            return String.format(Locale.ROOT, "%.0f min", seconds / 60);
+        } else if (seconds < 48 * 3600) {
+            return String.format(Locale.ROOT, "%.1f h", seconds / 3600);
+        }
+        return String.format(Locale.ROOT, "%.0f days", seconds / 86400);
+    }
+
+    /**
+     * @param v a positive count
+     * @return it with two significant digits, as "3.0", "51" or "1.3e3"
+     */
+    static String count(double v) {
+        if (v < 1000) {
+            return String.format(Locale.ROOT, v < 10 ? "%.1f" : "%.0f", v);
+        }
+        int e = (int) Math.floor(Math.log10(v));
+        double m = v / Math.pow(10, e);
+        if (m >= 9.95) {
+            m /= 10;
+            e++;
+        }
+        return String.format(Locale.ROOT, "%.1fe%d", m, e);
+    }
+}
