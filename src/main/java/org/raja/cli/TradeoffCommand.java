@@ -51,8 +51,9 @@ final class TradeoffCommand implements Callable<Integer> {
     private int repeats;
 
     @Option(names = "--sweep", paramLabel = "full|quick", defaultValue = "full",
-            description = "the settings: full (depth 1-8, accuracy 0-16, grid 2-4, adaptive 2-4 x 3 thresholds, "
-                    + "sobol 2 and 4) or quick (5 cheap settings) (default: ${DEFAULT-VALUE})")
+            description = "the settings: full (basic at depth 1-8 and accuracy 0-16, grid 2-4, adaptive 2-4 x "
+                    + "thresholds 0.05, 0.1, 0.2 and adaptive 8, sobol 2 and 4, adaptive 4 at depth 3 and 8 and "
+                    + "accuracy 0 and 4) or quick (5 cheap settings) (default: ${DEFAULT-VALUE})")
     private String sweep;
 
     @Option(names = "--setting", paramLabel = "SPEC",

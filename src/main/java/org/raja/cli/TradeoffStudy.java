@@ -69,7 +69,7 @@ final class TradeoffStudy {
         static Setting parse(String spec) {
             String[] t = spec.trim().split(":");
             String s = t[0].toLowerCase(Locale.ROOT);
-            int level = s.equals("basic") ? 1 : s.equals("adaptive") ? 3 : 2;
+            int level = s.equals("basic") ? 1 : s.equals("adaptive") ? RenderCommand.DEFAULT_ADAPTIVE_LEVEL : 2;
             double threshold = AdaptiveSampler.DEFAULT_THRESHOLD;
             int depth = 5;
             double accuracy = 1;
@@ -161,12 +161,22 @@ final class TradeoffStudy {
             l.add(new Setting("grid", "grid", lv, 0, 5, 1));
         }
         for (int lv : new int[] {2, 3, 4}) {
-            for (double t : new double[] {0.03, 0.1, 0.3}) {
+            for (double t : new double[] {0.05, 0.1, 0.2}) {
                 l.add(new Setting("adaptive", "adaptive", lv, t, 5, 1));
             }
         }
+        l.add(new Setting("adaptive", "adaptive", 8, 0.1, 5, 1));
         for (int lv : new int[] {2, 4}) {
             l.add(new Setting("sobol", "sobol", lv, 0, 5, 1));
+        }
+        // depth and cut level around the command line's default sampler (adaptive 4, t 0.1)
+        for (int d : new int[] {3, 8}) {
+            l.add(new Setting("default", "adaptive", RenderCommand.DEFAULT_ADAPTIVE_LEVEL,
+                    AdaptiveSampler.DEFAULT_THRESHOLD, d, 1));
+        }
+        for (double a : new double[] {0, 4}) {
+            l.add(new Setting("default", "adaptive", RenderCommand.DEFAULT_ADAPTIVE_LEVEL,
+                    AdaptiveSampler.DEFAULT_THRESHOLD, 5, a));
         }
         return l;
     }
@@ -477,7 +487,7 @@ final class TradeoffStudy {
         chart.getStyler().setXAxisLogarithmic(lo > 0 && hi / lo > 10); // a log axis needs a decade for its ticks
         chart.getStyler().setMarkerSize(9);
         chart.getStyler().setLegendPosition(org.knowm.xchart.style.Styler.LegendPosition.InsideSE);
-        for (String family : new String[] {"depth", "accuracy", "grid", "adaptive", "sobol"}) {
+        for (String family : new String[] {"depth", "accuracy", "grid", "adaptive", "sobol", "default"}) {
             List<Double> x = new ArrayList<>();
             List<Double> y = new ArrayList<>();
             for (Result r : results) {
@@ -488,7 +498,8 @@ final class TradeoffStudy {
             }
             if (!x.isEmpty()) {
                 XYSeries s = chart.addSeries(family.equals("depth") ? "basic, depth sweep"
-                        : family.equals("accuracy") ? "basic, accuracy sweep" : family, x, y);
+                        : family.equals("accuracy") ? "basic, accuracy sweep"
+                        : family.equals("default") ? "adaptive 4, depth and accuracy sweep" : family, x, y);
                 s.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
             }
         }
