@@ -38,21 +38,21 @@ time_cmd() {
 }
 
 # /usr/bin/time runs programs, not shell functions: spell the command out.
-raja=(java ${RAJA_JAVA_OPTS:--Xmx4g} -jar "$jar" render -q)
+raja=(java ${RAJA_JAVA_OPTS:--Xmx4g} -jar "$jar" render -q -d 5) # the original's depth; -a 1 below: its one ray per pixel
 
 tr="$shared/scenes/original/transparency.raj"
 time_cmd "raja transparency 1920x1440 a2" "${raja[@]}" "$tr" -r 1920x1440 -a 2 -o "$work/a.png"
-time_cmd "raja transparency 1920x1440" "${raja[@]}" "$tr" -r 1920x1440 -o "$work/a.png"
-time_cmd "raja transparency 1280x960" "${raja[@]}" "$tr" -r 1280x960 -o "$work/a.png"
-time_cmd "raja transparency 1920x1440 threads1" "${raja[@]}" "$tr" -r 1920x1440 --threads 1 -o "$work/a.png"
-time_cmd "raja transparency 1920x1440 threads2" "${raja[@]}" "$tr" -r 1920x1440 --threads 2 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440" "${raja[@]}" "$tr" -r 1920x1440 -a 1 -o "$work/a.png"
+time_cmd "raja transparency 1280x960" "${raja[@]}" "$tr" -r 1280x960 -a 1 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440 threads1" "${raja[@]}" "$tr" -r 1920x1440 -a 1 --threads 1 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440 threads2" "${raja[@]}" "$tr" -r 1920x1440 -a 1 --threads 2 -o "$work/a.png"
 
 sizes="10 32 100 300 1000"
 [ "$quick" = 1 ] && sizes="10 100"
 for n in $sizes; do
   [ "$n" -gt "$gridmax" ] && continue
   python3 "$shared/bench/gen_grid.py" "$n" > "$work/grid$n.raj"
-  time_cmd "raja grid N=$n 320x240" "${raja[@]}" "$work/grid$n.raj" -r 320x240 -o "$work/g.png"
+  time_cmd "raja grid N=$n 320x240" "${raja[@]}" "$work/grid$n.raj" -r 320x240 -a 1 -o "$work/g.png"
 done
 
 if command -v povray >/dev/null 2>&1; then

@@ -66,7 +66,8 @@ JAVA
 
 render() { # FILE -> PNG in $work; a failed render leaves no PNG and prints the error
     local png="$work/$(basename "$1" .raj).png"
-    if ! "$here/raja" render "$1" -o "$png" -r "$res" -q 2>"$work/err"; then
+    # the original's one ray per pixel and depth 5, as docs/numerics.md states
+    if ! "$here/raja" render "$1" -o "$png" -r "$res" -q --sampler basic -d 5 2>"$work/err"; then
         echo "$(basename "$1"): the render failed: $(head -n 1 "$work/err")" >&2
     fi
     echo "$png"

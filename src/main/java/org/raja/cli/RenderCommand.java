@@ -44,8 +44,14 @@ final class RenderCommand implements Callable<Integer> {
             description = "image size in pixels (default: ${DEFAULT-VALUE})")
     private String resolution;
 
-    @Option(names = {"-d", "--depth"}, paramLabel = "DEPTH", defaultValue = "5",
-            description = "maximum depth of the ray tree (default: ${DEFAULT-VALUE})")
+    /**
+     * The default depth: the knee of the front once pixels are antialiased (docs/tradeoff.md;
+     * the original's default was 5, where with one ray per pixel aliasing hid the missing bounces).
+     */
+    static final int DEFAULT_DEPTH = 8;
+
+    @Option(names = {"-d", "--depth"}, paramLabel = "DEPTH", defaultValue = "" + DEFAULT_DEPTH,
+            description = "maximum depth of the ray tree (default: ${DEFAULT-VALUE}; the original's was 5)")
     private int depth;
 
     @Option(names = {"-a", "--antialias"}, paramLabel = "LEVEL",

@@ -59,11 +59,11 @@ class RenderCommandTest {
     }
 
     /**
-     * The library's options with the command line's default sampler (adaptive, level 4): the
-     * library's own default stays the original's basic sampler.
+     * The library's options with the command line's defaults (adaptive level 4, depth 8): the
+     * library's own defaults stay the original's (basic sampler, depth 5).
      */
     static RenderOptions.Builder cli() {
-        return RenderOptions.builder()
+        return RenderOptions.builder().depth(RenderCommand.DEFAULT_DEPTH)
                 .sampler(new AdaptiveSampler(RenderCommand.DEFAULT_ADAPTIVE_LEVEL, AdaptiveSampler.DEFAULT_THRESHOLD));
     }
 
@@ -115,7 +115,7 @@ class RenderCommandTest {
         assertEquals(64, image.getWidth());
         assertEquals(48, image.getHeight());
         assertArrayEquals(expected(nested, cli().size(64, 48)), pixels(image),
-                "the library's image with the command line's defaults: depth 5, accuracy 1, adaptive 4");
+                "the library's image with the command line's defaults: depth 8, accuracy 1, adaptive 4");
         assertEquals(List.of(out), filesIn(dir), "no temporary file is left behind");
     }
 
@@ -138,7 +138,7 @@ class RenderCommandTest {
         assertEquals(0, r.code(), r::toString);
         assertEquals("", r.out(), r::toString);
         assertTrue(r.err().startsWith("nested.raj: 16x12, "), r::toString);
-        assertTrue(r.err().contains("depth 5"), r::toString);
+        assertTrue(r.err().contains("depth 8"), r::toString);
         assertTrue(r.err().contains(out.toString()), r::toString);
         r.assertNoStackTrace();
         assertEquals(16, readPng(out).getWidth());
@@ -172,8 +172,8 @@ class RenderCommandTest {
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "48x36", "-q", "-a", "2");
         assertEquals(0, r.code(), r::toString);
         int[] px = pixels(readPng(out));
-        assertArrayEquals(expected(nested, RenderOptions.builder().size(48, 36).sampler(new GridSampler(2))), px);
-        assertFalse(Arrays.equals(expected(nested, RenderOptions.builder().size(48, 36)), px),
+        assertArrayEquals(expected(nested, cli().size(48, 36).sampler(new GridSampler(2))), px);
+        assertFalse(Arrays.equals(expected(nested, cli().size(48, 36).sampler(BasicSampler.INSTANCE)), px),
                 "supersampling changes the edges");
     }
 
@@ -182,7 +182,7 @@ class RenderCommandTest {
         Path out = dir.resolve("a0.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "-a", "0");
         assertEquals(0, r.code(), r::toString);
-        assertArrayEquals(expected(nested, RenderOptions.builder().size(32, 24).sampler(BasicSampler.INSTANCE)),
+        assertArrayEquals(expected(nested, cli().size(32, 24).sampler(BasicSampler.INSTANCE)),
                 pixels(readPng(out)));
     }
 
@@ -200,7 +200,7 @@ class RenderCommandTest {
         int[] b = pixels(readPng(basic));
         assertArrayEquals(b, pixels(readPng(diadic)));
         assertArrayEquals(b, pixels(readPng(both)), "-D overrides -a");
-        assertArrayEquals(expected(nested, RenderOptions.builder().size(48, 36).sampler(DiadicSampler.INSTANCE)), b);
+        assertArrayEquals(expected(nested, cli().size(48, 36).sampler(DiadicSampler.INSTANCE)), b);
     }
 
     @Test
