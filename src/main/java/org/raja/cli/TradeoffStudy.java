@@ -297,7 +297,8 @@ final class TradeoffStudy {
     /**
      * The reference of a scene, in this order: read from the cache at the requested depth (with
      * {@code --reuse-reference}); else the cost guard chooses the depth (unless the budget is 0);
-     * then read from the cache at that depth, or rendered and written there.
+     * then read from the cache at the deepest depth from the requested one down to one below the
+     * guard's choice, or rendered at the guard's depth and written there.
      */
     private BufferedImage reference(String name, Scene scene) {
         BufferedImage image = readCached(name, referenceDepth);
@@ -314,11 +315,16 @@ final class TradeoffStudy {
             depth = decision.depth;
             log.println(describe(name, decision));
         }
-        references.put(name, new Reference(referenceLevel, referenceDepth, depth, referenceAccuracy, decision));
-        image = depth == referenceDepth ? null : readCached(name, depth);
-        if (image != null) {
-            return image;
+        // a cached reference deeper than the guard's choice, or one step shallower (its estimate
+        // is noisy: two runs on nested.raj chose 13 and 14), is read rather than rendered again
+        for (int d = referenceDepth - 1; d >= Math.max(1, depth - 1); d--) {
+            image = readCached(name, d);
+            if (image != null) {
+                references.put(name, new Reference(referenceLevel, referenceDepth, d, referenceAccuracy, decision));
+                return image;
+            }
         }
+        references.put(name, new Reference(referenceLevel, referenceDepth, depth, referenceAccuracy, decision));
         long t0 = System.nanoTime();
         image = new Renderer(options(new GridSampler(referenceLevel), depth, referenceAccuracy)).render(scene);
         log.printf(Locale.ROOT, "%s: reference (grid %d, depth %d, %s) in %.1f s%n", name, referenceLevel, depth,

@@ -115,6 +115,25 @@ class TradeoffCommandTest {
     }
 
     @Test
+    void aDeeperCachedReferenceIsReadRatherThanRenderedAgain() throws Exception {
+        Path out = dir.resolve("deeper");
+        List<String> depth3 = nested(out, "--reference-budget", "0");
+        depth3.set(depth3.indexOf("--reference-depth") + 1, "3");
+        assertEquals(0, run(depth3.toArray(new String[0])).code());
+        assertTrue(Files.isRegularFile(out.resolve("reference-nested-8x6-a2-d3.png")));
+        // depth 6 asked for, the guard settles on 1: the cache at depth 3 lies between and wins
+        MainTest.Run r = run(nested(out, "--reference-budget", "0.000000001", "--reuse-reference")
+                .toArray(new String[0]));
+        assertEquals(0, r.code(), r::toString);
+        assertTrue(r.err().contains("using depth 1"), r::toString);
+        assertTrue(r.err().contains("reference-nested-8x6-a2-d3.png (grid 2, depth 3, exact)"), r::toString);
+        assertFalse(r.err().contains("exact) in"), "nothing rendered: " + r);
+        assertFalse(Files.exists(out.resolve("reference-nested-8x6-a2-d1.png")));
+        String header = header(out);
+        assertTrue(header.contains("depth 3"), header);
+    }
+
+    @Test
     void budgetZeroDisablesTheGuard() throws Exception {
         Path out = dir.resolve("off");
         MainTest.Run r = run(nested(out, "--reference-budget", "0").toArray(new String[0]));
