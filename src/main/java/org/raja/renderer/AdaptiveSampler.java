@@ -35,7 +35,8 @@ public final class AdaptiveSampler implements Sampler {
     /**
      * The points a pixel gets when it is sampled more. Four random points of a pixel cut in
      * two by an edge all fall on one side once in eight pixels, sixteen once in 2^15: stopping
-     * after four agreeing points left the checkers at the horizon 4 dB noisier than the grid.
+     * after four agreeing points left the checkers at the horizon of csg.raj 3.8 dB noisier
+     * than going on to sixteen.
      */
     private static final int FIRST_STAGE = 16;
 

@@ -3,9 +3,12 @@
  * {@link org.raja.renderer.Camera}), the original's
  * {@link org.raja.renderer.AdvancedRayTracer}, the samplers
  * ({@link org.raja.renderer.BasicSampler}, {@link org.raja.renderer.GridSampler} for the
- * original's naive supersampling, {@link org.raja.renderer.DiadicSampler}) and the
- * {@link org.raja.renderer.Renderer}, which renders in parallel into a
- * {@link java.awt.image.BufferedImage} or a PNG file.
+ * original's naive supersampling, {@link org.raja.renderer.DiadicSampler}, and beyond the
+ * original {@link org.raja.renderer.AdaptiveSampler} and {@link org.raja.renderer.SobolSampler})
+ * and the {@link org.raja.renderer.Renderer}, which renders in parallel into a
+ * {@link java.awt.image.BufferedImage} or a PNG file. The renderer hands each tile to its
+ * sampler as a block ({@link org.raja.renderer.Sampler#block}), so that a sampler may share
+ * rays between neighbouring pixels; a pixel's colour still depends on its position alone.
  *
  * <p>A pixel's colour is clamped to 1 per channel and quantised as
  * {@code floor(v·255 + 0.5)} in single precision, without gamma, as in the original. The
