@@ -167,13 +167,16 @@ final class ReferenceGuard {
         Probe last = null;
         int lastDepth = 0;
         int probed = 0;
+        int saturatedAt = 0;
         for (int d = 1; d <= requestedDepth; d++) {
             Probe p = probe(scene, pw, ph, d);
-            raysPerPrimary[d] = (double) p.rays / p.primary;
+            // no camera ray at all when even a primary ray weighs less than the cut level
+            raysPerPrimary[d] = p.primary == 0 ? 0 : (double) p.rays / p.primary;
             probed = d;
             last = p;
             lastDepth = d;
             if (p.rays == previous) { // saturated: no ray reached the depth limit, so deeper limits trace the same
+                saturatedAt = d;
                 for (int e = d + 1; e <= requestedDepth; e++) {
                     raysPerPrimary[e] = raysPerPrimary[d];
                 }
@@ -195,6 +198,14 @@ final class ReferenceGuard {
         double seconds = requestedSeconds;
         while (seconds > budget && depth > 1) {
             depth--;
+            if (saturatedAt > 0 && depth >= saturatedAt - 1) {
+                // from depth saturatedAt - 1 up every depth traces the same rays: same image, same cost
+                depth = saturatedAt - 2;
+                if (depth < 1) { // no depth is cheaper
+                    depth = probed;
+                    break;
+                }
+            }
             timed = timed(scene, null, pw, ph, depth, false);
             secondsPerRay = timed.seconds / Math.max(1, timed.rays);
             seconds = secondsPerRay * perRayPrimary * raysPerPrimary[depth];

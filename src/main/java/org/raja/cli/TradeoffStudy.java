@@ -317,11 +317,13 @@ final class TradeoffStudy {
         }
         // a cached reference deeper than the guard's choice, or one step shallower (its estimate
         // is noisy: two runs on nested.raj chose 13 and 14), is read rather than rendered again
-        for (int d = referenceDepth - 1; d >= Math.max(1, depth - 1); d--) {
-            image = readCached(name, d);
-            if (image != null) {
-                references.put(name, new Reference(referenceLevel, referenceDepth, d, referenceAccuracy, decision));
-                return image;
+        if (decision != null && decision.lowered()) {
+            for (int d = referenceDepth - 1; d >= Math.max(1, depth - 1); d--) {
+                image = readCached(name, d);
+                if (image != null) {
+                    references.put(name, new Reference(referenceLevel, referenceDepth, d, referenceAccuracy, decision));
+                    return image;
+                }
             }
         }
         references.put(name, new Reference(referenceLevel, referenceDepth, depth, referenceAccuracy, decision));
@@ -344,9 +346,10 @@ final class TradeoffStudy {
                 d.atLeast ? " at depth " + d.probedDepth + ", deeper probes stopped" : "",
                 ReferenceGuard.duration(d.probeSeconds));
         if (!d.lowered()) {
-            return String.format(Locale.ROOT, "%s: reference at depth %d, %s: about %s (%s), within "
-                    + "--reference-budget %s s", name, d.depth, acc, ReferenceGuard.duration(d.seconds), probe,
-                    plain(referenceBudget));
+            return String.format(Locale.ROOT, "%s: reference at depth %d, %s: about %s (%s), %s "
+                    + "--reference-budget %s s%s", name, d.depth, acc, ReferenceGuard.duration(d.seconds), probe,
+                    d.seconds <= referenceBudget ? "within" : "over", plain(referenceBudget),
+                    d.seconds <= referenceBudget ? "" : ", and no lower depth is cheaper");
         }
         return String.format(Locale.ROOT, "%s: reference at depth %d, %s would take %s %s (%s); using depth %d "
                 + "(about %s%s). Choose with --reference-depth, --reference-accuracy, --reference-budget.", name,

@@ -134,6 +134,41 @@ class TradeoffCommandTest {
     }
 
     @Test
+    void withoutTheGuardAShallowerCacheIsNotRead() throws Exception {
+        Path out = dir.resolve("shallower");
+        List<String> depth5 = nested(out, "--reference-budget", "0");
+        depth5.set(depth5.indexOf("--reference-depth") + 1, "5");
+        assertEquals(0, run(depth5.toArray(new String[0])).code());
+        // depth 6 asked for, guard off: the depth-5 cache is not the reference asked for
+        MainTest.Run r = run(nested(out, "--reference-budget", "0", "--reuse-reference").toArray(new String[0]));
+        assertEquals(0, r.code(), r::toString);
+        assertFalse(r.err().contains("reference read from"), r::toString);
+        assertTrue(r.err().contains("nested: reference (grid 2, depth 6, exact) in"), r::toString);
+        assertTrue(header(out).contains("reference: 2x2 grid, depth 6, exact."), header(out));
+    }
+
+    @Test
+    void depthOneOverBudgetIsSaidToBeOver() throws Exception {
+        List<String> args = nested(dir.resolve("over"), "--reference-budget", "0.000000001");
+        args.set(args.indexOf("--reference-depth") + 1, "1");
+        MainTest.Run r = run(args.toArray(new String[0]));
+        assertEquals(0, r.code(), r::toString);
+        assertTrue(r.err().contains("over --reference-budget 0.000000001 s, and no lower depth is cheaper"),
+                r::toString);
+        assertFalse(r.err().contains("within"), r::toString);
+    }
+
+    @Test
+    void aSceneWhoseProbesTraceNoRayGetsNoNaN() throws Exception {
+        // at this cut level even a primary ray weighs too little to be traced
+        MainTest.Run r = run(nested(dir.resolve("none"), "--reference-accuracy", "1e9").toArray(new String[0]));
+        assertEquals(0, r.code(), r::toString);
+        assertFalse(r.err().contains("NaN"), r::toString);
+        assertTrue(r.err().contains("nested: reference at depth 6, accuracy"), r::toString);
+        assertTrue(r.err().contains("within --reference-budget 600 s"), r::toString);
+    }
+
+    @Test
     void budgetZeroDisablesTheGuard() throws Exception {
         Path out = dir.resolve("off");
         MainTest.Run r = run(nested(out, "--reference-budget", "0").toArray(new String[0]));
