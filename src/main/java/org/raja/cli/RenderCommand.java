@@ -89,7 +89,8 @@ final class RenderCommand implements Callable<Integer> {
         String name = samplerName != null ? samplerName.trim().toLowerCase(java.util.Locale.ROOT)
                 : diadic ? "diadic" : this.level == null ? "adaptive" : level <= 1 ? "basic" : "grid";
         if (threshold != null && !name.equals("adaptive")) {
-            throw new UsageException("--threshold applies to --sampler adaptive only");
+            throw new UsageException("--threshold applies to --sampler adaptive only"
+                    + (samplerName == null ? " (-a N alone is the original's grid: add --sampler adaptive)" : ""));
         }
         if (diadic && !name.equals("diadic")) {
             throw new UsageException("-D (diadic) cannot be combined with --sampler " + name);

@@ -15,7 +15,8 @@ package org.raja.renderer;
  * by {@link SobolSampler}: min(16, L²) points (its first sample among them), then 4 times
  * more at each stage, up to L², while its own samples differ by more than the threshold. A
  * prefix of 4^k points has one point in each square of the 2^k × 2^k grid, so every stage
- * stays stratified. The pixel is worth the mean of its points.</li>
+ * stays stratified (but a last stage of L² points when L is not a power of 2). The pixel is
+ * worth the mean of its points; a NaN sample makes it NaN, as with every sampler.</li>
  * </ol>
  *
  * <p>{@code -a 4} spends the 16 rays per pixel of a 4x4 grid only where the image varies, at

@@ -68,7 +68,7 @@ class SamplerOptionsTest {
         String[][] bad = {
             {"--sampler", "nope"}, {"--sampler", "adaptive", "--threshold", "-1"},
             {"--sampler", "grid", "--threshold", "0.1"}, {"--sampler", "basic", "-a", "3"},
-            {"--sampler", "sobol", "-D"}, {"--sampler", "adaptive", "-a", "99"},
+            {"--sampler", "sobol", "-D"}, {"--sampler", "adaptive", "-a", "99"}, {"-a", "4", "--threshold", "0.2"},
         };
         for (String[] b : bad) {
             String[] args = new String[b.length + 5];
@@ -82,6 +82,9 @@ class SamplerOptionsTest {
             assertEquals(2, r.code(), r::toString);
             r.assertNoStackTrace();
             assertTrue(r.err().startsWith("raja: "), r::toString);
+            if (b[0].equals("-a")) { // -a alone is the grid, even though the default is adaptive
+                assertTrue(r.err().contains("add --sampler adaptive"), r::toString);
+            }
         }
     }
 }
