@@ -1,7 +1,13 @@
 package org.raja.form;
 
-/** Stable real roots of quadratics, shared by the quadric forms. */
-final class Quadratic {
+/**
+ * Stable real roots of quadratics, shared by the quadric forms and offered to extensions: a
+ * {@link BasicForm} subclass whose surface is a quadric gets its {@code roots} from
+ * {@link #general} without writing the cancellation-free formula again. No epsilon: a double
+ * root at {@code t = 0} is reported as two roots 0, which the acne rule of
+ * {@link BasicForm} then recognises as the ray's own surface.
+ */
+public final class Quadratic {
     private Quadratic() {
     }
 
@@ -16,7 +22,7 @@ final class Quadratic {
      * @param out where to write the roots
      * @return the number of roots written (0 or 2)
      */
-    static int monic(double b, double c, double disc, double scale, double[] out) {
+    public static int monic(double b, double c, double disc, double scale, double[] out) {
         if (!(disc >= 0)) {
             return 0;
         }
@@ -43,7 +49,7 @@ final class Quadratic {
      * @param out where to write the roots
      * @return the number of roots written
      */
-    static int general(double a, double b, double c, double[] out) {
+    public static int general(double a, double b, double c, double[] out) {
         if (a == 0) {
             if (b == 0) {
                 return 0;

@@ -3,6 +3,7 @@ package org.raja.examples.paraboloid;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
+import org.raja.form.Quadratic;
 
 /**
  * The solid paraboloid of revolution of apex {@code apex}, axis {@code axis} and focal length
@@ -83,30 +84,8 @@ public final class Paraboloid extends BasicForm {
         double a = ux * ux + uy * uy + uz * uz;
         double b = wx * ux + wy * uy + wz * uz - 2 * focal * da;
         double c = wx * wx + wy * wy + wz * wz - 4 * focal * h0;
-        if (a == 0) {
-            // Parallel to the axis: a single crossing.
-            if (b == 0) {
-                return 0;
-            }
-            out[0] = -c / (2 * b);
-            return 1;
-        }
-        double disc = b * b - a * c;
-        if (!(disc >= 0)) {
-            return 0;
-        }
-        // The stable form: no cancellation between -b and the square root.
-        double q = -(b + Math.copySign(Math.sqrt(disc), b));
-        if (q == 0) {
-            out[0] = 0;
-            out[1] = 0;
-            return 2;
-        }
-        double t0 = q / a;
-        double t1 = c / q;
-        out[0] = Math.min(t0, t1);
-        out[1] = Math.max(t0, t1);
-        return 2;
+        // Parallel to the axis (a = 0): a single crossing; else the stable two-root form.
+        return Quadratic.general(a, b, c, out);
     }
 
     @Override

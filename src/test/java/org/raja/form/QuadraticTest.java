@@ -1,0 +1,55 @@
+package org.raja.form;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import org.junit.jupiter.api.Test;
+
+class QuadraticTest {
+
+    @Test
+    void generalGivesBothRootsInAscendingOrder() {
+        double[] out = new double[2];
+        // 2 (t - 1)(t + 3) = 2 t² + 4 t - 6: a = 2, b = 2, c = -6
+        assertEquals(2, Quadratic.general(2, 2, -6, out));
+        assertEquals(-3, out[0], 1e-15);
+        assertEquals(1, out[1], 1e-15);
+        assertEquals(2, Quadratic.general(-2, -2, 6, out)); // the same, negated
+        assertEquals(-3, out[0], 1e-15);
+        assertEquals(1, out[1], 1e-15);
+    }
+
+    @Test
+    void generalKeepsTheSmallRootWhereTheTextbookFormulaCancels() {
+        // t² + 2e8 t + 1 = 0: roots -5e-9 (to 1e-24) and -2e8; -b + sqrt(b² - c) gives 0
+        double[] out = new double[2];
+        assertEquals(2, Quadratic.general(1, 1e8, 1, out));
+        assertEquals(-2e8, out[0], 1e-7);
+        assertEquals(-5e-9, out[1], 1e-22);
+        double naive = -1e8 + Math.sqrt(1e16 - 1);
+        assertEquals(true, Math.abs(naive - -5e-9) > 1e-9, "the naive formula loses the root: " + naive);
+    }
+
+    @Test
+    void generalHandlesLinesNoRootsAndADoubleRootAtZero() {
+        double[] out = new double[2];
+        assertEquals(1, Quadratic.general(0, 2, -8, out)); // 4 t - 8
+        assertEquals(2, out[0]);
+        assertEquals(0, Quadratic.general(0, 0, 1, out));
+        assertEquals(0, Quadratic.general(1, 0, 1, out)); // t² + 1
+        assertEquals(0, Quadratic.general(1, 0, Double.NaN, out));
+        assertEquals(2, Quadratic.general(3, 0, 0, out)); // 3 t²: the acne rule sees two roots 0
+        assertEquals(0, out[0]);
+        assertEquals(0, out[1]);
+    }
+
+    @Test
+    void monicUsesTheCallersDiscriminantAndScale() {
+        double[] out = new double[2];
+        // t² - 2 t - 3 = (t - 3)(t + 1): b = -1, c = -3, disc = 4; scale 2 halves the roots
+        assertEquals(2, Quadratic.monic(-1, -3, 4, 2, out));
+        assertEquals(-0.5, out[0], 1e-15);
+        assertEquals(1.5, out[1], 1e-15);
+        assertEquals(0, Quadratic.monic(0, 1, -1, 1, out));
+        assertEquals(0, Quadratic.monic(0, 0, 0, 1, out)); // a tangent contact at t = 0
+    }
+}
