@@ -84,8 +84,13 @@ final class RenderCommand implements Callable<Integer> {
                     + "more rays (default: " + AdaptiveSampler.DEFAULT_THRESHOLD + ")")
     private Double threshold;
 
+    /** @return the -a level, 0 when -a is not given */
+    private int level() {
+        return level == null ? 0 : level;
+    }
+
     private Sampler selectSampler() {
-        int level = this.level == null ? 0 : this.level;
+        int level = level();
         String name = samplerName != null ? samplerName.trim().toLowerCase(java.util.Locale.ROOT)
                 : diadic ? "diadic" : this.level == null ? "adaptive" : level <= 1 ? "basic" : "grid";
         if (threshold != null && !name.equals("adaptive")) {
@@ -294,7 +299,7 @@ final class RenderCommand implements Callable<Integer> {
     }
 
     private RenderOptions options(int[] size) {
-        int level = this.level == null ? 0 : this.level;
+        int level = level();
         if (level < 0) {
             throw new UsageException("invalid value for -a: the supersampling level must be 0 or more, was " + level);
         }

@@ -401,53 +401,44 @@ public final class Renderer {
             int tilesX = (gw + TILE - 1) / TILE;
             int tilesY = (gh + TILE - 1) / TILE;
             runTiles(contexts, tilesX * tilesY, cancel, (ctx, tile) -> {
-                long[] samples = new long[1];
-                Sampler.SampleTracer st = (x, y, acc) -> {
-                    samples[0]++;
-                    tracer.trace(camera.ray(x, y), ctx, acc);
-                };
-                double[] c = new double[3];
                 int gx0 = (tile % tilesX) * TILE;
                 int gy0 = (tile / tilesX) * TILE;
                 int gx1 = Math.min(gw, gx0 + TILE);
                 int gy1 = Math.min(gh, gy0 + TILE);
                 long count = 0;
+                Sampler.CoverageTracer ct = (x, y, acc) -> {
+                    if (cancel.get()) {
+                        throw new CancellationException("render cancelled");
+                    }
+                    long h0 = ctx.getPrimaryHits();
+                    tracer.trace(camera.ray(x, y), ctx, acc);
+                    return ctx.getPrimaryHits() != h0;
+                };
                 if (blocks) {
                     // One pass: the sampler fills the tile as a block, and may share rays
                     // between its pixels.
-                    Sampler.CoverageTracer ct = (x, y, acc) -> {
-                        if (cancel.get()) {
-                            throw new CancellationException("render cancelled");
-                        }
-                        long h0 = ctx.getPrimaryHits();
-                        tracer.trace(camera.ray(x, y), ctx, acc);
-                        return ctx.getPrimaryHits() != h0;
-                    };
                     sampler.block(ox + gx0, oy + gy0, ox + gx1, oy + gy1, fw, fh, ct,
                             (i, j, colour, alpha) -> sink.set((j - oy) * w + (i - ox), colour, alpha));
                     count = (long) (gx1 - gx0) * (gy1 - gy0);
                 } else {
+                    // A progressive pass: one pixel of the pass's grid at a time, painted over
+                    // the pass × pass square it stands for until a finer pass replaces it.
                     for (int gy = gy0; gy < gy1; gy++) {
                         int j = gy * pass;
                         for (int gx = gx0; gx < gx1; gx++) {
-                            if (cancel.get()) {
-                                throw new CancellationException("render cancelled");
-                            }
                             int i = gx * pass;
                             count++;
                             if (!first && i % (2 * pass) == 0 && j % (2 * pass) == 0) {
                                 continue; // computed in a coarser pass
                             }
-                            long s0 = samples[0];
-                            long h0 = ctx.getPrimaryHits();
-                            sampler.pixel(ox + i, oy + j, fw, fh, st, c);
-                            long n = samples[0] - s0;
-                            float alpha = n == 0 ? 0f : (float) ((double) (ctx.getPrimaryHits() - h0) / n);
-                            for (int bj = j; bj < Math.min(h, j + pass); bj++) {
-                                for (int bi = i; bi < Math.min(w, i + pass); bi++) {
-                                    sink.set(bj * w + bi, c, alpha);
-                                }
-                            }
+                            sampler.block(ox + i, oy + j, ox + i + 1, oy + j + 1, fw, fh, ct,
+                                    (pi, pj, colour, alpha) -> {
+                                        for (int bj = j; bj < Math.min(h, j + pass); bj++) {
+                                            for (int bi = i; bi < Math.min(w, i + pass); bi++) {
+                                                sink.set(bj * w + bi, colour, alpha);
+                                            }
+                                        }
+                                    });
                         }
                     }
                 }
