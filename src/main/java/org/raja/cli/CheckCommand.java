@@ -4,7 +4,7 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;

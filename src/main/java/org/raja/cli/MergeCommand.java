@@ -6,7 +6,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
-import org.raja.renderer.ImageOutput;
+import org.raja.image.ImageOutput;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Parameters;
 

@@ -1,7 +1,7 @@
 package org.raja.cli;
 
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
+import picocli.CommandLine;
 
 /** {@code raja}: the top-level command. */
 @Command(name = "raja", mixinStandardHelpOptions = true, versionProvider = RajaCommand.Version.class,

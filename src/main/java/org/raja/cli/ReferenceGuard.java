@@ -6,7 +6,7 @@ import org.raja.renderer.ProgressListener;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.RenderStatistics;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /**
  * The cost guard of the reference of {@code raja tradeoff}: estimates how long the reference

@@ -8,10 +8,10 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.Paths;
 import java.util.concurrent.Callable;
-import org.raja.form.QuarticSolver;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.io.TorusSolverOverride;
+import org.raja.math.QuarticSolver;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.BasicSampler;
 import org.raja.renderer.DiadicSampler;
@@ -19,9 +19,9 @@ import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.Sampler;
-import org.raja.renderer.Scene;
 import org.raja.renderer.SobolSampler;
 import org.raja.renderer.TraceStatistics;
+import org.raja.scene.Scene;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -166,21 +166,21 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = "--stats", description = "print parse, build and render times, rays by kind, rays/s and peak memory on stderr")
     private boolean printStats;
 
-    private org.raja.renderer.ImageOutput.Format outputFormat() {
+    private org.raja.image.ImageOutput.Format outputFormat() {
         if (format == null) {
-            return output != null ? org.raja.renderer.ImageOutput.Format.ofFile(output)
-                    : org.raja.renderer.ImageOutput.Format.PNG;
+            return output != null ? org.raja.image.ImageOutput.Format.ofFile(output)
+                    : org.raja.image.ImageOutput.Format.PNG;
         }
         try {
-            return org.raja.renderer.ImageOutput.Format.ofName(format);
+            return org.raja.image.ImageOutput.Format.ofName(format);
         } catch (IllegalArgumentException e) {
             throw new UsageException("invalid value for --format: " + e.getMessage());
         }
     }
 
-    private org.raja.renderer.ImageOutput.Gamma outputGamma() {
+    private org.raja.image.ImageOutput.Gamma outputGamma() {
         try {
-            return org.raja.renderer.ImageOutput.Gamma.ofName(gamma);
+            return org.raja.image.ImageOutput.Gamma.ofName(gamma);
         } catch (IllegalArgumentException e) {
             throw new UsageException("invalid value for --gamma: " + e.getMessage());
         }
@@ -191,15 +191,15 @@ final class RenderCommand implements Callable<Integer> {
         if (region != null && tile != null) {
             throw new UsageException("--region and --tile cannot be combined");
         }
-        org.raja.renderer.ImageOutput.Format f = outputFormat();
-        org.raja.renderer.ImageOutput.Gamma g = outputGamma();
-        if (f == org.raja.renderer.ImageOutput.Format.PFM && (alpha || g != org.raja.renderer.ImageOutput.Gamma.LINEAR)) {
+        org.raja.image.ImageOutput.Format f = outputFormat();
+        org.raja.image.ImageOutput.Gamma g = outputGamma();
+        if (f == org.raja.image.ImageOutput.Format.PFM && (alpha || g != org.raja.image.ImageOutput.Gamma.LINEAR)) {
             throw new UsageException("PFM holds linear RGB only: --alpha and --gamma srgb need a PNG format");
         }
-        org.raja.renderer.Region r = null;
+        org.raja.image.Region r = null;
         try {
             if (region != null) {
-                r = org.raja.renderer.Region.parse(region);
+                r = org.raja.image.Region.parse(region);
             } else if (tile != null) {
                 String[] p = tile.split("/", -1);
                 if (p.length != 2) {
@@ -213,7 +213,7 @@ final class RenderCommand implements Callable<Integer> {
                 } catch (NumberFormatException e) {
                     throw new IllegalArgumentException("expected I/N with integers, found '" + tile + "'");
                 }
-                r = org.raja.renderer.Region.band(i, n, o.getWidth(), o.getHeight());
+                r = org.raja.image.Region.band(i, n, o.getWidth(), o.getHeight());
             }
         } catch (IllegalArgumentException e) {
             throw new UsageException("invalid value for " + (region != null ? "--region" : "--tile") + ": " + e.getMessage());
@@ -231,22 +231,22 @@ final class RenderCommand implements Callable<Integer> {
     /** Renders and writes the output in its format, filling the statistics. */
     private void renderOutput(Renderer renderer, Scene s, org.raja.renderer.RenderStatistics rs,
             org.raja.renderer.ProgressListener progress, Path out) {
-        org.raja.renderer.ImageOutput.Format f = outputFormat();
-        org.raja.renderer.ImageOutput.Gamma g = outputGamma();
+        org.raja.image.ImageOutput.Format f = outputFormat();
+        org.raja.image.ImageOutput.Gamma g = outputGamma();
         RenderOptions o = renderer.getOptions();
-        if (f == org.raja.renderer.ImageOutput.Format.PNG && !alpha && g == org.raja.renderer.ImageOutput.Gamma.LINEAR) {
+        if (f == org.raja.image.ImageOutput.Format.PNG && !alpha && g == org.raja.image.ImageOutput.Gamma.LINEAR) {
             // the original's 8-bit output, with no float raster in memory
             java.awt.image.BufferedImage image = renderer.render(s, rs, progress);
-            org.raja.renderer.ImageOutput.writePng(image, out,
-                    org.raja.renderer.ImageOutput.tileText(o.getWindow(), o.getWidth(), o.getHeight()));
+            org.raja.image.ImageOutput.writePng(image, out,
+                    org.raja.image.ImageOutput.tileText(o.getWindow(), o.getWidth(), o.getHeight()));
         } else {
             try {
                 Renderer.checkMemory(o, 24);
             } catch (IllegalArgumentException e) {
                 throw new UsageException(e.getMessage());
             }
-            org.raja.renderer.FloatRaster raster = renderer.renderRaster(s, rs, progress);
-            org.raja.renderer.ImageOutput.write(raster, out, f, alpha, g);
+            org.raja.image.FloatRaster raster = renderer.renderRaster(s, rs, progress);
+            org.raja.image.ImageOutput.write(raster, out, f, alpha, g);
         }
     }
     // --- end of production output ---

@@ -15,7 +15,7 @@ import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;

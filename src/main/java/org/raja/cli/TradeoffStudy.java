@@ -20,16 +20,16 @@ import org.knowm.xchart.XYChart;
 import org.knowm.xchart.XYChartBuilder;
 import org.knowm.xchart.XYSeries;
 import org.knowm.xchart.style.markers.SeriesMarkers;
+import org.raja.image.ImageComparison;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.BasicSampler;
 import org.raja.renderer.GridSampler;
-import org.raja.renderer.ImageComparison;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.Sampler;
-import org.raja.renderer.Scene;
 import org.raja.renderer.SobolSampler;
 import org.raja.renderer.TraceStatistics;
+import org.raja.scene.Scene;
 
 /**
  * The speed-for-accuracy study of {@code raja tradeoff}: renders a reference, then each

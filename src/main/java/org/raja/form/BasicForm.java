@@ -5,6 +5,7 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.geometry.LocalGeometry;
+import org.raja.intersection.CoincidentForms;
 import org.raja.shape.Bounds;
 
 /**

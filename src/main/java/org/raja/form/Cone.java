@@ -2,6 +2,7 @@ package org.raja.form;
 
 import org.raja.Point3D;
 import org.raja.Vector3D;
+import org.raja.math.Quadratic;
 
 /**
  * The double infinite cone of apex {@code origin}, axis {@code direction} and half-angle

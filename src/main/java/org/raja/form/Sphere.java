@@ -2,6 +2,7 @@ package org.raja.form;
 
 import org.raja.Point3D;
 import org.raja.Vector3D;
+import org.raja.math.Quadratic;
 import org.raja.shape.Bounds;
 
 /** The ball {@code |p - center| <= radius}; outer normal {@code (p - c)/|p - c|}. */

@@ -3,6 +3,7 @@ package org.raja.form;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
+import org.raja.math.QuarticSolver;
 import org.raja.shape.Bounds;
 
 /**

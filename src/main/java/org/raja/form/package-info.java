@@ -3,7 +3,7 @@
  * {@link org.raja.form.BasicForm} is the base of the elementary forms
  * ({@link org.raja.form.Plane}, {@link org.raja.form.Sphere},
  * {@link org.raja.form.Cylinder}, {@link org.raja.form.Cone}, and the quartic
- * {@link org.raja.form.Torus} with its {@link org.raja.form.QuarticSolver}) and of users' own
+ * {@link org.raja.form.Torus} with its {@link org.raja.math.QuarticSolver}) and of users' own
  * ({@code docs/extending.md} walks through one).
  *
  * <h2>Contract of a basic form</h2>
@@ -63,3 +63,4 @@
  * <p>All forms are immutable and thread-safe.
  */
 package org.raja.form;
+

@@ -3,7 +3,7 @@ package org.raja.geometry;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
-import org.raja.shape.Hit;
+import org.raja.intersection.Hit;
 import org.raja.texture.Texture;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.Volume;

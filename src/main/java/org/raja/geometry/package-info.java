@@ -12,3 +12,4 @@
  * exact acne correction (see {@link org.raja.form}).
  */
 package org.raja.geometry;
+

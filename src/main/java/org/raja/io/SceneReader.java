@@ -6,7 +6,7 @@ import java.util.IdentityHashMap;
 import java.util.Map;
 import java.util.Objects;
 import java.util.concurrent.atomic.AtomicReference;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /**
  * Reads scene files in the Raja object notation into {@link Scene}s, through a

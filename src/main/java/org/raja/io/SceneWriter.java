@@ -11,7 +11,7 @@ import java.util.IdentityHashMap;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 import org.raja.solid.Solid;
 
 /**

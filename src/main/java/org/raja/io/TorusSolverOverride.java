@@ -9,9 +9,9 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
-import org.raja.form.QuarticSolver;
 import org.raja.form.Torus;
-import org.raja.renderer.Scene;
+import org.raja.math.QuarticSolver;
+import org.raja.scene.Scene;
 
 /**
  * Chooses the quartic solver of every torus of a scene, whatever the file says: the

@@ -4,3 +4,4 @@
  * {@link org.raja.LightRay} from a lit point towards itself, which shadow tests use.
  */
 package org.raja.light;
+

@@ -5,8 +5,9 @@ import org.raja.RGB;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.geometry.SolidLocalGeometry;
+import org.raja.intersection.Hit;
 import org.raja.light.LightSource;
-import org.raja.shape.Hit;
+import org.raja.scene.World;
 import org.raja.solid.Solid;
 import org.raja.texture.LocalTexture;
 

@@ -5,6 +5,7 @@ import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
+import org.raja.image.FloatRaster;
 
 /**
  * A render running on its own threads, started by {@link Renderer#start}. Its result is a

@@ -1,6 +1,7 @@
 package org.raja.renderer;
 
 import java.util.Objects;
+import org.raja.image.Region;
 
 /**
  * The settings of a render: image size, maximum depth, accuracy (cut-level factor; 0 is

@@ -15,6 +15,10 @@ import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.atomic.AtomicReference;
 import javax.imageio.ImageIO;
+import org.raja.image.FloatRaster;
+import org.raja.image.Region;
+import org.raja.scene.Camera;
+import org.raja.scene.Scene;
 
 /**
  * Renders scenes to images with the {@link AdvancedRayTracer}, in parallel. The pixels do

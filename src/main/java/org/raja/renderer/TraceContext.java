@@ -1,7 +1,7 @@
 package org.raja.renderer;
 
-import org.raja.shape.Hit;
-import org.raja.shape.IntersectionState;
+import org.raja.intersection.Hit;
+import org.raja.intersection.IntersectionState;
 
 /**
  * The per-thread state of a tracer: the intersection scratch space, one hit record per

@@ -1,6 +1,6 @@
 /**
- * Rendering: {@link org.raja.renderer.Scene} (a {@link org.raja.renderer.World} and a
- * {@link org.raja.renderer.Camera}), the original's
+ * Rendering: {@link org.raja.scene.Scene} (a {@link org.raja.scene.World} and a
+ * {@link org.raja.scene.Camera}), the original's
  * {@link org.raja.renderer.AdvancedRayTracer}, the samplers
  * ({@link org.raja.renderer.BasicSampler}, {@link org.raja.renderer.GridSampler} for the
  * original's naive supersampling, {@link org.raja.renderer.DiadicSampler}, and beyond the
@@ -18,3 +18,4 @@
  * each render thread has its own {@link org.raja.renderer.TraceContext}.
  */
 package org.raja.renderer;
+

@@ -7,10 +7,10 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
+import org.raja.intersection.Hit;
+import org.raja.intersection.IntersectionState;
+import org.raja.intersection.MemberIndex;
 import org.raja.shape.Bounds;
-import org.raja.shape.MemberIndex;
-import org.raja.shape.Hit;
-import org.raja.shape.IntersectionState;
 
 /**
  * A list of solids with a {@link DirectedGraph} of priorities between them, resolved as

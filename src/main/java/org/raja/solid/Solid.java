@@ -5,9 +5,9 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
 import org.raja.geometry.SolidLocalGeometry;
+import org.raja.intersection.Hit;
+import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
-import org.raja.shape.Hit;
-import org.raja.shape.IntersectionState;
 import org.raja.shape.Shape3D;
 import org.raja.volume.Volume;
 

@@ -27,3 +27,4 @@
  * solid of higher priority casts no shadow.
  */
 package org.raja.solid;
+

@@ -3,9 +3,9 @@ package org.raja.texturedform;
 import java.util.Objects;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
+import org.raja.intersection.Hit;
+import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
-import org.raja.shape.Hit;
-import org.raja.shape.IntersectionState;
 
 /**
  * The closure of the outside of a textured form: same boundary, outer normal reversed,

@@ -5,11 +5,11 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
-import org.raja.form.CoincidentForms;
+import org.raja.intersection.CoincidentForms;
+import org.raja.intersection.Hit;
+import org.raja.intersection.IntersectionState;
+import org.raja.intersection.MemberIndex;
 import org.raja.shape.Bounds;
-import org.raja.shape.Hit;
-import org.raja.shape.IntersectionState;
-import org.raja.shape.MemberIndex;
 
 /**
  * A textured form made of a list of members: the base of {@link Union} and

@@ -2,8 +2,8 @@ package org.raja.texturedform;
 
 import java.util.List;
 import org.raja.form.BasicForm;
+import org.raja.intersection.Hit;
 import org.raja.shape.Bounds;
-import org.raja.shape.Hit;
 
 /**
  * The intersection of textured forms. A point of a member's boundary is on the

@@ -2,9 +2,9 @@ package org.raja.texturedform;
 
 import java.util.List;
 import org.raja.form.BasicForm;
+import org.raja.intersection.Hit;
+import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
-import org.raja.shape.Hit;
-import org.raja.shape.IntersectionState;
 
 /**
  * The union of textured forms. A point of a member's boundary is on the union's boundary

@@ -21,6 +21,7 @@
  * restarting and keeps every distance measured from the ray's own origin.
  *
  * <p>All textured forms are immutable and thread-safe; the scratch space of the search is
- * the caller's {@link org.raja.shape.IntersectionState}.
+ * the caller's {@link org.raja.intersection.IntersectionState}.
  */
 package org.raja.texturedform;
+

@@ -22,12 +22,12 @@ import org.raja.form.Cone;
 import org.raja.form.Cylinder;
 import org.raja.form.Plane;
 import org.raja.form.Sphere;
+import org.raja.intersection.Hit;
 import org.raja.io.SceneReader;
 import org.raja.renderer.AdvancedRayTracer;
-import org.raja.renderer.Camera;
-import org.raja.renderer.Scene;
 import org.raja.renderer.TraceContext;
-import org.raja.shape.Hit;
+import org.raja.scene.Camera;
+import org.raja.scene.Scene;
 
 /**
  * The kernels of the tracer: a ray against each basic form, a ray against an aggregate,

@@ -22,7 +22,7 @@ import org.raja.io.SceneReader;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /** {@code raja render --region/--tile/--format/--alpha/--gamma/--stats} and {@code raja merge}. */
 class ProductionCliTest {

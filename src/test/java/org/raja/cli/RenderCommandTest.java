@@ -31,7 +31,7 @@ import org.raja.renderer.DiadicSampler;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /** {@code raja render}: options, output, and every way it can fail. */
 class RenderCommandTest {

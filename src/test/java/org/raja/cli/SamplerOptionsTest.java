@@ -15,8 +15,8 @@ import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.DiadicSampler;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
-import org.raja.renderer.Scene;
 import org.raja.renderer.SobolSampler;
+import org.raja.scene.Scene;
 
 /** {@code raja render --sampler ... -a ... --threshold ...} (issue 7). */
 class SamplerOptionsTest {

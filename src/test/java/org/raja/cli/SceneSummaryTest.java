@@ -11,9 +11,9 @@ import org.raja.RGB;
 import org.raja.Ray;
 import org.raja.io.SceneReader;
 import org.raja.light.LightSource;
-import org.raja.renderer.Camera;
-import org.raja.renderer.Scene;
-import org.raja.renderer.World;
+import org.raja.scene.Camera;
+import org.raja.scene.Scene;
+import org.raja.scene.World;
 import org.raja.solid.Solid;
 
 /** What {@code raja check} says a scene holds. */

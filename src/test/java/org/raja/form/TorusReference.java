@@ -19,16 +19,16 @@ import org.raja.Vector3D;
  * the polynomial changes sign across it. A root without a sign change (a double root: a
  * tangent contact) is reported separately.
  */
-final class TorusReference {
+public final class TorusReference {
     static final MathContext MC = new MathContext(100);
     private static final BigDecimal TWO = BigDecimal.valueOf(2);
     private static final BigDecimal FOUR = BigDecimal.valueOf(4);
     private static final BigDecimal EIGHT = BigDecimal.valueOf(8);
 
     /** The real roots of a polynomial: simple ones (sign changes) and double ones (touching). */
-    static final class Roots {
-        final double[] simple;
-        final double[] touching;
+    public static final class Roots {
+        public final double[] simple;
+        public final double[] touching;
 
         Roots(double[] simple, double[] touching) {
             this.simple = simple;
@@ -36,7 +36,7 @@ final class TorusReference {
         }
 
         /** @return the smallest distance between two roots of any kind, infinite for fewer than two */
-        double separation() {
+        public double separation() {
             List<Double> all = new ArrayList<>();
             for (double v : simple) {
                 all.add(v);
@@ -134,7 +134,7 @@ final class TorusReference {
      * Each root is returned as a double after polishing; the map to t above starts from that
      * double, which costs at most half an ulp of u times R, far below what the tests allow.
      */
-    static Roots polynomialRoots(BigDecimal[] coef) {
+    public static Roots polynomialRoots(BigDecimal[] coef) {
         int n = coef.length - 1;
         double[] c = new double[n + 1];
         BigDecimal lead = coef[n];

@@ -16,9 +16,10 @@ import org.raja.io.ObjectType;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.io.TorusSolverOverride;
+import org.raja.math.QuarticSolver;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 import org.raja.shape.Bounds;
 
 /**

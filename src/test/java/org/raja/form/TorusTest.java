@@ -21,6 +21,7 @@ import org.raja.RGB;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.geometry.LocalGeometry;
+import org.raja.math.QuarticSolver;
 import org.raja.shape.Bounds;
 
 /**

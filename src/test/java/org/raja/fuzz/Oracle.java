@@ -15,7 +15,7 @@ import org.raja.io.SceneException;
 import org.raja.io.SceneReader;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 import org.raja.solid.UnknownPriorityException;
 
 /**

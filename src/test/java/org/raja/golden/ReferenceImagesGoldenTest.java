@@ -8,7 +8,7 @@ import org.raja.renderer.BasicSampler;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /**
  * Every image of {@code ../shared/reference/}, rendered from the original scene file with

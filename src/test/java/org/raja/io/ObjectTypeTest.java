@@ -22,7 +22,7 @@ import org.raja.Vector3D;
 import org.raja.form.BasicForm;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 import org.raja.solid.DirectedGraph;
 import org.raja.solid.Solid;
 import org.raja.texture.LocalTexture;

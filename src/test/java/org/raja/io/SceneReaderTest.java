@@ -43,11 +43,11 @@ import org.raja.form.Sphere;
 import org.raja.light.DirectionalLightSource;
 import org.raja.light.LightSource;
 import org.raja.light.PointLightSource;
-import org.raja.renderer.HorizontalCamera;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
-import org.raja.renderer.World;
+import org.raja.scene.HorizontalCamera;
+import org.raja.scene.Scene;
+import org.raja.scene.World;
 import org.raja.solid.Aggregate;
 import org.raja.solid.BasicSolid;
 import org.raja.solid.Solid;
@@ -560,9 +560,9 @@ class SceneReaderTest {
                 + "raja.shape.BasicTexturedForm { form = raja.shape.Sphere { center = raja.Point3D { 0 ; 0 ; 0 } "
                 + "radius = 1 } texture = raja.shape.PlainTexture { localTexture = raja.shape.LocalTexture { kd = 1 } } } } "
                 + "lights = [ raja.light.PointLightSource { origin = @eye } ] } }";
-        org.raja.renderer.Scene scene = SceneReader.standard().read(text, "t.raj");
+        org.raja.scene.Scene scene = SceneReader.standard().read(text, "t.raj");
         org.raja.light.PointLightSource light = (org.raja.light.PointLightSource) scene.getWorld().getLights().get(0);
-        assertSame(((org.raja.renderer.HorizontalCamera) scene.getCamera()).getOrigin(), light.getOrigin());
+        assertSame(((org.raja.scene.HorizontalCamera) scene.getCamera()).getOrigin(), light.getOrigin());
     }
 
     @Test

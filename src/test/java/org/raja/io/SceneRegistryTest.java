@@ -30,7 +30,7 @@ import org.raja.form.BasicForm;
 import org.raja.form.Sphere;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 import org.raja.solid.BasicSolid;
 import org.raja.texturedform.BasicTexturedForm;
 

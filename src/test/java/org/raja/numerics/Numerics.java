@@ -6,7 +6,7 @@ import org.raja.RGB;
 import org.raja.golden.ImageMetrics;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 import org.raja.texture.LocalTexture;
 import org.raja.texture.PlainTexture;
 

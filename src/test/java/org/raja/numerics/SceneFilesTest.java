@@ -10,7 +10,7 @@ import org.junit.jupiter.api.Test;
 import org.raja.golden.ImageMetrics;
 import org.raja.io.SceneParser;
 import org.raja.io.SceneReader;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /**
  * The files of {@code scenes/numerics/} (measured with the command line by

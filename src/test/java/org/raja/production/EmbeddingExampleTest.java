@@ -12,14 +12,14 @@ import java.nio.file.Paths;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.image.FloatRaster;
+import org.raja.image.ImageOutput;
 import org.raja.io.SceneReader;
-import org.raja.renderer.FloatRaster;
-import org.raja.renderer.ImageOutput;
 import org.raja.renderer.RenderJob;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.RenderProgress;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /** Keeps the example of docs/embedding.md compiled, running, and identical to the document. */
 class EmbeddingExampleTest {

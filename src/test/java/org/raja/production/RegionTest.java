@@ -13,17 +13,17 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.golden.CsgScene;
 import org.raja.golden.Shared;
+import org.raja.image.FloatRaster;
+import org.raja.image.ImageOutput;
+import org.raja.image.Region;
 import org.raja.io.SceneReader;
 import org.raja.renderer.BasicSampler;
 import org.raja.renderer.DiadicSampler;
-import org.raja.renderer.FloatRaster;
 import org.raja.renderer.GridSampler;
-import org.raja.renderer.ImageOutput;
-import org.raja.renderer.Region;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.Sampler;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /** Regions and tiles: every pixel of a window is the same pixel of the full render. */
 class RegionTest {

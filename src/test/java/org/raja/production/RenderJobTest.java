@@ -14,15 +14,15 @@ import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.raja.golden.CsgScene;
 import org.raja.golden.Shared;
+import org.raja.image.FloatRaster;
 import org.raja.io.SceneReader;
 import org.raja.renderer.DiadicSampler;
-import org.raja.renderer.FloatRaster;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderJob;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.RenderProgress;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /** Render jobs: concurrency, progress, cancellation, rendering into a caller's image. */
 class RenderJobTest {

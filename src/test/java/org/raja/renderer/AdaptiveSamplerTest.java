@@ -10,6 +10,8 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.raja.golden.CsgScene;
+import org.raja.image.ImageComparison;
+import org.raja.scene.Scene;
 
 class AdaptiveSamplerTest {
 

@@ -106,7 +106,7 @@ class RendererTest {
     @Test
     void pixelsAreTheQuantisedTracedColours() {
         // Renderer = camera ray through the pixel centre, traced, quantised by toPixel.
-        org.raja.renderer.Scene scene = CsgScene.build();
+        org.raja.scene.Scene scene = CsgScene.build();
         int w = 20;
         int h = 15;
         BufferedImage img = new Renderer(RenderOptions.builder().size(w, h).threads(2).build()).render(scene);

@@ -11,6 +11,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.raja.golden.CsgScene;
+import org.raja.scene.Scene;
 
 class SobolSamplerTest {
 

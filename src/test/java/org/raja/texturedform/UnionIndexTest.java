@@ -13,8 +13,8 @@ import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.Plane;
 import org.raja.form.Sphere;
-import org.raja.shape.Hit;
-import org.raja.shape.IntersectionState;
+import org.raja.intersection.Hit;
+import org.raja.intersection.IntersectionState;
 import org.raja.texture.LocalTexture;
 import org.raja.texture.PlainTexture;
 

@@ -3,7 +3,7 @@ package org.raja.examples.paraboloid;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
-import org.raja.form.Quadratic;
+import org.raja.math.Quadratic;
 
 /**
  * The solid paraboloid of revolution of apex {@code apex}, axis {@code axis} and focal length

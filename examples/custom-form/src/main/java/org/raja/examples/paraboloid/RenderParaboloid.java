@@ -5,7 +5,7 @@ import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /**
  * Renders a scene file that may use the paraboloid:

@@ -24,7 +24,7 @@ import org.raja.io.SceneRegistry;
 import org.raja.io.SceneWriter;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
-import org.raja.renderer.Scene;
+import org.raja.scene.Scene;
 
 /** The example form: its contract, its registration both ways, and a render of its scene. */
 class ParaboloidTest {

@@ -1,4 +1,4 @@
-package org.raja.shape;
+package org.raja.intersection;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -10,6 +10,7 @@ import java.util.Set;
 import org.junit.jupiter.api.Test;
 import org.raja.TestGeometry;
 import org.raja.Vector3D;
+import org.raja.shape.Bounds;
 
 class BvhTest {
 

@@ -1,4 +1,4 @@
-package org.raja.renderer;
+package org.raja.scene;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;

@@ -1,6 +1,7 @@
-package org.raja.form;
+package org.raja.math;
 
 import java.util.Locale;
+import org.raja.form.Torus;
 
 /**
  * How a {@link Torus} (or any caller) finds the real roots of a monic quartic

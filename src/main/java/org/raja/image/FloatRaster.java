@@ -1,7 +1,8 @@
-package org.raja.renderer;
+package org.raja.image;
 
 import java.awt.image.BufferedImage;
 import java.util.Objects;
+import org.raja.renderer.Renderer;
 
 /**
  * The linear, unclamped colours of a render, in single precision, with a coverage

@@ -1,4 +1,4 @@
-package org.raja.form;
+package org.raja.math;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -13,6 +13,7 @@ import java.util.Random;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
+import org.raja.form.TorusReference;
 
 /**
  * The two solvers on polynomials alone, against the 100-digit reference of

@@ -1,7 +1,8 @@
-package org.raja.shape;
+package org.raja.intersection;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.raja.shape.Bounds;
 
 /**
  * The acceleration structure of a list of members (the solids of an aggregate, the

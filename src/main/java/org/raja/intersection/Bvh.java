@@ -1,6 +1,7 @@
-package org.raja.shape;
+package org.raja.intersection;
 
 import java.util.Arrays;
+import org.raja.shape.Bounds;
 
 /**
  * A bounding volume hierarchy over items with finite {@link Bounds}, built with the

@@ -1,4 +1,4 @@
-package org.raja.renderer;
+package org.raja.image;
 
 /**
  * A rectangular window of an image: columns {@code x .. x+width-1}, rows

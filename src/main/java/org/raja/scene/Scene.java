@@ -1,4 +1,4 @@
-package org.raja.renderer;
+package org.raja.scene;
 
 import java.util.Objects;
 

@@ -1,4 +1,4 @@
-package org.raja.renderer;
+package org.raja.image;
 
 import java.awt.image.BufferedImage;
 

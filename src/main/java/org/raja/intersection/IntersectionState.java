@@ -1,8 +1,7 @@
-package org.raja.shape;
+package org.raja.intersection;
 
 import java.util.Arrays;
 import org.raja.form.BasicForm;
-import org.raja.form.CoincidentForms;
 
 /**
  * Per-thread scratch space of phase one: a buffer of roots, a stack of candidate hits

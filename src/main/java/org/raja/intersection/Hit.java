@@ -1,4 +1,4 @@
-package org.raja.shape;
+package org.raja.intersection;
 
 import org.raja.form.BasicForm;
 import org.raja.texturedform.BasicTexturedForm;

@@ -1,4 +1,4 @@
-package org.raja.renderer;
+package org.raja.image;
 
 import java.awt.Transparency;
 import java.awt.color.ColorSpace;
@@ -32,6 +32,7 @@ import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageInputStream;
 import javax.imageio.stream.ImageOutputStream;
+import org.raja.renderer.Renderer;
 import org.w3c.dom.Node;
 
 /**

@@ -1,4 +1,4 @@
-package org.raja.form;
+package org.raja.math;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

@@ -1,7 +1,8 @@
-package org.raja.form;
+package org.raja.intersection;
 
 import java.util.Arrays;
 import org.raja.Vector3D;
+import org.raja.form.BasicForm;
 
 /**
  * A set of basic forms a point is known to lie on at once: several leaves of a

@@ -1,4 +1,6 @@
-package org.raja.form;
+package org.raja.math;
+
+import org.raja.form.BasicForm;
 
 /**
  * Stable real roots of quadratics, shared by the quadric forms and offered to extensions: a
