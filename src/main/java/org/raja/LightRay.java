@@ -12,14 +12,31 @@ public final class LightRay extends Ray {
     /**
      * Creates a light ray.
      *
-     * @param origin the lit point (usually a hit point, for the acne correction)
+     * @param origin the lit point
      * @param direction the direction towards the light
      * @param light the colour of the light
      * @param distance the distance to the light, positive, possibly infinite
      * @throws IllegalArgumentException when the distance is not positive or NaN
      */
     public LightRay(Point3D origin, Vector3D direction, RGB light, double distance) {
-        super(origin, direction);
+        this(origin, direction, light, distance, null, null);
+    }
+
+    /**
+     * Creates a light ray that starts on a surface, for the acne correction of that surface
+     * (see {@link Ray#Ray(Point3D, Vector3D, Surface, Vector3D)}).
+     *
+     * @param origin the lit point, a point of {@code surface}
+     * @param direction the direction towards the light
+     * @param light the colour of the light
+     * @param distance the distance to the light, positive, possibly infinite
+     * @param surface the surface the origin lies on, or null for none
+     * @param surfaceNormal the surface's own outer normal at the origin
+     * @throws IllegalArgumentException when the distance is not positive or NaN
+     */
+    public LightRay(Point3D origin, Vector3D direction, RGB light, double distance, Surface surface,
+            Vector3D surfaceNormal) {
+        super(origin, direction, surface, surfaceNormal);
         if (!(distance > 0)) {
             throw new IllegalArgumentException("light distance must be positive, was " + distance);
         }

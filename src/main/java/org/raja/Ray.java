@@ -1,26 +1,25 @@
 package org.raja;
 
-import org.raja.form.BasicForm;
-import org.raja.geometry.LocalGeometry;
 
 /**
  * A half-line: an origin and a unit direction (normalised on construction).
  *
- * <p>A ray that starts from a {@link LocalGeometry} (a hit point) remembers the
- * {@link BasicForm} that point lies on and the sign of that form's outer normal
- * against the direction. This is all the exact acne correction needs: a candidate
- * hit on the same form whose normal faces the same way is the starting point found
- * again and is rejected (see {@link BasicForm}). No epsilon is involved.
+ * <p>A ray may also carry the data of the exact acne correction: the {@link Surface} its
+ * origin lies on and the dot product of that surface's outer normal at the origin with the
+ * direction. A candidate hit on the same surface whose normal faces the same way is the
+ * starting point found again and is rejected (see {@code org.raja.form.BasicForm}). No
+ * epsilon is involved. Rays that carry these data are made in one place,
+ * {@code LocalGeometry.spawnRay} (and {@code spawnLightRay}); a ray made with
+ * {@link #Ray(Point3D, Vector3D)} starts on no surface.
  */
 public class Ray {
     private final Point3D origin;
     private final Vector3D direction;
-    private final BasicForm originForm;
+    private final Surface originSurface;
     private final double originDot;
 
     /**
-     * Creates a ray. When {@code origin} is a hit point ({@link LocalGeometry}) the ray
-     * takes part in the acne correction of the form it starts on.
+     * Creates a ray that starts on no surface.
      *
      * @param origin where the ray starts
      * @param direction its direction, of any non-zero finite length
@@ -28,19 +27,28 @@ public class Ray {
      *         is zero or not finite
      */
     public Ray(Point3D origin, Vector3D direction) {
+        this(origin, direction, null, null);
+    }
+
+    /**
+     * Creates a ray that starts on a surface, for the acne correction of that surface.
+     *
+     * @param origin where the ray starts, a point of {@code surface}
+     * @param direction its direction, of any non-zero finite length
+     * @param surface the surface the origin lies on, or null for none
+     * @param surfaceNormal the surface's own outer normal at the origin (ignored when
+     *        {@code surface} is null)
+     * @throws IllegalArgumentException when the origin is not finite or the direction
+     *         is zero or not finite
+     */
+    public Ray(Point3D origin, Vector3D direction, Surface surface, Vector3D surfaceNormal) {
         if (!origin.isFinite()) {
             throw new IllegalArgumentException("ray origin " + origin + " is not finite");
         }
         this.origin = origin;
         this.direction = direction.normalize();
-        if (origin instanceof LocalGeometry) {
-            LocalGeometry start = (LocalGeometry) origin;
-            this.originForm = start.getForm();
-            this.originDot = start.getFormNormal().dot(this.direction);
-        } else {
-            this.originForm = null;
-            this.originDot = 0;
-        }
+        this.originSurface = surface;
+        this.originDot = surface == null ? 0 : surfaceNormal.dot(this.direction);
     }
 
     /** @return where the ray starts */
@@ -54,16 +62,15 @@ public class Ray {
     }
 
     /**
-     * @return the basic form the origin lies on, or null when the ray does not start on
-     *         a hit point
+     * @return the surface the origin lies on, or null when the ray does not start on one
      */
-    public final BasicForm getOriginForm() {
-        return originForm;
+    public final Surface getOriginSurface() {
+        return originSurface;
     }
 
     /**
-     * @return the dot product of the origin form's own outer normal at the origin with
-     *         the direction (0 when there is no origin form)
+     * @return the dot product of the origin surface's own outer normal at the origin with
+     *         the direction (0 when there is no origin surface)
      */
     public final double getOriginDot() {
         return originDot;

@@ -3,9 +3,9 @@ package org.raja.form;
 import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.Ray;
+import org.raja.Surface;
 import org.raja.Vector3D;
 import org.raja.geometry.LocalGeometry;
-import org.raja.intersection.CoincidentForms;
 import org.raja.shape.Bounds;
 
 /**
@@ -14,7 +14,7 @@ import org.raja.shape.Bounds;
  * this class turns them into acne-corrected intersections and identity-aware
  * containment, as the package documentation states.
  */
-public abstract class BasicForm implements Form {
+public abstract class BasicForm implements Form, Surface, FormSet {
 
     /** Constructor for subclasses. */
     protected BasicForm() {
@@ -108,7 +108,7 @@ public abstract class BasicForm implements Form {
      */
     public final int intersections(Ray ray, double tMax, double[] out) {
         int n;
-        if (ray.getOriginForm() == this) {
+        if (ray.getOriginSurface() == this) {
             n = rootsFromOwnSurface(ray, out);
         } else {
             Point3D o = ray.getOrigin();
@@ -175,17 +175,28 @@ public abstract class BasicForm implements Form {
      * @param on the basic form the point is known to lie on, or null
      * @return true when the closed set holds the point
      */
-    public final boolean contains(double x, double y, double z, BasicForm on) {
+    public final boolean contains(double x, double y, double z, FormSet on) {
         return isOn(this, on) || closedContains(x, y, z);
     }
 
     /**
+     * A basic form, as a {@link FormSet}, is the set of itself.
+     *
      * @param form a basic form
-     * @param on the form (or {@link CoincidentForms}) a point is known to lie on, or null
+     * @return true when {@code form} is this form
+     */
+    @Override
+    public final boolean includes(BasicForm form) {
+        return form == this;
+    }
+
+    /**
+     * @param form a basic form
+     * @param on the form (or {@link FormSet} of coincident forms) a point is known to lie on, or null
      * @return whether the point is known to lie on {@code form}
      */
-    public static boolean isOn(BasicForm form, BasicForm on) {
-        return on == form || (on instanceof CoincidentForms && ((CoincidentForms) on).has(form));
+    public static boolean isOn(BasicForm form, FormSet on) {
+        return on == form || (on != null && on.includes(form));
     }
 
     /**
@@ -197,7 +208,7 @@ public abstract class BasicForm implements Form {
      * @param on the basic form the point is known to lie on, or null
      * @return true when the interior holds the point
      */
-    public final boolean strictlyContains(double x, double y, double z, BasicForm on) {
+    public final boolean strictlyContains(double x, double y, double z, FormSet on) {
         return !isOn(this, on) && openContains(x, y, z);
     }
 
@@ -206,7 +217,8 @@ public abstract class BasicForm implements Form {
      * @return the form {@code p} is known to lie on, when it is a hit point, else null
      */
     public static BasicForm formOf(Point3D p) {
-        return p instanceof LocalGeometry ? ((LocalGeometry) p).getForm() : null;
+        return p instanceof LocalGeometry && ((LocalGeometry) p).getSurface() instanceof BasicForm
+                ? (BasicForm) ((LocalGeometry) p).getSurface() : null;
     }
 
     @Override

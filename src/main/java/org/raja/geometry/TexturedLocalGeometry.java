@@ -1,6 +1,6 @@
 package org.raja.geometry;
 
-import org.raja.form.BasicForm;
+import org.raja.Surface;
 import org.raja.texture.LocalTexture;
 import org.raja.texture.Texture;
 
@@ -18,14 +18,14 @@ public abstract class TexturedLocalGeometry extends LocalGeometry {
      * @param x hit point x
      * @param y hit point y
      * @param z hit point z
-     * @param form the basic form the point lies on
+     * @param surface the surface (basic form) the point lies on
      * @param flipped whether the outer normal is the reverse of the form's
      * @param innerTexture the texture of the inner side (already swapped by complements)
      * @param outerTexture the texture of the outer side (already swapped by complements)
      */
-    protected TexturedLocalGeometry(double x, double y, double z, BasicForm form, boolean flipped,
+    protected TexturedLocalGeometry(double x, double y, double z, Surface surface, boolean flipped,
             Texture innerTexture, Texture outerTexture) {
-        super(x, y, z, form, flipped);
+        super(x, y, z, surface, flipped);
         this.innerTexture = innerTexture;
         this.outerTexture = outerTexture;
     }
@@ -36,15 +36,15 @@ public abstract class TexturedLocalGeometry extends LocalGeometry {
      * @param x hit point x
      * @param y hit point y
      * @param z hit point z
-     * @param form the basic form the point lies on
+     * @param surface the surface (basic form) the point lies on
      * @param flipped whether the outer normal is the reverse of the form's
      * @param innerTexture the texture of the inner side
      * @param outerTexture the texture of the outer side
      * @return the local geometry
      */
-    public static TexturedLocalGeometry of(double x, double y, double z, BasicForm form, boolean flipped,
+    public static TexturedLocalGeometry of(double x, double y, double z, Surface surface, boolean flipped,
             Texture innerTexture, Texture outerTexture) {
-        return new TexturedLocalGeometry(x, y, z, form, flipped, innerTexture, outerTexture) {
+        return new TexturedLocalGeometry(x, y, z, surface, flipped, innerTexture, outerTexture) {
         };
     }
 

@@ -1,8 +1,8 @@
 package org.raja.intersection;
 
 import java.util.Arrays;
-import org.raja.Vector3D;
 import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 
 /**
  * A set of basic forms a point is known to lie on at once: several leaves of a
@@ -12,7 +12,7 @@ import org.raja.form.BasicForm;
  * form's own hit point. A per-thread scratch object of the intersection routines, not a
  * form: it has no geometry of its own.
  */
-public final class CoincidentForms extends BasicForm {
+public final class CoincidentForms implements FormSet {
     private BasicForm[] forms = new BasicForm[4];
     private int size;
 
@@ -39,32 +39,13 @@ public final class CoincidentForms extends BasicForm {
      * @param f a form
      * @return whether the point lies on it
      */
-    public boolean has(BasicForm f) {
+    @Override
+    public boolean includes(BasicForm f) {
         for (int i = 0; i < size; i++) {
             if (forms[i] == f) {
                 return true;
             }
         }
         return false;
-    }
-
-    @Override
-    public int roots(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
-        throw new UnsupportedOperationException("a set of coincident forms has no geometry");
-    }
-
-    @Override
-    public Vector3D normal(double x, double y, double z) {
-        throw new UnsupportedOperationException("a set of coincident forms has no geometry");
-    }
-
-    @Override
-    protected boolean closedContains(double x, double y, double z) {
-        throw new UnsupportedOperationException("a set of coincident forms has no geometry");
-    }
-
-    @Override
-    protected boolean openContains(double x, double y, double z) {
-        throw new UnsupportedOperationException("a set of coincident forms has no geometry");
     }
 }

@@ -1,19 +1,24 @@
 package org.raja.intersection;
 
+import org.raja.Point3D;
+import org.raja.Ray;
 import org.raja.form.BasicForm;
-import org.raja.texturedform.BasicTexturedForm;
+import org.raja.geometry.SolidLocalGeometry;
+import org.raja.geometry.TexturedLocalGeometry;
+import org.raja.texture.Texture;
 import org.raja.volume.Volume;
 
 /**
  * The mutable record of phase one of an intersection: the distance, the basic form hit,
- * the textured leaf that supplies that piece of boundary, whether the outer normal is
+ * the textures of the textured leaf that supplies that piece of boundary, whether the outer normal is
  * reversed by an odd number of complements, and the volumes on each side. Owned by one
  * thread through its {@link IntersectionState}; never shared.
  */
 public final class Hit {
     private double t;
     private BasicForm form;
-    private BasicTexturedForm leaf;
+    private Texture textureIn;
+    private Texture textureOut;
     private boolean flipped;
     private Volume inner;
     private Volume outer;
@@ -39,21 +44,34 @@ public final class Hit {
         return form;
     }
 
-    /** @return the textured leaf that supplies the boundary at the hit, or null for a bare form */
-    public BasicTexturedForm getLeaf() {
-        return leaf;
+    /**
+     * @return the texture of the inner side at the hit: the leaf's inner texture, or its
+     *         outer one when the normal is reversed (null for a bare form)
+     */
+    public Texture getInnerTexture() {
+        return flipped ? textureOut : textureIn;
+    }
+
+    /**
+     * @return the texture of the outer side at the hit: the leaf's outer texture, or its
+     *         inner one when the normal is reversed (null for a bare form)
+     */
+    public Texture getOuterTexture() {
+        return flipped ? textureIn : textureOut;
     }
 
     /**
      * Records the piece of boundary that was hit.
      *
      * @param form the basic form hit
-     * @param leaf its textured leaf, or null
+     * @param textureIn the inner texture of its textured leaf, or null for a bare form
+     * @param textureOut the outer texture of its textured leaf, or null for a bare form
      * @param flipped whether the outer normal is the form's reversed
      */
-    public void setSurface(BasicForm form, BasicTexturedForm leaf, boolean flipped) {
+    public void setSurface(BasicForm form, Texture textureIn, Texture textureOut, boolean flipped) {
         this.form = form;
-        this.leaf = leaf;
+        this.textureIn = textureIn;
+        this.textureOut = textureOut;
         this.flipped = flipped;
     }
 
@@ -126,10 +144,44 @@ public final class Hit {
     public void copyFrom(Hit h) {
         t = h.t;
         form = h.form;
-        leaf = h.leaf;
+        textureIn = h.textureIn;
+        textureOut = h.textureOut;
         flipped = h.flipped;
         inner = h.inner;
         outer = h.outer;
         member = h.member;
+    }
+
+    /**
+     * Phase two for a textured form: the local geometry of this record.
+     *
+     * @param ray the ray that was intersected
+     * @return the textured local geometry at distance {@link #getT()} on the ray
+     */
+    public TexturedLocalGeometry toTexturedLocalGeometry(Ray ray) {
+        Point3D p = ray.pointAt(t);
+        return TexturedLocalGeometry.of(p.getX(), p.getY(), p.getZ(), form, flipped, getInnerTexture(),
+                getOuterTexture());
+    }
+
+    /**
+     * Phase two for a solid: the local geometry of this record, with the refractive
+     * indices of its volumes evaluated at the hit point.
+     *
+     * @param ray the ray that was intersected
+     * @param defaultIndex the index that replaces undefined ones (NaN to keep them undefined)
+     * @return the solid local geometry at distance {@link #getT()} on the ray
+     */
+    public SolidLocalGeometry toSolidLocalGeometry(Ray ray, double defaultIndex) {
+        Point3D p = ray.pointAt(t);
+        double ni = index(inner, p, defaultIndex);
+        double no = index(outer, p, defaultIndex);
+        return new SolidLocalGeometry(p.getX(), p.getY(), p.getZ(), form, flipped, getInnerTexture(),
+                getOuterTexture(), ni, no);
+    }
+
+    private static double index(Volume v, Point3D p, double defaultIndex) {
+        double n = v == null ? Double.NaN : v.refractiveIndex(p);
+        return Double.isNaN(n) ? defaultIndex : n;
     }
 }

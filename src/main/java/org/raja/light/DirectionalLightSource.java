@@ -4,6 +4,7 @@ import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Vector3D;
+import org.raja.geometry.LocalGeometry;
 
 /** A light infinitely far away, whose light travels along {@code direction}. */
 public final class DirectionalLightSource implements LightSource {
@@ -43,6 +44,11 @@ public final class DirectionalLightSource implements LightSource {
     @Override
     public LightRay lightRay(Point3D p) {
         return new LightRay(p, towards, light, Double.POSITIVE_INFINITY);
+    }
+
+    @Override
+    public LightRay lightRayFrom(LocalGeometry from) {
+        return from.spawnLightRay(towards, light, Double.POSITIVE_INFINITY);
     }
 
     @Override

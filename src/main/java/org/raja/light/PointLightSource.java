@@ -5,6 +5,7 @@ import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Vector3D;
+import org.raja.geometry.LocalGeometry;
 
 /** A light at a point, of the same intensity at every distance. */
 public final class PointLightSource implements LightSource {
@@ -40,6 +41,16 @@ public final class PointLightSource implements LightSource {
             return null;
         }
         return new LightRay(p, v, light, distance);
+    }
+
+    @Override
+    public LightRay lightRayFrom(LocalGeometry from) {
+        Vector3D v = origin.subtract(from);
+        double distance = v.norm();
+        if (distance == 0) {
+            return null;
+        }
+        return from.spawnLightRay(v, light, distance);
     }
 
     @Override

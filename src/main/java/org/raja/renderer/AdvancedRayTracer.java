@@ -144,7 +144,7 @@ public final class AdvancedRayTracer {
         if (depth == maxDepth) {
             ctx.countPrimaryHit(); // only primary rays start at the maximum depth
         }
-        SolidLocalGeometry g = SolidLocalGeometry.fromHit(ray, hit, ambientIndex);
+        SolidLocalGeometry g = hit.toSolidLocalGeometry(ray, ambientIndex);
         Vector3D n = g.getNormal();
         Vector3D dir = ray.getDirection();
         double s = n.dot(dir);
@@ -157,7 +157,7 @@ public final class AdvancedRayTracer {
         double lg = ambient.getGreen() * kd.getGreen();
         double lb = ambient.getBlue() * kd.getBlue();
         for (LightSource light : lights) {
-            LightRay toLight = light.lightRay(g);
+            LightRay toLight = light.lightRayFrom(g);
             if (toLight == null) {
                 continue;
             }
@@ -222,7 +222,7 @@ public final class AdvancedRayTracer {
                     Vector3D t = dir.scale(k).add(a, n);
                     if (t.norm() > 0 && t.isFinite()) {
                         ctx.getStatistics().countRefracted();
-                        trace(new Ray(g, t), depth - 1, cr, cg, cb, ctx, acc);
+                        trace(g.spawnRay(t), depth - 1, cr, cg, cb, ctx, acc);
                     }
                 }
             }
@@ -232,7 +232,7 @@ public final class AdvancedRayTracer {
         double cb = wb * rb;
         if (!belowCut(cr, cg, cb)) {
             ctx.getStatistics().countReflected();
-            trace(new Ray(g, m), depth - 1, cr, cg, cb, ctx, acc);
+            trace(g.spawnRay(m), depth - 1, cr, cg, cb, ctx, acc);
         }
     }
 

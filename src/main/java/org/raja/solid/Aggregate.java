@@ -7,6 +7,7 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.intersection.MemberIndex;
@@ -309,7 +310,7 @@ public final class Aggregate implements Solid {
      *
      * @return how many were pushed
      */
-    private int strictlyContaining(IntersectionState state, double x, double y, double z, BasicForm on, int except) {
+    private int strictlyContaining(IntersectionState state, double x, double y, double z, FormSet on, int except) {
         int base = state.pushInts(0);
         int n = index.at(state, x, y, z, except >= 0 && index.isIsolated(except));
         // Filter in place: keep the members that really contain the point.
@@ -391,7 +392,7 @@ public final class Aggregate implements Solid {
     }
 
     @Override
-    public boolean contains(double x, double y, double z, BasicForm on) {
+    public boolean contains(double x, double y, double z, FormSet on) {
         for (Solid s : solids) {
             if (s.contains(x, y, z, on)) {
                 return true;
@@ -401,7 +402,7 @@ public final class Aggregate implements Solid {
     }
 
     @Override
-    public boolean strictlyContains(double x, double y, double z, BasicForm on) {
+    public boolean strictlyContains(double x, double y, double z, FormSet on) {
         for (Solid s : solids) {
             if (s.strictlyContains(x, y, z, on)) {
                 return true;
@@ -418,7 +419,7 @@ public final class Aggregate implements Solid {
      */
     @Override
     public double refractiveIndex(Point3D p) {
-        BasicForm on = BasicForm.formOf(p);
+        FormSet on = BasicForm.formOf(p);
         int[] in = new int[solids.length];
         int c = 0;
         for (int j = 0; j < solids.length; j++) {

@@ -3,7 +3,7 @@ package org.raja.solid;
 import java.util.Objects;
 import org.raja.Point3D;
 import org.raja.Ray;
-import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
@@ -79,12 +79,12 @@ public final class BasicSolid implements Solid {
     }
 
     @Override
-    public boolean contains(double x, double y, double z, BasicForm on) {
+    public boolean contains(double x, double y, double z, FormSet on) {
         return texturedForm.contains(x, y, z, on);
     }
 
     @Override
-    public boolean strictlyContains(double x, double y, double z, BasicForm on) {
+    public boolean strictlyContains(double x, double y, double z, FormSet on) {
         return texturedForm.strictlyContains(x, y, z, on);
     }
 

@@ -4,6 +4,7 @@ import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 import org.raja.geometry.SolidLocalGeometry;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
@@ -37,7 +38,7 @@ public interface Solid extends Shape3D, Volume {
      * @param on the basic form the point lies on, or null
      * @return membership of the closed region
      */
-    boolean contains(double x, double y, double z, BasicForm on);
+    boolean contains(double x, double y, double z, FormSet on);
 
     /**
      * @param x point x
@@ -46,7 +47,7 @@ public interface Solid extends Shape3D, Volume {
      * @param on the basic form the point lies on, or null
      * @return membership of the interior
      */
-    boolean strictlyContains(double x, double y, double z, BasicForm on);
+    boolean strictlyContains(double x, double y, double z, FormSet on);
 
     /** @return an axis-aligned box holding the solid ({@link Bounds#INFINITE} when unbounded) */
     Bounds bounds();
@@ -87,7 +88,7 @@ public interface Solid extends Shape3D, Volume {
         if (!nearestHit(ray, Double.POSITIVE_INFINITY, new IntersectionState(), hit)) {
             return null;
         }
-        return SolidLocalGeometry.fromHit(ray, hit, Double.NaN);
+        return hit.toSolidLocalGeometry(ray, Double.NaN);
     }
 
     @Override

@@ -3,6 +3,7 @@ package org.raja.texturedform;
 import java.util.Objects;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
@@ -63,7 +64,7 @@ public final class BasicTexturedForm implements TexturedForm {
             return false;
         }
         out.setT(roots[0]);
-        out.setSurface(form, this, false);
+        out.setSurface(form, textureIn, textureOut, false);
         return true;
     }
 
@@ -77,21 +78,21 @@ public final class BasicTexturedForm implements TexturedForm {
     }
 
     @Override
-    public boolean contains(double x, double y, double z, BasicForm on) {
+    public boolean contains(double x, double y, double z, FormSet on) {
         return form.contains(x, y, z, on);
     }
 
     @Override
-    public boolean strictlyContains(double x, double y, double z, BasicForm on) {
+    public boolean strictlyContains(double x, double y, double z, FormSet on) {
         return form.strictlyContains(x, y, z, on);
     }
 
     @Override
-    public boolean boundary(double x, double y, double z, BasicForm on, Hit out) {
+    public boolean boundary(double x, double y, double z, FormSet on, Hit out) {
         if (!BasicForm.isOn(form, on)) {
             return false;
         }
-        out.setSurface(form, this, false);
+        out.setSurface(form, textureIn, textureOut, false);
         return true;
     }
 

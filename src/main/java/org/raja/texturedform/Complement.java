@@ -2,7 +2,7 @@ package org.raja.texturedform;
 
 import java.util.Objects;
 import org.raja.Ray;
-import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
@@ -51,17 +51,17 @@ public final class Complement implements TexturedForm {
     }
 
     @Override
-    public boolean contains(double x, double y, double z, BasicForm on) {
+    public boolean contains(double x, double y, double z, FormSet on) {
         return !texturedForm.strictlyContains(x, y, z, on);
     }
 
     @Override
-    public boolean strictlyContains(double x, double y, double z, BasicForm on) {
+    public boolean strictlyContains(double x, double y, double z, FormSet on) {
         return !texturedForm.contains(x, y, z, on);
     }
 
     @Override
-    public boolean boundary(double x, double y, double z, BasicForm on, Hit out) {
+    public boolean boundary(double x, double y, double z, FormSet on, Hit out) {
         if (!texturedForm.boundary(x, y, z, on, out)) {
             return false;
         }

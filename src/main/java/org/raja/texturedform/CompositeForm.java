@@ -4,7 +4,7 @@ import java.util.List;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
-import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 import org.raja.intersection.CoincidentForms;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
@@ -116,7 +116,7 @@ public abstract class CompositeForm implements TexturedForm {
                 while (j < top && state.candidateT(j) == t) {
                     j++;
                 }
-                BasicForm on = state.candidateForm(i);
+                FormSet on = state.candidateForm(i);
                 if (j > i + 1) {
                     // Several leaves cross the ray at this very point: it lies on all of them.
                     CoincidentForms group = state.coincidentForms();

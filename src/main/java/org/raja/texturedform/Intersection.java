@@ -1,7 +1,7 @@
 package org.raja.texturedform;
 
 import java.util.List;
-import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 import org.raja.intersection.Hit;
 import org.raja.shape.Bounds;
 
@@ -27,7 +27,7 @@ public final class Intersection extends CompositeForm {
     }
 
     @Override
-    public boolean contains(double x, double y, double z, BasicForm on) {
+    public boolean contains(double x, double y, double z, FormSet on) {
         for (int i = 0; i < size(); i++) {
             if (!member(i).contains(x, y, z, on)) {
                 return false;
@@ -37,7 +37,7 @@ public final class Intersection extends CompositeForm {
     }
 
     @Override
-    public boolean strictlyContains(double x, double y, double z, BasicForm on) {
+    public boolean strictlyContains(double x, double y, double z, FormSet on) {
         for (int i = 0; i < size(); i++) {
             if (!member(i).strictlyContains(x, y, z, on)) {
                 return false;
@@ -47,7 +47,7 @@ public final class Intersection extends CompositeForm {
     }
 
     @Override
-    public boolean boundary(double x, double y, double z, BasicForm on, Hit out) {
+    public boolean boundary(double x, double y, double z, FormSet on, Hit out) {
         for (int i = 0; i < size(); i++) {
             if (member(i).boundary(x, y, z, on, out) && othersContain(i, x, y, z, on)) {
                 return true;
@@ -56,7 +56,7 @@ public final class Intersection extends CompositeForm {
         return false;
     }
 
-    private boolean othersContain(int i, double x, double y, double z, BasicForm on) {
+    private boolean othersContain(int i, double x, double y, double z, FormSet on) {
         for (int j = 0; j < size(); j++) {
             if (j != i && !member(j).contains(x, y, z, on)) {
                 return false;

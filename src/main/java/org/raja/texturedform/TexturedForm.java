@@ -4,12 +4,12 @@ import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 import org.raja.geometry.TexturedLocalGeometry;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
 import org.raja.shape.Shape3D;
-import org.raja.texture.Texture;
 
 /**
  * A shape whose boundary carries textures: the intersection gives a
@@ -59,7 +59,7 @@ public interface TexturedForm extends Shape3D {
      * @param on the basic form the point lies on, or null
      * @return membership of the closed set
      */
-    boolean contains(double x, double y, double z, BasicForm on);
+    boolean contains(double x, double y, double z, FormSet on);
 
     /**
      * @param x point x
@@ -68,7 +68,7 @@ public interface TexturedForm extends Shape3D {
      * @param on the basic form the point lies on, or null
      * @return membership of the interior
      */
-    boolean strictlyContains(double x, double y, double z, BasicForm on);
+    boolean strictlyContains(double x, double y, double z, FormSet on);
 
     /**
      * Whether a point of the boundary of the basic form {@code on} lies on the boundary of
@@ -82,7 +82,7 @@ public interface TexturedForm extends Shape3D {
      * @param out receives leaf and flip
      * @return whether the point is on this boundary
      */
-    boolean boundary(double x, double y, double z, BasicForm on, Hit out);
+    boolean boundary(double x, double y, double z, FormSet on, Hit out);
 
     /**
      * The nearest boundary point on a ray, with its textures.
@@ -95,11 +95,7 @@ public interface TexturedForm extends Shape3D {
         if (!nearestHit(ray, Double.POSITIVE_INFINITY, new IntersectionState(), hit)) {
             return null;
         }
-        Point3D p = ray.pointAt(hit.getT());
-        BasicTexturedForm leaf = hit.getLeaf();
-        Texture in = hit.isFlipped() ? leaf.getTextureOut() : leaf.getTextureIn();
-        Texture out = hit.isFlipped() ? leaf.getTextureIn() : leaf.getTextureOut();
-        return TexturedLocalGeometry.of(p.getX(), p.getY(), p.getZ(), hit.getForm(), hit.isFlipped(), in, out);
+        return hit.toTexturedLocalGeometry(ray);
     }
 
     @Override

@@ -1,7 +1,7 @@
 package org.raja.texturedform;
 
 import java.util.List;
-import org.raja.form.BasicForm;
+import org.raja.form.FormSet;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
@@ -30,7 +30,7 @@ public final class Union extends CompositeForm {
     }
 
     @Override
-    public boolean contains(double x, double y, double z, BasicForm on) {
+    public boolean contains(double x, double y, double z, FormSet on) {
         if (index() != null) {
             return indexed(x, y, z, on, null, false);
         }
@@ -43,7 +43,7 @@ public final class Union extends CompositeForm {
     }
 
     @Override
-    public boolean strictlyContains(double x, double y, double z, BasicForm on) {
+    public boolean strictlyContains(double x, double y, double z, FormSet on) {
         if (index() != null) {
             return indexed(x, y, z, on, null, true);
         }
@@ -56,7 +56,7 @@ public final class Union extends CompositeForm {
     }
 
     @Override
-    public boolean boundary(double x, double y, double z, BasicForm on, Hit out) {
+    public boolean boundary(double x, double y, double z, FormSet on, Hit out) {
         if (index() != null) {
             return indexed(x, y, z, on, out, false);
         }
@@ -68,7 +68,7 @@ public final class Union extends CompositeForm {
         return false;
     }
 
-    private boolean noOtherStrictlyContains(int i, double x, double y, double z, BasicForm on) {
+    private boolean noOtherStrictlyContains(int i, double x, double y, double z, FormSet on) {
         for (int j = 0; j < size(); j++) {
             if (j != i && member(j).strictlyContains(x, y, z, on)) {
                 return false;
@@ -82,7 +82,7 @@ public final class Union extends CompositeForm {
      * can contain it or supply its boundary. With {@code out}, the boundary test; else
      * (strict) containment.
      */
-    private boolean indexed(double x, double y, double z, BasicForm on, Hit out, boolean strict) {
+    private boolean indexed(double x, double y, double z, FormSet on, Hit out, boolean strict) {
         IntersectionState state = SCRATCH.get();
         int base = state.pushInts(0);
         try {

@@ -93,19 +93,19 @@ class BasicFormTest {
     @Test
     void fromItsOwnHitPointRootsFacingTheSameWayAreRejected() {
         ScriptedForm f = new ScriptedForm();
-        Ray ray = new Ray(LocalGeometry.of(0, 0, 0, f, false), new Vector3D(1, 0, 0));
-        assertSame(f, ray.getOriginForm());
+        Ray ray = LocalGeometry.of(0, 0, 0, f, false).spawnRay(new Vector3D(1, 0, 0));
+        assertSame(f, ray.getOriginSurface());
         assertEquals(1, ray.getOriginDot(), 0);
         // 1 and 4 face the same way as the start (product > 0): rejected; 2 faces the other way
         // (product < 0) and 3 and 5 are tangent (product 0): kept
         assertArrayEquals(new double[] {2, 3, 5}, crossings(f, ray, Double.POSITIVE_INFINITY));
         assertEquals(2, param(ray.getOrigin(), ray.getDirection(), f.intersection(ray)), 0);
         // the flip of a local geometry (complements) does not change the form's own orientation
-        Ray flipped = new Ray(LocalGeometry.of(0, 0, 0, f, true), new Vector3D(1, 0, 0));
+        Ray flipped = LocalGeometry.of(0, 0, 0, f, true).spawnRay(new Vector3D(1, 0, 0));
         assertEquals(1, flipped.getOriginDot(), 0);
         assertArrayEquals(new double[] {2, 3, 5}, crossings(f, flipped, Double.POSITIVE_INFINITY));
         // a start whose own normal is tangent to the direction rejects nothing (product 0)
-        Ray tangent = new Ray(LocalGeometry.of(3, 0, 0, f, false), new Vector3D(1, 0, 0));
+        Ray tangent = LocalGeometry.of(3, 0, 0, f, false).spawnRay(new Vector3D(1, 0, 0));
         assertEquals(0, tangent.getOriginDot(), 0);
         assertArrayEquals(new double[] {1, 2, 3, 4, 5}, crossings(f, tangent, Double.POSITIVE_INFINITY));
     }
@@ -114,7 +114,7 @@ class BasicFormTest {
     void fromAnotherFormsHitPointNothingIsRejected() {
         ScriptedForm f = new ScriptedForm();
         ScriptedForm g = new ScriptedForm();
-        Ray ray = new Ray(LocalGeometry.of(0, 0, 0, g, false), new Vector3D(1, 0, 0));
+        Ray ray = LocalGeometry.of(0, 0, 0, g, false).spawnRay(new Vector3D(1, 0, 0));
         assertArrayEquals(new double[] {1, 2, 3, 4, 5}, crossings(f, ray, Double.POSITIVE_INFINITY));
         assertEquals(1, param(ray.getOrigin(), ray.getDirection(), f.intersection(ray)), 0);
     }
@@ -122,10 +122,10 @@ class BasicFormTest {
     @Test
     void lightRaysStopStrictlyBeforeTheLight() {
         ScriptedForm f = new ScriptedForm();
-        Point3D start = LocalGeometry.of(0, 0, 0, f, false);
-        assertTrue(f.intersects(new LightRay(start, new Vector3D(1, 0, 0), RGB.WHITE, 2.5)));
-        assertFalse(f.intersects(new LightRay(start, new Vector3D(1, 0, 0), RGB.WHITE, 2)), "2 is the light itself");
-        assertFalse(f.intersects(new LightRay(start, new Vector3D(1, 0, 0), RGB.WHITE, 1.5)), "1 is the start again");
+        LocalGeometry start = LocalGeometry.of(0, 0, 0, f, false);
+        assertTrue(f.intersects(start.spawnLightRay(new Vector3D(1, 0, 0), RGB.WHITE, 2.5)));
+        assertFalse(f.intersects(start.spawnLightRay(new Vector3D(1, 0, 0), RGB.WHITE, 2)), "2 is the light itself");
+        assertFalse(f.intersects(start.spawnLightRay(new Vector3D(1, 0, 0), RGB.WHITE, 1.5)), "1 is the start again");
         assertTrue(f.intersects(new LightRay(Point3D.ORIGIN, new Vector3D(1, 0, 0), RGB.WHITE, 1.5)));
     }
 
@@ -189,7 +189,7 @@ class BasicFormTest {
             Point3D inside = randomInBall(rnd, c, 0.9 * r);
             LocalGeometry hit = a.intersection(new Ray(inside, randomUnit(rnd)));
             assertNotNull(hit);
-            Ray inwards = new Ray(hit, randomOnSide(rnd, hit.getNormal(), -1));
+            Ray inwards = hit.spawnRay(randomOnSide(rnd, hit.getNormal(), -1));
             LocalGeometry again = a.intersection(inwards);
             assertTrue(param(hit, inwards.getDirection(), again) > 1e-9, "never the start");
             LocalGeometry t = twin.intersection(inwards);

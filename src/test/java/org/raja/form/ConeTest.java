@@ -22,7 +22,6 @@ import static org.raja.TestGeometry.unit;
 
 import java.util.Random;
 import org.junit.jupiter.api.Test;
-import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Ray;
@@ -115,11 +114,11 @@ class ConeTest {
             assertEquals(10, param(ray.getOrigin(), ray.getDirection(), in), 1e-13 * far);
             assertEquals(0, maxDiff(in.getNormal(), new Vector3D(-Math.cos(alpha), 0, -Math.sin(alpha))), 1e-12);
             checkNormal(c, in);
-            LocalGeometry out = c.intersection(new Ray(in, ray.getDirection()));
+            LocalGeometry out = c.intersection(in.spawnRay(ray.getDirection()));
             assertNotNull(out);
             assertEquals(2 * x, param(in, ray.getDirection(), out), 1e-13 * far);
             assertEquals(0, maxDiff(out.getNormal(), new Vector3D(Math.cos(alpha), 0, -Math.sin(alpha))), 1e-12);
-            assertNull(c.intersection(new Ray(out, ray.getDirection())));
+            assertNull(c.intersection(out.spawnRay(ray.getDirection())));
             // the same ray below the apex crosses the lower nappe: normals point up there
             LocalGeometry low = c.intersection(new Ray(new Point3D(-far, 0, -h), new Vector3D(1, 0, 0)));
             assertEquals(0, maxDiff(low.getNormal(), new Vector3D(-Math.cos(alpha), 0, Math.sin(alpha))), 1e-12);
@@ -146,12 +145,12 @@ class ConeTest {
             assertEquals(sLow - start, param(ray.getOrigin(), ray.getDirection(), leave), 1e-13 * 10);
             assertTrue(dot(leave.getNormal(), ray.getDirection()) > 0, "leaving the lower nappe");
             checkNormal(c, leave);
-            LocalGeometry enter = c.intersection(new Ray(leave, ray.getDirection()));
+            LocalGeometry enter = c.intersection(leave.spawnRay(ray.getDirection()));
             assertNotNull(enter);
             assertEquals(sUp - sLow, param(leave, ray.getDirection(), enter), 1e-13 * 10);
             assertTrue(dot(enter.getNormal(), ray.getDirection()) < 0, "entering the upper nappe");
             checkNormal(c, enter);
-            assertNull(c.intersection(new Ray(enter, ray.getDirection())), "inside the upper nappe for ever");
+            assertNull(c.intersection(enter.spawnRay(ray.getDirection())), "inside the upper nappe for ever");
         }
     }
 
@@ -290,7 +289,7 @@ class ConeTest {
             }
             Vector3D n = hit.getNormal();
             for (int k = 0; k < 4; k++) {
-                Ray again = new Ray(hit, randomOnSide(rnd, n, k % 2 == 0 ? 1 : -1));
+                Ray again = hit.spawnRay(randomOnSide(rnd, n, k % 2 == 0 ? 1 : -1));
                 Vector3D d = again.getDirection();
                 double[] roots = exactConeRoots(hit, d, c.getOrigin(), c.getDirection(), Math.cos(c.getAngle()));
                 // one root is the starting point (|t| tiny), the other is what may be found
@@ -299,7 +298,7 @@ class ConeTest {
                 // the start is a root, up to its distance from the surface over |n·d|
                 assertTrue(Math.abs(small) * Math.abs(dot(n, d)) < 1e-13 * 40, "the start is a root: " + small);
                 LocalGeometry next = c.intersection(again);
-                boolean lit = c.intersects(new LightRay(hit, d, RGB.WHITE, Double.POSITIVE_INFINITY));
+                boolean lit = c.intersects(hit.spawnLightRay(d, RGB.WHITE, Double.POSITIVE_INFINITY));
                 double fd = norm(diff(hit, c.getOrigin()));
                 if (next != null) {
                     // whatever the conditioning, the start is never found again

@@ -21,7 +21,6 @@ import static org.raja.TestGeometry.tangent;
 
 import java.util.Random;
 import org.junit.jupiter.api.Test;
-import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Ray;
@@ -149,10 +148,10 @@ class CylinderTest {
         LocalGeometry hit = c.intersection(ray);
         assertEquals(8 * Math.sqrt(2), param(ray.getOrigin(), ray.getDirection(), hit), 1e-13);
         assertEquals(0, maxDiff(hit.getNormal(), new Vector3D(-1, 0, 0)), 1e-15);
-        LocalGeometry exit = c.intersection(new Ray(hit, ray.getDirection()));
+        LocalGeometry exit = c.intersection(hit.spawnRay(ray.getDirection()));
         assertEquals(4 * Math.sqrt(2), param(hit, ray.getDirection(), exit), 1e-13);
         assertEquals(0, maxDiff(exit.getNormal(), new Vector3D(1, 0, 0)), 1e-15);
-        assertNull(c.intersection(new Ray(exit, ray.getDirection())));
+        assertNull(c.intersection(exit.spawnRay(ray.getDirection())));
     }
 
     @Test
@@ -171,7 +170,7 @@ class CylinderTest {
             assertNotNull(hit, "h = 1 - 2^-" + k);
             double tol = 0.6e-16 / half + 4e-15;
             assertEquals(-half, hit.getX(), tol);
-            LocalGeometry exit = c.intersection(new Ray(hit, new Vector3D(1, 0, 0)));
+            LocalGeometry exit = c.intersection(hit.spawnRay(new Vector3D(1, 0, 0)));
             assertNotNull(exit);
             assertEquals(half, exit.getX(), 2 * tol);
         }
@@ -203,9 +202,9 @@ class CylinderTest {
             Vector3D n = hit.getNormal();
             for (int k = 0; k < 4; k++) {
                 Vector3D out = randomOnSide(rnd, n, 1);
-                assertNull(c.intersection(new Ray(hit, out)), "outwards: the cylinder is convex");
-                assertFalse(c.intersects(new LightRay(hit, out, RGB.WHITE, Double.POSITIVE_INFINITY)));
-                Ray in = new Ray(hit, randomOnSide(rnd, n, -1));
+                assertNull(c.intersection(hit.spawnRay(out)), "outwards: the cylinder is convex");
+                assertFalse(c.intersects(hit.spawnLightRay(out, RGB.WHITE, Double.POSITIVE_INFINITY)));
+                Ray in = hit.spawnRay(randomOnSide(rnd, n, -1));
                 Vector3D d = in.getDirection();
                 LocalGeometry again = c.intersection(in);
                 assertNotNull(again);

@@ -154,16 +154,16 @@ class PlaneTest {
             }
             for (int k = 0; k < 4; k++) {
                 Vector3D dir = randomOnSide(rnd, n, k % 2 == 0 ? 1 : -1);
-                Ray again = new Ray(hit, dir);
+                Ray again = hit.spawnRay(dir);
                 assertNull(plane.intersection(again), "from " + hit + " towards " + dir);
-                assertFalse(plane.intersects(new LightRay(hit, dir, RGB.WHITE, Double.POSITIVE_INFINITY)));
+                assertFalse(plane.intersects(hit.spawnLightRay(dir, RGB.WHITE, Double.POSITIVE_INFINITY)));
             }
             // a parallel plane one unit above is still found, at the analytic distance
             Plane above = new Plane(new Point3D(o.getX() + n.getX(), o.getY() + n.getY(), o.getZ() + n.getZ()), n);
             Vector3D up = randomOnSide(rnd, n, 1);
             double c = dot(up, n);
             if (c > 1e-3) {
-                LocalGeometry h2 = above.intersection(new Ray(hit, up));
+                LocalGeometry h2 = above.intersection(hit.spawnRay(up));
                 assertNotNull(h2);
                 assertEquals(1 / c, param(hit, up, h2), 1e-9 / c * 1000);
             }

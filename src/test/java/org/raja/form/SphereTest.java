@@ -23,7 +23,6 @@ import static org.raja.TestGeometry.sub;
 
 import java.util.Random;
 import org.junit.jupiter.api.Test;
-import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Ray;
@@ -151,7 +150,7 @@ class SphereTest {
             double tol = 0.6e-16 / half + 4e-15;
             assertEquals(-half, hit.getX(), tol);
             // from the first point, the ray finds the other end of the chord
-            LocalGeometry exit = s.intersection(new Ray(hit, new Vector3D(1, 0, 0)));
+            LocalGeometry exit = s.intersection(hit.spawnRay(new Vector3D(1, 0, 0)));
             assertNotNull(exit);
             assertEquals(half, exit.getX(), 2 * tol);
         }
@@ -205,12 +204,12 @@ class SphereTest {
             for (int k = 0; k < 4; k++) {
                 // outwards: a sphere is convex, nothing more to find
                 Vector3D out = randomOnSide(rnd, n, 1);
-                assertNull(s.intersection(new Ray(hit, out)), "outwards from " + hit);
-                assertFalse(s.intersects(new LightRay(hit, out, RGB.WHITE, Double.POSITIVE_INFINITY)));
+                assertNull(s.intersection(hit.spawnRay(out)), "outwards from " + hit);
+                assertFalse(s.intersects(hit.spawnLightRay(out, RGB.WHITE, Double.POSITIVE_INFINITY)));
                 // inwards: the other end of the chord, about 2 r |cos| away; exactly, the far
                 // root of the quadratic from the (rounded) starting point
                 Vector3D in = randomOnSide(rnd, n, -1);
-                Ray inwards = new Ray(hit, in);
+                Ray inwards = hit.spawnRay(in);
                 double cos = -dot(n, inwards.getDirection());
                 double[] exact = exactSphereRoots(hit, inwards.getDirection(), s.getCenter(), s.getRadius());
                 LocalGeometry again = s.intersection(inwards);
@@ -237,7 +236,7 @@ class SphereTest {
                 Vector3D n = hit.getNormal();
                 assertTrue(dot(n, d) > 0, "from inside");
                 Vector3D m = sub(d, scale(2 * dot(d, n), n)); // the mirror direction, inwards
-                Ray mirror = new Ray(hit, m);
+                Ray mirror = hit.spawnRay(m);
                 double expected = exactSphereRoots(hit, mirror.getDirection(), s.getCenter(), r)[1];
                 double cos = -dot(n, mirror.getDirection());
                 LocalGeometry next = s.intersection(mirror);

@@ -15,7 +15,6 @@ import java.util.Random;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
-import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Ray;
@@ -400,8 +399,8 @@ class TorusTest {
     void aCrossingAheadThatFacesLikeTheStartIsKept(QuarticSolver s) {
         Torus t = new Torus(O, Z, 2, 0.5, s);
         LocalGeometry start = LocalGeometry.of(1.5, 0, 0, t, false);
-        Ray ray = new Ray(start, new Vector3D(-1, 0, 0));
-        assertSame(t, ray.getOriginForm());
+        Ray ray = start.spawnRay(new Vector3D(-1, 0, 0));
+        assertSame(t, ray.getOriginSurface());
         assertTrue(ray.getOriginDot() > 0, "leaving the tube into the hole");
         double[] got = crossings(t, ray);
         assertRoots(new double[] {3, 4}, got, 1e-14, "the far side of the ring");
@@ -417,12 +416,12 @@ class TorusTest {
         }
         assertEquals(1, kept, "the orientation rule alone keeps one crossing of the two");
         // A shadow ray through the hole to a light beyond the far side is blocked.
-        assertTrue(t.intersects(new LightRay(start, new Vector3D(-1, 0, 0), RGB.WHITE, 3.5)));
-        assertFalse(t.intersects(new LightRay(start, new Vector3D(-1, 0, 0), RGB.WHITE, 3)));
+        assertTrue(t.intersects(start.spawnLightRay(new Vector3D(-1, 0, 0), RGB.WHITE, 3.5)));
+        assertFalse(t.intersects(start.spawnLightRay(new Vector3D(-1, 0, 0), RGB.WHITE, 3)));
         // Entering the tube at the outer equator: the exit, then the far side (twice).
-        Ray in = new Ray(LocalGeometry.of(-2.5, 0, 0, t, false), new Vector3D(1, 0, 0));
+        Ray in = LocalGeometry.of(-2.5, 0, 0, t, false).spawnRay(new Vector3D(1, 0, 0));
         assertRoots(new double[] {1, 4, 5}, crossings(t, in), 1e-14, "from the outer equator inwards");
-        Ray away = new Ray(LocalGeometry.of(-2.5, 0, 0, t, false), new Vector3D(-1, 0, 0));
+        Ray away = LocalGeometry.of(-2.5, 0, 0, t, false).spawnRay(new Vector3D(-1, 0, 0));
         assertRoots(new double[] {}, crossings(t, away), 0, "leaving the outer equator outwards");
     }
 
@@ -456,7 +455,7 @@ class TorusTest {
                     Vector3D across = gaussian(rnd);
                     across = across.subtract(n.scale(across.dot(n))).normalize();
                     for (double cos : COSINES) {
-                        Ray leaving = new Ray(g, n.scale(cos).add(Math.sqrt(1 - cos * cos), across));
+                        Ray leaving = g.spawnRay(n.scale(cos).add(Math.sqrt(1 - cos * cos), across));
                         checked += checkLeaving(t, g, leaving, size, cos);
                     }
                 }
@@ -520,7 +519,7 @@ class TorusTest {
             if (d.dot(n) > 0) {
                 d = d.negate();
             }
-            Ray ray = new Ray(g, d);
+            Ray ray = g.spawnRay(d);
             for (int bounce = 0; bounce < 20; bounce++) {
                 LocalGeometry hit = t.intersection(ray);
                 assertNotNull(hit, "a ray inside the tube must leave it (bounce " + bounce + ")");
@@ -530,7 +529,7 @@ class TorusTest {
                 Vector3D m = t.normal(hit);
                 Vector3D dir = ray.getDirection();
                 Vector3D mirror = dir.subtract(m.scale(2 * dir.dot(m)));
-                ray = new Ray(hit, mirror);
+                ray = hit.spawnRay(mirror);
             }
         }
         assertNull(t.intersection(new Ray(new Point3D(0, 0, 50), new Vector3D(0.1, 0.2, 1))), "along the axis, away");

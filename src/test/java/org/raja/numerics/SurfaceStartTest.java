@@ -79,7 +79,7 @@ class SurfaceStartTest {
             Vector3D t = across(rnd, n);
             for (double c : COSINES) {
                 Vector3D d = n.scale(c).add(Math.sqrt(1 - c * c), t);
-                Ray leaving = new Ray(g, d);
+                Ray leaving = g.spawnRay(d);
                 double[] buffer = new double[form.maxRoots()];
                 int k = form.intersections(leaving, Double.POSITIVE_INFINITY, buffer);
                 double[] got = Arrays.copyOf(buffer, k);

@@ -90,7 +90,7 @@ class AggregateTest {
             double out = g.hasOuterIndex() ? g.getOuterIndex() : 1.0;
             boolean fromInside = g.getNormal().dot(r.getDirection()) > 0;
             pairs.add(fromInside ? new double[] {in, out} : new double[] {out, in});
-            r = new Ray(g, ray.getDirection());
+            r = g.spawnRay(ray.getDirection());
         }
         throw new AssertionError("more than 20 crossings");
     }
@@ -103,7 +103,7 @@ class AggregateTest {
             Crossing c = expected.get(i);
             SolidLocalGeometry g = hits.get(i);
             assertEquals(c.x, g.getX(), 1e-12, "crossing " + i + " expected " + c);
-            assertSame(((BasicTexturedForm) ((BasicSolid) c.solid).getTexturedForm()).getForm(), g.getForm(),
+            assertSame(((BasicTexturedForm) ((BasicSolid) c.solid).getTexturedForm()).getForm(), g.getSurface(),
                     "crossing " + i + " expected " + c);
             assertEquals(c.n1, pairs.get(i)[0], 0, "crossing " + i + " expected " + c);
             assertEquals(c.n2, pairs.get(i)[1], 0, "crossing " + i + " expected " + c);
@@ -205,7 +205,7 @@ class AggregateTest {
         SolidLocalGeometry g = a.intersection(new Ray(new Point3D(-5, 0, 0), X));
         assertEquals(-1, g.getX(), 1e-15);
         // going on, right's surface x = 0 lies inside left: who owns the lens?
-        UnknownPriorityException e = assertThrows(UnknownPriorityException.class, () -> a.intersection(new Ray(g, X)));
+        UnknownPriorityException e = assertThrows(UnknownPriorityException.class, () -> a.intersection(g.spawnRay(X)));
         assertTrue(e.getMessage().contains("@left"), e.getMessage());
         assertTrue(e.getMessage().contains("@right"), e.getMessage());
         Point3D p = pointIn(e.getMessage());
@@ -222,7 +222,7 @@ class AggregateTest {
                 () -> a.intersects(new LightRay(new Point3D(0.5, 0, 0), X, RGB.WHITE, 10)));
         // with a priority, the lens belongs to left: right's surface inside it is hidden
         Aggregate ok = new Aggregate(List.of(left, right), graph(left, right));
-        SolidLocalGeometry h = ok.intersection(new Ray(g, X));
+        SolidLocalGeometry h = ok.intersection(g.spawnRay(X));
         assertEquals(1, h.getX(), 1e-12, "left's far side, where right takes over");
         assertEquals(1.5, h.getInnerIndex(), 0);
         assertEquals(1.3, h.getOuterIndex(), 0);
@@ -296,7 +296,7 @@ class AggregateTest {
         SolidLocalGeometry g = s.aggregate.intersection(new Ray(new Point3D(3, 0, 5), new Vector3D(0, 0, -1)));
         assertNotNull(g);
         assertEquals(-1.6, g.getZ(), 1e-15);
-        assertSame(((BasicTexturedForm) s.floor.getTexturedForm()).getForm(), g.getForm());
+        assertSame(((BasicTexturedForm) s.floor.getTexturedForm()).getForm(), g.getSurface());
         assertNull(s.aggregate.intersection(new Ray(new Point3D(3, 0, 5), new Vector3D(0, 0, 1))));
     }
 
@@ -466,8 +466,8 @@ class AggregateTest {
                         inside++;
                     }
                     // go on through the surface, as a refracted ray with matched indices would
-                    SolidLocalGeometry g = SolidLocalGeometry.fromHit(ray, actual, Double.NaN);
-                    ray = new Ray(g, rnd.nextInt(4) == 0 ? TestGeometry.randomUnit(rnd) : ray.getDirection());
+                    SolidLocalGeometry g = actual.toSolidLocalGeometry(ray, Double.NaN);
+                    ray = g.spawnRay(rnd.nextInt(4) == 0 ? TestGeometry.randomUnit(rnd) : ray.getDirection());
                 }
             }
         }

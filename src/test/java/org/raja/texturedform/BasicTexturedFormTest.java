@@ -63,7 +63,7 @@ class BasicTexturedFormTest {
                 continue;
             }
             assertTrue(bare.sameLocation(g));
-            assertSame(form, g.getForm());
+            assertSame(form, g.getSurface());
             assertFalse(g.isFlipped());
             assertEquals(0, maxDiff(g.getNormal(), bare.getNormal()), 0);
             assertEquals(0.25, id(g.getInnerTexture()));

@@ -93,7 +93,7 @@ class ComplementTest {
                 continue;
             }
             assertTrue(g.sameLocation(h));
-            assertSame(g.getForm(), h.getForm());
+            assertSame(g.getSurface(), h.getSurface());
             assertEquals(g.getNormal(), h.getNormal());
             assertEquals(id(g.getInnerTexture()), id(h.getInnerTexture()));
             assertEquals(id(g.getOuterTexture()), id(h.getOuterTexture()));
@@ -117,7 +117,7 @@ class ComplementTest {
             }
             assertNotNull(h);
             assertTrue(g.sameLocation(h), "same boundary point");
-            assertSame(f, h.getForm());
+            assertSame(f, h.getSurface());
             assertEquals(0, maxDiff(h.getNormal(), g.getNormal().negate()), 0);
             assertEquals(0, maxDiff(h.getFormNormal(), f.normal(h)), 0);
             assertTrue(h.isFlipped());
@@ -166,10 +166,10 @@ class ComplementTest {
             for (int k = 0; k < 4; k++) {
                 // away from the sphere: into the complement's region, which is never left again
                 Vector3D away = randomOnSide(rnd, sphereNormal, 1);
-                assertNull(c.intersection(new Ray(hit, away)));
-                assertFalse(c.intersects(new LightRay(hit, away, RGB.WHITE, Double.POSITIVE_INFINITY)));
+                assertNull(c.intersection(hit.spawnRay(away)));
+                assertFalse(c.intersects(hit.spawnLightRay(away, RGB.WHITE, Double.POSITIVE_INFINITY)));
                 // into the sphere: the far end of the chord, the only other boundary point
-                Ray in = new Ray(hit, randomOnSide(rnd, sphereNormal, -1));
+                Ray in = hit.spawnRay(randomOnSide(rnd, sphereNormal, -1));
                 double cos = -dot(sphereNormal, in.getDirection());
                 double[] exact = exactSphereRoots(hit, in.getDirection(), centre, r);
                 TexturedLocalGeometry again = c.intersection(in);

@@ -82,7 +82,7 @@ class IntersectionTest {
             } else {
                 assertNotNull(h);
                 assertTrue(g.sameLocation(h));
-                assertSame(f, h.getForm());
+                assertSame(f, h.getSurface());
             }
         }
     }
@@ -113,7 +113,7 @@ class IntersectionTest {
                 hits++;
                 assertNotNull(gr);
                 assertTrue(gl.sameLocation(gr));
-                assertSame(gl.getForm(), gr.getForm());
+                assertSame(gl.getSurface(), gr.getSurface());
                 assertEquals(gl.getNormal(), gr.getNormal());
                 assertEquals(id(gl.getInnerTexture()), id(gr.getInnerTexture()));
                 assertEquals(id(gl.getOuterTexture()), id(gr.getOuterTexture()));
@@ -131,18 +131,18 @@ class IntersectionTest {
         Vector3D x = new Vector3D(1, 0, 0);
         TexturedLocalGeometry in = lens.intersection(new Ray(new Point3D(-5, 0, 0), x));
         assertEquals(0, in.getX(), 1e-15);
-        assertSame(sb, in.getForm());
+        assertSame(sb, in.getSurface());
         assertEquals(0, maxDiff(in.getNormal(), new Vector3D(-1, 0, 0)), 1e-15);
         assertEquals(4, id(in.getOuterTexture()));
-        TexturedLocalGeometry out = lens.intersection(new Ray(in, x));
+        TexturedLocalGeometry out = lens.intersection(in.spawnRay(x));
         assertEquals(1, out.getX(), 1e-15);
-        assertSame(sa, out.getForm());
+        assertSame(sa, out.getSurface());
         assertEquals(1, id(out.getInnerTexture()));
-        assertNull(lens.intersection(new Ray(out, x)));
+        assertNull(lens.intersection(out.spawnRay(x)));
         // along y at x = 0.25: B's surface at y = -sqrt(1 - 0.75²) is inside A
         TexturedLocalGeometry side = lens.intersection(new Ray(new Point3D(0.25, -5, 0), new Vector3D(0, 1, 0)));
         assertEquals(-Math.sqrt(1 - 0.5625), side.getY(), 1e-15);
-        assertSame(sb, side.getForm());
+        assertSame(sb, side.getSurface());
         // shadows from inside the lens
         Point3D mid = new Point3D(0.5, 0, 0);
         assertFalse(lens.intersects(new LightRay(mid, x, RGB.WHITE, 0.4)));
@@ -187,8 +187,8 @@ class IntersectionTest {
             assertEquals(expected, param(start, d, g), 1e-12 * 20);
             BasicForm f = expected == cyl[0] || expected == cyl[1] ? wall
                     : expected == z1 ? bottom : top;
-            assertSame(f, g.getForm());
-            if (g.getForm() == top) {
+            assertSame(f, g.getSurface());
+            if (g.getSurface() == top) {
                 assertEquals(0, maxDiff(g.getNormal(), new Vector3D(0, 0, 1)), 0);
             }
         }
@@ -232,9 +232,9 @@ class IntersectionTest {
             if (start == null) {
                 continue;
             }
-            int from = start.getForm() == s[0] ? 0 : 1;
+            int from = start.getSurface() == s[0] ? 0 : 1;
             for (int k = 0; k < 4; k++) {
-                Ray ray = new Ray(start, randomOnSide(rnd, start.getNormal(), k % 2 == 0 ? 1 : -1));
+                Ray ray = start.spawnRay(randomOnSide(rnd, start.getNormal(), k % 2 == 0 ? 1 : -1));
                 TexturedLocalGeometry g = lens.intersection(ray);
                 if (g != null) {
                     assertTrue(param(start, ray.getDirection(), g) > 1e-9, "the start found again");

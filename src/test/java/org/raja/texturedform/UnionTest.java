@@ -84,7 +84,7 @@ class UnionTest {
             } else {
                 assertNotNull(h);
                 assertTrue(g.sameLocation(h));
-                assertSame(f, h.getForm());
+                assertSame(f, h.getSurface());
                 assertEquals(g.getNormal(), h.getNormal());
             }
         }
@@ -117,7 +117,7 @@ class UnionTest {
                 hits++;
                 assertNotNull(gr);
                 assertTrue(gl.sameLocation(gr));
-                assertSame(gl.getForm(), gr.getForm());
+                assertSame(gl.getSurface(), gr.getSurface());
                 assertEquals(gl.getNormal(), gr.getNormal());
                 assertEquals(id(gl.getInnerTexture()), id(gr.getInnerTexture()));
                 assertEquals(id(gl.getOuterTexture()), id(gr.getOuterTexture()));
@@ -137,18 +137,18 @@ class UnionTest {
         // B's near side x = 0 are inside the union
         TexturedLocalGeometry in = u.intersection(new Ray(new Point3D(-5, 0, 0), x));
         assertEquals(-1, in.getX(), 1e-15);
-        assertSame(sa, in.getForm());
+        assertSame(sa, in.getSurface());
         assertEquals(2, id(in.getOuterTexture()));
-        TexturedLocalGeometry out = u.intersection(new Ray(in, x));
+        TexturedLocalGeometry out = u.intersection(in.spawnRay(x));
         assertEquals(2, out.getX(), 1e-15);
-        assertSame(sb, out.getForm());
+        assertSame(sb, out.getSurface());
         assertEquals(0, maxDiff(out.getNormal(), x), 1e-15);
         assertEquals(3, id(out.getInnerTexture()));
-        assertNull(u.intersection(new Ray(out, x)));
+        assertNull(u.intersection(out.spawnRay(x)));
         // along y at x = 0.25: A's surface at y = -sqrt(1 - 0.0625) is outside B
         TexturedLocalGeometry side = u.intersection(new Ray(new Point3D(0.25, -5, 0), new Vector3D(0, 1, 0)));
         assertEquals(-Math.sqrt(1 - 0.0625), side.getY(), 1e-15);
-        assertSame(sa, side.getForm());
+        assertSame(sa, side.getSurface());
         // shadows: A's far side x = 1 is hidden inside B; B's far side x = 2 is not
         assertFalse(u.intersects(new LightRay(Point3D.ORIGIN, x, RGB.WHITE, 1.5)));
         assertTrue(u.intersects(new LightRay(Point3D.ORIGIN, x, RGB.WHITE, 2.5)));
@@ -186,7 +186,7 @@ class UnionTest {
         assertNotNull(g, "expected a hit at " + e.t);
         assertEquals(e.t, param(ray.getOrigin(), ray.getDirection(), g), tol);
         Sphere hit = s[e.sphere];
-        assertSame(hit, g.getForm());
+        assertSame(hit, g.getSurface());
         assertEquals(0, maxDiff(g.getNormal(), scale(1 / hit.getRadius(), diff(g, hit.getCenter()))), 1e-12);
         assertEquals(id(leaves[e.sphere].getTextureIn().getLocalTexture(g)), id(g.getInnerTexture()));
         assertEquals(id(leaves[e.sphere].getTextureOut().getLocalTexture(g)), id(g.getOuterTexture()));
@@ -204,9 +204,9 @@ class UnionTest {
             if (start == null) {
                 continue;
             }
-            int from = start.getForm() == s[0] ? 0 : 1;
+            int from = start.getSurface() == s[0] ? 0 : 1;
             for (int k = 0; k < 4; k++) {
-                Ray ray = new Ray(start, randomOnSide(rnd, start.getNormal(), k % 2 == 0 ? 1 : -1));
+                Ray ray = start.spawnRay(randomOnSide(rnd, start.getNormal(), k % 2 == 0 ? 1 : -1));
                 TexturedLocalGeometry g = u.intersection(ray);
                 if (g != null) {
                     assertTrue(param(start, ray.getDirection(), g) > 1e-9, "the start found again");

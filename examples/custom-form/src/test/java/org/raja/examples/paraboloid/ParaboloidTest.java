@@ -61,9 +61,9 @@ class ParaboloidTest {
         LocalGeometry g = BOWL.intersection(new Ray(new Point3D(-5, 0, 1), new Vector3D(1, 0, 0)));
         assertEquals(-1, g.getX(), 1e-15);
         // Leaving inwards it crosses the far wall; leaving outwards it finds nothing.
-        LocalGeometry far = BOWL.intersection(new Ray(g, new Vector3D(1, 0, 0)));
+        LocalGeometry far = BOWL.intersection(g.spawnRay(new Vector3D(1, 0, 0)));
         assertEquals(1, far.getX(), 1e-14);
-        assertNull(BOWL.intersection(new Ray(g, new Vector3D(-1, 0, 0))));
+        assertNull(BOWL.intersection(g.spawnRay(new Vector3D(-1, 0, 0))));
     }
 
     // ------------------------------------------------------------------ registration
