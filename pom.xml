@@ -79,6 +79,14 @@
       <version>1.37</version>
       <scope>test</scope>
     </dependency>
+    <!-- The package layering, stated as a test (org.raja.ArchitectureTest): no cycles
+         between packages, the families in their order, the core free of cli and io. -->
+    <dependency>
+      <groupId>com.tngtech.archunit</groupId>
+      <artifactId>archunit-junit5</artifactId>
+      <version>1.5.0</version>
+      <scope>test</scope>
+    </dependency>
     <!-- Property-based fuzzing of the scene reader and the renderer (issue 4). -->
     <dependency>
       <groupId>net.jqwik</groupId>

@@ -1,10 +1,9 @@
 package org.raja.math;
 
 import java.util.Locale;
-import org.raja.form.Torus;
 
 /**
- * How a {@link Torus} (or any caller) finds the real roots of a monic quartic
+ * How a torus (or any caller) finds the real roots of a monic quartic
  * {@code x⁴ + b x³ + c x² + d x + e} or cubic {@code x³ + b x² + c x + d}. Both solvers
  * return the real roots in ascending order; a double root (a tangent contact) may come out
  * as two equal roots, as two close ones, or not at all. Neither allocates memory on the hot

@@ -9,7 +9,7 @@ import org.raja.Point3D;
  * contains a point (closed set) or contains it strictly (interior).
  *
  * <p>For a point that is a hit point of a basic form F (a
- * {@link org.raja.geometry.LocalGeometry} remembering F), F contains it and does not
+ * {@code org.raja.geometry.LocalGeometry} remembering F), F contains it and does not
  * contain it strictly, whatever rounding says.
  */
 public interface Shape3D {

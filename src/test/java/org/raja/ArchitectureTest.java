@@ -1,0 +1,131 @@
+package org.raja;
+
+import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
+import static com.tngtech.archunit.library.Architectures.layeredArchitecture;
+import static com.tngtech.archunit.library.dependencies.SlicesRuleDefinition.slices;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.tngtech.archunit.core.domain.JavaClasses;
+import com.tngtech.archunit.core.importer.ClassFileImporter;
+import com.tngtech.archunit.core.importer.ImportOption;
+import com.tngtech.archunit.lang.ArchRule;
+import com.tngtech.archunit.library.dependencies.SliceAssignment;
+import com.tngtech.archunit.library.dependencies.SliceIdentifier;
+import com.tngtech.archunit.core.domain.JavaClass;
+import org.junit.jupiter.api.Test;
+
+/**
+ * The package layering of the library, as rules on its compiled classes. From the bottom:
+ * the root values, then {@code math}, {@code texture}, {@code volume} and {@code shape}, then
+ * {@code geometry}, {@code form}, {@code intersection}, {@code texturedform}, {@code solid},
+ * {@code light}, {@code scene}; beside them {@code image}; above, {@code renderer} and
+ * {@code io}; at the top {@code tradeoff} and {@code cli}. A package may use only packages
+ * below it, so there is no cycle; the core never uses {@code cli} or {@code io}; the command
+ * line's libraries stay in the command line.
+ */
+class ArchitectureTest {
+    private static final JavaClasses MAIN = new ClassFileImporter()
+            .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
+            .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_JARS)
+            .importPackages("org.raja");
+
+    /** Each package of org.raja, the root included, is one slice. */
+    private static final SliceAssignment BY_PACKAGE = new SliceAssignment() {
+        @Override
+        public SliceIdentifier getIdentifierOf(JavaClass c) {
+            return SliceIdentifier.of(c.getPackageName());
+        }
+
+        @Override
+        public String getDescription() {
+            return "packages of org.raja";
+        }
+    };
+
+    /** The model: every family, its values and the scene. */
+    private static final String[] CORE_AND_SCENE = {"values", "math", "texture", "volume", "shape", "geometry",
+        "form", "intersection", "texturedform", "solid", "light", "scene"};
+
+    private static String[] append(String[] a, String... more) {
+        String[] r = java.util.Arrays.copyOf(a, a.length + more.length);
+        System.arraycopy(more, 0, r, a.length, more.length);
+        return r;
+    }
+
+    private static ArchRule noCycles() {
+        return slices().assignedFrom(BY_PACKAGE).should().beFreeOfCycles();
+    }
+
+    @Test
+    void noCycleBetweenPackages() {
+        noCycles().check(MAIN);
+    }
+
+    @Test
+    void theCycleRuleCatchesACycle() {
+        JavaClasses fixture = new ClassFileImporter().importPackages("org.raja.archfixture");
+        AssertionError e = assertThrows(AssertionError.class, () -> noCycles().check(fixture));
+        assertTrue(e.getMessage().contains("Cycle detected"), e.getMessage());
+    }
+
+    @Test
+    void theFamiliesAreLayeredInTheirOrder() {
+        layeredArchitecture().consideringOnlyDependenciesInLayers()
+                .layer("values").definedBy("org.raja")
+                .layer("math").definedBy("org.raja.math..")
+                .layer("texture").definedBy("org.raja.texture..")
+                .layer("volume").definedBy("org.raja.volume..")
+                .layer("shape").definedBy("org.raja.shape..")
+                .layer("geometry").definedBy("org.raja.geometry..")
+                .layer("form").definedBy("org.raja.form..")
+                .layer("intersection").definedBy("org.raja.intersection..")
+                .layer("texturedform").definedBy("org.raja.texturedform..")
+                .layer("solid").definedBy("org.raja.solid..")
+                .layer("light").definedBy("org.raja.light..")
+                .layer("scene").definedBy("org.raja.scene..")
+                .layer("image").definedBy("org.raja.image..")
+                .layer("renderer").definedBy("org.raja.renderer..")
+                .layer("io").definedBy("org.raja.io..")
+                .layer("tradeoff").definedBy("org.raja.tradeoff..")
+                .layer("cli").definedBy("org.raja.cli..")
+                .whereLayer("values").mayNotAccessAnyLayer()
+                .whereLayer("math").mayOnlyAccessLayers("values")
+                .whereLayer("texture").mayOnlyAccessLayers("values")
+                .whereLayer("volume").mayOnlyAccessLayers("values")
+                .whereLayer("shape").mayOnlyAccessLayers("values")
+                .whereLayer("geometry").mayOnlyAccessLayers("values", "texture")
+                .whereLayer("form").mayOnlyAccessLayers("values", "math", "shape", "geometry")
+                .whereLayer("intersection").mayOnlyAccessLayers("values", "texture", "volume", "shape",
+                        "geometry", "form")
+                .whereLayer("texturedform").mayOnlyAccessLayers("values", "texture", "shape", "geometry",
+                        "form", "intersection")
+                .whereLayer("solid").mayOnlyAccessLayers("values", "texture", "volume", "shape",
+                        "geometry", "form", "intersection", "texturedform")
+                .whereLayer("light").mayOnlyAccessLayers("values", "geometry")
+                .whereLayer("scene").mayOnlyAccessLayers("values", "volume", "shape", "geometry", "solid",
+                        "light")
+                .whereLayer("image").mayOnlyAccessLayers("values")
+                .whereLayer("renderer").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image"))
+                .whereLayer("io").mayOnlyAccessLayers(CORE_AND_SCENE)
+                .whereLayer("tradeoff").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image", "renderer", "io"))
+                .check(MAIN);
+    }
+
+    @Test
+    void theCoreNeverUsesTheCommandLineNorTheSceneReader() {
+        noClasses().that().resideOutsideOfPackages("org.raja.cli..", "org.raja.io..", "org.raja.tradeoff..")
+                .should().dependOnClassesThat().resideInAnyPackage("org.raja.cli..", "org.raja.io..")
+                .check(MAIN);
+    }
+
+    @Test
+    void theCommandLineLibrariesStayInTheCommandLine() {
+        noClasses().that().resideOutsideOfPackages("org.raja.cli..")
+                .should().dependOnClassesThat().resideInAnyPackage("picocli..", "me.tongfei..")
+                .check(MAIN);
+        noClasses().that().resideOutsideOfPackages("org.raja.cli..", "org.raja.tradeoff..")
+                .should().dependOnClassesThat().resideInAnyPackage("org.knowm..")
+                .check(MAIN);
+    }
+}
