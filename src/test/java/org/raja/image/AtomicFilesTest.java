@@ -1,0 +1,71 @@
+package org.raja.image;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.stream.Collectors;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class AtomicFilesTest {
+    @TempDir
+    Path dir;
+
+    private List<String> names() throws IOException {
+        try (Stream<Path> s = Files.list(dir)) {
+            return s.map(p -> p.getFileName().toString()).sorted().collect(Collectors.toList());
+        }
+    }
+
+    @Test
+    void writesThroughAHiddenTemporaryFileNamedAfterTheTarget() throws IOException {
+        Path target = dir.resolve("a.txt");
+        AtomicFiles.write(target, tmp -> {
+            assertEquals(dir, tmp.getParent());
+            assertTrue(tmp.getFileName().toString().startsWith(AtomicFiles.temporaryPrefix(target.toAbsolutePath())));
+            Files.writeString(tmp, "new", StandardCharsets.UTF_8);
+        });
+        assertEquals("new", Files.readString(target));
+        assertEquals(List.of("a.txt"), names());
+    }
+
+    @Test
+    void aFailedWriteLeavesTheOldFileAndNoTemporary() throws IOException {
+        Path target = dir.resolve("a.txt");
+        Files.writeString(target, "old");
+        UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> AtomicFiles.write(target, tmp -> {
+            Files.writeString(tmp, "half");
+            throw new IOException("disk full");
+        }));
+        assertTrue(e.getMessage().startsWith("cannot write " + target + ": disk full"), e.getMessage());
+        assertEquals("old", Files.readString(target));
+        assertEquals(List.of("a.txt"), names());
+    }
+
+    @Test
+    void aMissingDirectoryIsSaid() {
+        Path target = dir.resolve("no/a.txt");
+        UncheckedIOException e = assertThrows(UncheckedIOException.class,
+                () -> AtomicFiles.write(target, tmp -> Files.writeString(tmp, "x")));
+        assertTrue(e.getMessage().contains("does not exist"), e.getMessage());
+    }
+
+    @Test
+    void deleteTemporariesRemovesOnlyThisProcesssTemporariesOfTheTarget() throws IOException {
+        Path target = dir.resolve("a.png");
+        Files.writeString(target, "old");
+        Files.createTempFile(dir, AtomicFiles.temporaryPrefix(target.toAbsolutePath()), ".tmp");
+        Files.writeString(dir.resolve(".a.png.other.tmp"), "someone else's");
+        Files.writeString(dir.resolve("b.png"), "b");
+        AtomicFiles.deleteTemporaries(target);
+        assertEquals(List.of(".a.png.other.tmp", "a.png", "b.png"), names());
+    }
+}
