@@ -43,8 +43,8 @@
       <version>4.7.7</version>
       <optional>true</optional>
     </dependency>
-    <!-- The chart of "raja tradeoff" (org.raja.cli.TradeoffCommand): error against time
-         with the Pareto front. Command line only, so optional like picocli. -->
+    <!-- The chart of the trade-off study (org.raja.tradeoff, run by "raja tradeoff"): error
+         against time with the Pareto front. Only the study needs it, so optional like picocli. -->
     <dependency>
       <groupId>org.knowm.xchart</groupId>
       <artifactId>xchart</artifactId>

@@ -29,6 +29,7 @@ import org.raja.texture.LocalTexture;
 import org.raja.texture.PlainTexture;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
+import org.raja.image.Quantization;
 
 /** Keeps the embedding example of README.md compiled, running, and identical to the README. */
 class ReadmeExampleTest {
@@ -69,7 +70,7 @@ class ReadmeExampleTest {
         int c = image.getRGB(160, 120);
         assertTrue(((c >> 16) & 0xff) > ((c >> 8) & 0xff), "centre pixel should be reddish: " + Integer.toHexString(c));
         // The top row sees the background (0.2, 0.3, 0.5).
-        assertEquals(Renderer.toChannel(0.5), image.getRGB(0, 0) & 0xff);
+        assertEquals(Quantization.toChannel(0.5), image.getRGB(0, 0) & 0xff);
     }
 
     @Test

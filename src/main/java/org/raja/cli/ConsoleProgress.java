@@ -4,13 +4,14 @@ import java.util.concurrent.atomic.AtomicLong;
 import me.tongfei.progressbar.ProgressBar;
 import me.tongfei.progressbar.ProgressBarBuilder;
 import me.tongfei.progressbar.ProgressBarStyle;
-import org.raja.renderer.ProgressListener;
+import org.raja.renderer.RenderListener;
+import org.raja.renderer.RenderProgress;
 
 /**
  * A progress bar on standard error (me.tongfei:progressbar) that appears only for renders
  * that last more than about a second, and only when the process has a terminal.
  */
-final class ConsoleProgress implements ProgressListener, AutoCloseable {
+final class ConsoleProgress implements RenderListener, AutoCloseable {
     private static final long DELAY_MS = 1000;
 
     private final boolean enabled;
@@ -39,9 +40,9 @@ final class ConsoleProgress implements ProgressListener, AutoCloseable {
     }
 
     @Override
-    public void progress(long d, long t) {
-        done.set(d);
-        total.set(t);
+    public void progress(RenderProgress p) {
+        done.set(p.getPixelsDone());
+        total.set(p.getPixelsTotal());
     }
 
     private void tick() {

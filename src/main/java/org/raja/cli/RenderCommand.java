@@ -12,21 +12,24 @@ import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.io.TorusSolverOverride;
 import org.raja.math.QuarticSolver;
+import org.raja.image.AtomicFiles;
 import org.raja.renderer.AdaptiveSampler;
-import org.raja.renderer.BasicSampler;
-import org.raja.renderer.DiadicSampler;
-import org.raja.renderer.GridSampler;
+import org.raja.renderer.RenderListener;
 import org.raja.renderer.RenderOptions;
+import org.raja.renderer.RenderStatistics;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.Sampler;
-import org.raja.renderer.SobolSampler;
-import org.raja.renderer.TraceStatistics;
+import org.raja.renderer.SamplerSettingException;
+import org.raja.renderer.Samplers;
 import org.raja.scene.Scene;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
-/** {@code raja render}: renders a scene file to a PNG. */
+/**
+ * {@code raja render}: renders a scene file to a PNG. Without options it renders with
+ * {@link RenderOptions#recommended()}; the samplers are {@link Samplers#parse}'s.
+ */
 @Command(versionProvider = RajaCommand.Version.class, name = "render", mixinStandardHelpOptions = true,
         description = {"Renders a scene file (.raj) to a PNG image.",
             "Without SCENE, renders the embedded default scene."})
@@ -44,38 +47,26 @@ final class RenderCommand implements Callable<Integer> {
             description = "image size in pixels (default: ${DEFAULT-VALUE})")
     private String resolution;
 
-    /**
-     * The default depth: the knee of the front once pixels are antialiased (docs/tradeoff.md;
-     * the original's default was 5, where with one ray per pixel aliasing hid the missing bounces).
-     */
-    static final int DEFAULT_DEPTH = 8;
-
-    @Option(names = {"-d", "--depth"}, paramLabel = "DEPTH", defaultValue = "" + DEFAULT_DEPTH,
+    @Option(names = {"-d", "--depth"}, paramLabel = "DEPTH", defaultValue = "" + RenderOptions.RECOMMENDED_DEPTH,
             description = "maximum depth of the ray tree (default: ${DEFAULT-VALUE}; the original's was 5)")
     private int depth;
 
     @Option(names = {"-a", "--antialias"}, paramLabel = "LEVEL",
             description = "supersampling level: LEVEL x LEVEL rays per pixel (the most, for adaptive); alone, the "
                     + "original's naive grid (0 or 1: one ray); without -a or --sampler: --sampler adaptive -a "
-                    + DEFAULT_ADAPTIVE_LEVEL)
+                    + Samplers.DEFAULT_ADAPTIVE_LEVEL)
     private Integer level;
 
     @Option(names = {"-D", "--diadic"}, description = "diadic sampler: coarse-to-fine order, same image as -a 0 (overrides -a)")
     private boolean diadic;
 
-    /**
-     * The level of the default sampler, adaptive: the knee of the speed-for-accuracy front
-     * measured in docs/tradeoff.md (the last setting before the decibels gained per doubling of
-     * time fall by half).
-     */
-    static final int DEFAULT_ADAPTIVE_LEVEL = 4;
-
-    // --- samplers (issue 7): --sampler and --threshold; -a alone stays the grid, -D diadic ---
+    // --sampler and --threshold; -a alone stays the grid, -D diadic
     @Option(names = "--sampler", paramLabel = "basic|grid|diadic|adaptive|sobol",
             description = "how pixels are sampled: basic (1 ray, the original's default), grid (-a x -a rays), "
                     + "diadic (basic, coarse to fine), adaptive (1 jittered ray per pixel, up to -a x -a Sobol rays "
                     + "where neighbouring samples differ by more than --threshold; -a 0 means "
-                    + DEFAULT_ADAPTIVE_LEVEL + ") or sobol (-a x -a quasi-random rays, rotated per pixel; -a 0 means 2) "
+                    + Samplers.DEFAULT_ADAPTIVE_LEVEL + ") or sobol (-a x -a quasi-random rays, rotated per pixel; -a 0 means "
+                    + Samplers.DEFAULT_SOBOL_LEVEL + ") "
                     + "(default: grid with -a, else adaptive)")
     private String samplerName;
 
@@ -100,32 +91,32 @@ final class RenderCommand implements Callable<Integer> {
         if (diadic && !name.equals("diadic")) {
             throw new UsageException("-D (diadic) cannot be combined with --sampler " + name);
         }
-        switch (name) {
-            case "basic":
-                if (level > 1) {
-                    throw new UsageException("--sampler basic traces one ray per pixel: drop -a " + level);
-                }
-                return BasicSampler.INSTANCE;
-            case "diadic":
-                return DiadicSampler.INSTANCE; // overrides -a, as -D always did
-            case "grid":
-                return level <= 1 ? BasicSampler.INSTANCE : new GridSampler(level);
-            case "adaptive":
-                double t = threshold != null ? threshold : AdaptiveSampler.DEFAULT_THRESHOLD;
-                if (!(t >= 0 && t <= 1)) {
-                    throw new UsageException("invalid value for --threshold: must lie in 0..1, was " + t);
-                }
-                if (level > AdaptiveSampler.MAX_LEVEL) {
-                    throw new UsageException("invalid value for -a: the adaptive level must be at most "
-                            + AdaptiveSampler.MAX_LEVEL + ", was " + level);
-                }
-                return new AdaptiveSampler(level == 0 ? DEFAULT_ADAPTIVE_LEVEL : level, t);
-            case "sobol":
-                return new SobolSampler(level == 0 ? 2 : level);
-            default:
-                throw new UsageException("invalid value for --sampler: expected basic, grid, diadic, adaptive or sobol, "
-                        + "found '" + samplerName + "'");
+        if (name.equals("basic") && level > 1) {
+            throw new UsageException("--sampler basic traces one ray per pixel: drop -a " + level);
         }
+        try {
+            return Samplers.parse(samplerName != null ? samplerName : name, level,
+                    threshold != null ? threshold : AdaptiveSampler.DEFAULT_THRESHOLD);
+        } catch (SamplerSettingException e) {
+            throw usage(e);
+        }
+    }
+
+    /** The usage error of an invalid sampler setting, named by its option. */
+    private static UsageException usage(SamplerSettingException e) {
+        String option;
+        switch (e.getSetting()) {
+            case NAME:
+                option = "--sampler";
+                break;
+            case THRESHOLD:
+                option = "--threshold";
+                break;
+            default:
+                option = "-a";
+                break;
+        }
+        return new UsageException("invalid value for " + option + ": " + e.getMessage());
     }
 
     @Option(names = {"-e", "--exact"}, description = "exact mode: no cut level (accuracy 0)")
@@ -142,7 +133,7 @@ final class RenderCommand implements Callable<Integer> {
             description = "the quartic solver of every Torus, whatever the scene says (default: the scene's own)")
     private String solver;
 
-    // --- production output (issue 9): regions, tiles, formats, statistics ---
+    // production output: regions, tiles, formats, statistics
     @Option(names = "--region", paramLabel = "X,Y,W,H",
             description = "render only this window of the image (pixels exactly as in the full render); writes a WxH image")
     private String region;
@@ -229,8 +220,7 @@ final class RenderCommand implements Callable<Integer> {
     }
 
     /** Renders and writes the output in its format, filling the statistics. */
-    private void renderOutput(Renderer renderer, Scene s, org.raja.renderer.RenderStatistics rs,
-            org.raja.renderer.ProgressListener progress, Path out) {
+    private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RenderListener progress, Path out) {
         org.raja.image.ImageOutput.Format f = outputFormat();
         org.raja.image.ImageOutput.Gamma g = outputGamma();
         RenderOptions o = renderer.getOptions();
@@ -249,7 +239,6 @@ final class RenderCommand implements Callable<Integer> {
             org.raja.image.ImageOutput.write(raster, out, f, alpha, g);
         }
     }
-    // --- end of production output ---
 
     @Option(names = {"-q", "--quiet"}, description = "no progress bar and no summary")
     private boolean quiet;
@@ -268,11 +257,11 @@ final class RenderCommand implements Callable<Integer> {
         }
         long t0 = System.nanoTime();
         Scene s = readScene();
-        TraceStatistics stats = new TraceStatistics();
         long t1 = System.nanoTime();
-        org.raja.renderer.RenderStatistics renderStats = new org.raja.renderer.RenderStatistics();
+        RenderStatistics renderStats = new RenderStatistics();
         renderStats.setParseNanos(t1 - t0);
-        Thread cleanup = new Thread(() -> removeTemporaryFiles(out), "raja-cleanup");
+        // on Ctrl-C during the write, the target is either the old file or the complete new one
+        Thread cleanup = new Thread(() -> AtomicFiles.deleteTemporaries(out), "raja-cleanup");
         Runtime.getRuntime().addShutdownHook(cleanup);
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
@@ -285,7 +274,6 @@ final class RenderCommand implements Callable<Integer> {
             }
         }
         long t2 = System.nanoTime();
-        stats.add(renderStats.getRays());
         if (printStats) {
             System.err.println(renderStats);
         }
@@ -300,16 +288,14 @@ final class RenderCommand implements Callable<Integer> {
 
     private RenderOptions options(int[] size) {
         int level = level();
-        if (level < 0) {
-            throw new UsageException("invalid value for -a: the supersampling level must be 0 or more, was " + level);
-        }
-        if (level > GridSampler.MAX_LEVEL) {
-            throw new UsageException("invalid value for -a: the supersampling level must be at most "
-                    + GridSampler.MAX_LEVEL + ", was " + level);
+        try {
+            Samplers.checkLevel(level);
+        } catch (SamplerSettingException e) {
+            throw usage(e);
         }
         Sampler sampler = selectSampler();
         try {
-            RenderOptions.Builder b = RenderOptions.builder().size(size[0], size[1]).depth(depth)
+            RenderOptions.Builder b = RenderOptions.recommended().toBuilder().size(size[0], size[1]).depth(depth)
                     .accuracy(exact ? 0 : accuracy).sampler(sampler);
             if (threads != null) {
                 b.threads(threads);
@@ -338,24 +324,6 @@ final class RenderCommand implements Callable<Integer> {
             return reader.read(scene);
         }
         return reader.read(defaultSceneText(), DEFAULT_SCENE);
-    }
-
-    /**
-     * Removes the temporary files this process left beside the target (on Ctrl-C during the
-     * write): the target itself is either the old file or the complete new one.
-     */
-    static void removeTemporaryFiles(Path out) {
-        Path target = out.toAbsolutePath();
-        Path dir = target.getParent();
-        String prefix = Renderer.temporaryPrefix(target);
-        try (java.nio.file.DirectoryStream<Path> ds = Files.newDirectoryStream(dir, p ->
-                p.getFileName().toString().startsWith(prefix))) {
-            for (Path p : ds) {
-                Files.deleteIfExists(p);
-            }
-        } catch (IOException | RuntimeException e) {
-            // best effort while the JVM stops
-        }
     }
 
     static String defaultSceneText() {

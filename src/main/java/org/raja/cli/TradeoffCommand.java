@@ -16,6 +16,7 @@ import org.raja.io.SceneRegistry;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
 import org.raja.scene.Scene;
+import org.raja.tradeoff.TradeoffStudy;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -23,10 +24,12 @@ import picocli.CommandLine.Parameters;
 /**
  * {@code raja tradeoff}: measures the trade of speed for accuracy. For each scene it renders
  * a reference (16x16 grid, depth 16, exact by default; a cost guard lowers the depth when a probe
- * estimates the reference over {@code --reference-budget}, see {@link ReferenceGuard}), then a
+ * estimates the reference over {@code --reference-budget}), then a
  * sweep of depths, accuracies, samplers and levels, and writes {@code tradeoff.csv},
  * {@code tradeoff.md} and one chart per scene ({@code tradeoff.png} for the first,
- * {@code tradeoff-SCENE.png} for each).
+ * {@code tradeoff-SCENE.png} for each). The study is {@link TradeoffStudy}'s; this command
+ * reads the options and the scenes, and turns the study's {@link IllegalArgumentException}s
+ * into usage errors.
  */
 @Command(versionProvider = RajaCommand.Version.class, name = "tradeoff", mixinStandardHelpOptions = true,
         description = {"Measures speed against accuracy: renders a high-quality reference of each scene, then a "
@@ -100,17 +103,22 @@ final class TradeoffCommand implements Callable<Integer> {
     @Override
     public Integer call() {
         if (redraw) {
-            List<TradeoffStudy.Result> all = TradeoffStudy.readCsv(out.resolve("tradeoff.csv"));
+            List<TradeoffStudy.Result> all;
+            try {
+                all = TradeoffStudy.readCsv(out.resolve("tradeoff.csv"));
+            } catch (IllegalArgumentException e) {
+                throw new UsageException(e.getMessage());
+            }
             System.setProperty("java.awt.headless", "true");
             List<String> names = new ArrayList<>();
             all.forEach(r -> {
-                if (!names.contains(r.scene)) {
-                    names.add(r.scene);
+                if (!names.contains(r.getScene())) {
+                    names.add(r.getScene());
                 }
             });
             for (String name : names) {
                 List<TradeoffStudy.Result> results = new ArrayList<>();
-                all.stream().filter(r -> r.scene.equals(name)).forEach(results::add);
+                all.stream().filter(r -> r.getScene().equals(name)).forEach(results::add);
                 String title = name + ": filtered PSNR against time";
                 TradeoffStudy.writeChart(out.resolve("tradeoff-" + name + ".png"), results, title);
                 if (name.equals(names.get(0))) {
@@ -143,7 +151,11 @@ final class TradeoffCommand implements Callable<Integer> {
         List<TradeoffStudy.Setting> list = new ArrayList<>();
         if (settings != null && !settings.isEmpty()) {
             for (String s : settings) {
-                list.add(TradeoffStudy.Setting.parse(s));
+                try {
+                    list.add(TradeoffStudy.Setting.parse(s));
+                } catch (IllegalArgumentException e) {
+                    throw new UsageException(e.getMessage());
+                }
             }
         } else if (sweep.equals("full")) {
             list.addAll(TradeoffStudy.fullSweep());
@@ -197,8 +209,8 @@ final class TradeoffCommand implements Callable<Integer> {
      */
     private String depths(Map<String, TradeoffStudy.Reference> references) {
         Set<Integer> used = new TreeSet<>();
-        references.values().forEach(r -> used.add(r.depth));
-        boolean lowered = references.values().stream().anyMatch(r -> r.depth != r.requestedDepth);
+        references.values().forEach(r -> used.add(r.getDepth()));
+        boolean lowered = references.values().stream().anyMatch(r -> r.getDepth() != r.getRequestedDepth());
         if (!lowered) {
             return "depth " + referenceDepth;
         }
@@ -208,7 +220,7 @@ final class TradeoffCommand implements Callable<Integer> {
             return "depth " + used.iterator().next() + why;
         }
         StringBuilder b = new StringBuilder("depth");
-        references.forEach((name, r) -> b.append(b.length() > 5 ? ", " : " ").append(r.depth).append(" for ")
+        references.forEach((name, r) -> b.append(b.length() > 5 ? ", " : " ").append(r.getDepth()).append(" for ")
                 .append(name));
         return b.append(why).toString();
     }

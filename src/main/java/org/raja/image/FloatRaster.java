@@ -2,7 +2,6 @@ package org.raja.image;
 
 import java.awt.image.BufferedImage;
 import java.util.Objects;
-import org.raja.renderer.Renderer;
 
 /**
  * The linear, unclamped colours of a render, in single precision, with a coverage
@@ -126,16 +125,15 @@ public final class FloatRaster {
     }
 
     /**
-     * The 8-bit image of these colours by the original's rule ({@link Renderer#toChannel}):
-     * identical to {@link Renderer#render}.
+     * The 8-bit image of these colours by the original's rule ({@link Quantization#toChannel}):
+     * identical to the 8-bit render of the same pixels.
      *
      * @return an 8-bit RGB image
      */
     public BufferedImage toImage() {
         int[] px = new int[width * height];
         for (int p = 0; p < px.length; p++) {
-            px[p] = Renderer.toChannel(rgb[3 * p]) << 16 | Renderer.toChannel(rgb[3 * p + 1]) << 8
-                    | Renderer.toChannel(rgb[3 * p + 2]);
+            px[p] = Quantization.toPixel(rgb[3 * p], rgb[3 * p + 1], rgb[3 * p + 2]);
         }
         BufferedImage image = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
         image.setRGB(0, 0, width, height, px, 0, width);

@@ -13,10 +13,8 @@ import java.io.UncheckedIOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.BitSet;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
@@ -32,14 +30,13 @@ import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
 import javax.imageio.stream.ImageInputStream;
 import javax.imageio.stream.ImageOutputStream;
-import org.raja.renderer.Renderer;
 import org.w3c.dom.Node;
 
 /**
  * Writes rendered images: 8-bit PNG (the original's quantisation, raja-model §10), 16-bit
  * PNG, and PFM (linear, unclamped floats); reads back and merges the tiles of a split
- * render. Every writer writes a temporary file beside the target and moves it into place,
- * so the target is never half-written.
+ * render. Every writer goes through {@link AtomicFiles#write}, so the target is never
+ * half-written. Quantisation is {@link Quantization}'s.
  *
  * <p>A PNG of a partial raster (a {@link Region} of the image) carries two {@code tEXt}
  * entries: {@value #WINDOW_KEY} ({@code X,Y,W,H}, its place in the full image) and
@@ -177,52 +174,6 @@ public final class ImageOutput {
     private ImageOutput() {
     }
 
-    /** Writes the content of a file to a path it is given. */
-    @FunctionalInterface
-    public interface FileWriter {
-        /**
-         * @param file the (temporary) file to write
-         * @throws IOException on failure
-         */
-        void write(Path file) throws IOException;
-    }
-
-    /**
-     * Writes a file through a temporary file beside the target, moved into place.
-     *
-     * @param file the target
-     * @param writer writes the temporary file
-     * @throws UncheckedIOException when the file cannot be written
-     */
-    public static void writeAtomically(Path file, FileWriter writer) {
-        Path target = file.toAbsolutePath();
-        Path dir = target.getParent();
-        Path tmp = null;
-        try {
-            if (dir != null && !Files.isDirectory(dir)) {
-                throw new IOException("directory " + dir + " does not exist");
-            }
-            tmp = Files.createTempFile(dir, Renderer.temporaryPrefix(target), ".tmp");
-            writer.write(tmp);
-            try {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            } catch (AtomicMoveNotSupportedException e) {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-            tmp = null;
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + file + ": " + e.getMessage(), e);
-        } finally {
-            if (tmp != null) {
-                try {
-                    Files.deleteIfExists(tmp);
-                } catch (IOException ignored) {
-                    // best effort: the temporary file is hidden and named after the target
-                }
-            }
-        }
-    }
-
     /**
      * Writes a raster in a format.
      *
@@ -277,7 +228,7 @@ public final class ImageOutput {
     }
 
     /**
-     * The 8-bit image of a raster: {@link Renderer#toChannel} of the encoded values (with
+     * The 8-bit image of a raster: {@link Quantization#toChannel} of the encoded values (with
      * linear gamma and no alpha, exactly {@link FloatRaster#toImage()}).
      *
      * @param raster the raster
@@ -295,24 +246,13 @@ public final class ImageOutput {
         float[] a = raster.getAlpha();
         int[] px = new int[w * h];
         for (int p = 0; p < px.length; p++) {
-            int v = Renderer.toChannel(gamma.encode(f[3 * p])) << 16 | Renderer.toChannel(gamma.encode(f[3 * p + 1])) << 8
-                    | Renderer.toChannel(gamma.encode(f[3 * p + 2]));
-            px[p] = alpha ? Renderer.toChannel(a[p]) << 24 | v : v;
+            int v = Quantization.toChannel(gamma.encode(f[3 * p])) << 16 | Quantization.toChannel(gamma.encode(f[3 * p + 1])) << 8
+                    | Quantization.toChannel(gamma.encode(f[3 * p + 2]));
+            px[p] = alpha ? Quantization.toChannel(a[p]) << 24 | v : v;
         }
         BufferedImage image = new BufferedImage(w, h, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
         image.setRGB(0, 0, w, h, px, 0, w);
         return image;
-    }
-
-    /**
-     * @param v a value in [0, 1] (NaN gives 0; others are clamped)
-     * @return {@code round(v·65535)} of the clamped value
-     */
-    public static int toChannel16(double v) {
-        if (!(v > 0)) {
-            return 0;
-        }
-        return (int) Math.floor(Math.min(v, 1.0) * 65535 + 0.5);
     }
 
     /**
@@ -337,10 +277,10 @@ public final class ImageOutput {
             for (int i = 0; i < w; i++) {
                 int p = j * w + i;
                 for (int c = 0; c < 3; c++) {
-                    row[i * bands + c] = toChannel16(gamma.encode(f[3 * p + c]));
+                    row[i * bands + c] = Quantization.toChannel16(gamma.encode(f[3 * p + c]));
                 }
                 if (alpha) {
-                    row[i * bands + 3] = toChannel16(a[p]);
+                    row[i * bands + 3] = Quantization.toChannel16(a[p]);
                 }
             }
             wr.setPixels(0, j, w, 1, row);
@@ -349,7 +289,20 @@ public final class ImageOutput {
     }
 
     /**
-     * Writes a PNG with text entries, through a temporary file.
+     * Writes a PNG through a temporary file ({@link AtomicFiles#write}). The bytes are those
+     * of {@code ImageIO.write(image, "png", file)}.
+     *
+     * @param image the image
+     * @param file the target
+     * @throws UncheckedIOException when the file cannot be written
+     */
+    public static void writePng(BufferedImage image, Path file) {
+        writePng(image, file, Map.of());
+    }
+
+    /**
+     * Writes a PNG with text entries, through a temporary file ({@link AtomicFiles#write});
+     * with no entries, the bytes are those of {@link #writePng(BufferedImage, Path)}.
      *
      * @param image the image
      * @param file the target
@@ -357,7 +310,7 @@ public final class ImageOutput {
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePng(BufferedImage image, Path file, Map<String, String> text) {
-        writeAtomically(file, tmp -> {
+        AtomicFiles.write(file, tmp -> {
             Iterator<ImageWriter> it = ImageIO.getImageWritersByFormatName("png");
             if (!it.hasNext()) {
                 throw new IOException("no PNG writer available");
@@ -395,7 +348,7 @@ public final class ImageOutput {
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePfm(FloatRaster raster, Path file) {
-        writeAtomically(file, tmp -> {
+        AtomicFiles.write(file, tmp -> {
             int w = raster.getWidth();
             int h = raster.getHeight();
             float[] f = raster.getRgb();

@@ -1,16 +1,15 @@
 package org.raja.io;
 
-import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.HashSet;
 import java.util.IdentityHashMap;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
+import org.raja.image.AtomicFiles;
 import org.raja.scene.Scene;
 import org.raja.solid.Solid;
 
@@ -54,7 +53,8 @@ public final class SceneWriter {
     }
 
     /**
-     * Writes a scene file through a temporary file beside the target.
+     * Writes a scene file through a temporary file beside the target ({@link AtomicFiles#write}):
+     * the target is never half-written.
      *
      * @param scene the scene
      * @param file the target
@@ -62,18 +62,7 @@ public final class SceneWriter {
      */
     public void write(Scene scene, Path file) {
         String text = write(scene);
-        Path target = file.toAbsolutePath();
-        try {
-            Path tmp = Files.createTempFile(target.getParent(), "." + target.getFileName() + ".", ".tmp");
-            try {
-                Files.writeString(tmp, text, StandardCharsets.UTF_8);
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            } finally {
-                Files.deleteIfExists(tmp);
-            }
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + file + ": " + e.getMessage(), e);
-        }
+        AtomicFiles.write(file, tmp -> Files.writeString(tmp, text, StandardCharsets.UTF_8));
     }
 
     /** One pass over the object graph: counting uses, or emitting nodes. */

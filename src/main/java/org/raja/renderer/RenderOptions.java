@@ -51,6 +51,13 @@ public final class RenderOptions {
         this.region = b.region;
     }
 
+    /**
+     * The depth of the {@linkplain #recommended() recommended settings}: the knee of the front
+     * once pixels are antialiased (docs/tradeoff.md; the original's default was 5, where with
+     * one ray per pixel aliasing hid the missing bounces).
+     */
+    public static final int RECOMMENDED_DEPTH = 8;
+
     /** @return a builder with the original's defaults (256x192, depth 5, accuracy 1, basic sampler) */
     public static Builder builder() {
         return new Builder();
@@ -59,6 +66,19 @@ public final class RenderOptions {
     /** @return the original's defaults */
     public static RenderOptions defaults() {
         return builder().build();
+    }
+
+    /**
+     * The settings {@code raja render} uses when given no option: the original's defaults
+     * (256x192, accuracy 1, every processor) with the {@linkplain Samplers#recommended()
+     * recommended sampler} (adaptive, level 4, threshold 0.1) and depth
+     * {@value #RECOMMENDED_DEPTH}. Start from {@code recommended().toBuilder()} to change
+     * the size or anything else.
+     *
+     * @return the recommended settings
+     */
+    public static RenderOptions recommended() {
+        return builder().depth(RECOMMENDED_DEPTH).sampler(Samplers.recommended()).build();
     }
 
     /** @return a builder starting from these settings */

@@ -1,25 +1,11 @@
 package org.raja.renderer;
 
 /**
- * How far a render job has got: tiles and pixels done, time elapsed, and an estimate of
- * the time left. Immutable snapshot.
+ * How far a render has got: tiles and pixels done, time elapsed, and an estimate of the
+ * time left. Immutable snapshot, given to a {@link RenderListener} and kept by a
+ * {@link RenderJob}.
  */
 public final class RenderProgress {
-    /** Told of the progress of a {@link RenderJob}, from its render threads. */
-    @FunctionalInterface
-    public interface Listener {
-        /** A listener that ignores everything. */
-        Listener NONE = p -> { };
-
-        /**
-         * Called after every tile, possibly concurrently from several threads: an
-         * implementation must be thread-safe and quick.
-         *
-         * @param progress the progress so far
-         */
-        void progress(RenderProgress progress);
-    }
-
     private final int tilesDone;
     private final int tilesTotal;
     private final long pixelsDone;

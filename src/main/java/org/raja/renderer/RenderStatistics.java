@@ -8,10 +8,12 @@ import java.nio.file.Files;
 import java.nio.file.Paths;
 
 /**
- * The figures of a render: the times of its stages, the rays traced by kind, rays per
+ * The figures of a render: the rays traced by kind, the times of its stages, rays per
  * second and peak memory. Filled by the {@link Renderer} (build and render times, rays,
- * memory) and by the caller for the stages before it (parsing). Mutable; not thread-safe
- * (the renderer fills it once, when the render ends).
+ * memory) and by the caller for the stages before it (parsing); a tracer counts its rays
+ * in the statistics of its {@link TraceContext}, and {@link #addRays} merges the counts of
+ * several. Mutable; not thread-safe (a render thread counts into its own, and the renderer
+ * fills the caller's once, when the render ends).
  */
 public final class RenderStatistics {
     private long parseNanos;
@@ -21,7 +23,10 @@ public final class RenderStatistics {
     private int threads;
     private long peakHeapBytes;
     private long peakRssBytes = -1;
-    private final TraceStatistics rays = new TraceStatistics();
+    private long primary;
+    private long shadow;
+    private long reflected;
+    private long refracted;
 
     /** Creates empty figures. */
     public RenderStatistics() {
@@ -58,14 +63,63 @@ public final class RenderStatistics {
         return threads;
     }
 
-    /** @return the rays traced, by kind */
-    public TraceStatistics getRays() {
-        return rays;
+    void countPrimary() {
+        primary++;
+    }
+
+    void countShadow() {
+        shadow++;
+    }
+
+    void countReflected() {
+        reflected++;
+    }
+
+    void countRefracted() {
+        refracted++;
+    }
+
+    /** @return primary rays traced (camera rays that passed the cut level) */
+    public long getPrimary() {
+        return primary;
+    }
+
+    /** @return shadow rays cast towards lights */
+    public long getShadow() {
+        return shadow;
+    }
+
+    /** @return mirror rays traced */
+    public long getReflected() {
+        return reflected;
+    }
+
+    /** @return refracted rays traced */
+    public long getRefracted() {
+        return refracted;
+    }
+
+    /** @return every ray of every kind */
+    public long getTotal() {
+        return primary + shadow + reflected + refracted;
+    }
+
+    /**
+     * Adds the ray counts of other statistics to these (the times, pixels, threads and
+     * memory stay as they are).
+     *
+     * @param s the statistics whose rays to add
+     */
+    public void addRays(RenderStatistics s) {
+        primary += s.primary;
+        shadow += s.shadow;
+        reflected += s.reflected;
+        refracted += s.refracted;
     }
 
     /** @return rays of every kind per second of render time */
     public double getRaysPerSecond() {
-        return renderNanos == 0 ? 0 : rays.getTotal() / (renderNanos / 1e9);
+        return renderNanos == 0 ? 0 : getTotal() / (renderNanos / 1e9);
     }
 
     /**
@@ -82,12 +136,12 @@ public final class RenderStatistics {
         return peakRssBytes;
     }
 
-    void record(long build, long render, long pixelCount, int threadCount, TraceStatistics traced, long sampledHeap) {
+    void record(long build, long render, long pixelCount, int threadCount, RenderStatistics traced, long sampledHeap) {
         buildNanos = build;
         renderNanos = render;
         pixels = pixelCount;
         threads = threadCount;
-        rays.add(traced);
+        addRays(traced);
         long pools = 0;
         for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
             if (pool.getType() == MemoryType.HEAP && pool.getPeakUsage() != null) {
@@ -112,7 +166,10 @@ public final class RenderStatistics {
         return -1;
     }
 
-    /** @return the figures, one per line, as {@code raja render --stats} prints them */
+    /**
+     * @return the figures, one per line, as {@code raja render --stats} prints them (the
+     *     ray counts alone are {@link #raysToString()})
+     */
     @Override
     public String toString() {
         StringBuilder b = new StringBuilder();
@@ -120,10 +177,16 @@ public final class RenderStatistics {
         b.append(String.format(java.util.Locale.ROOT, "build      %10.3f s%n", buildNanos / 1e9));
         b.append(String.format(java.util.Locale.ROOT, "render     %10.3f s  (%d pixels, %d threads)%n", renderNanos / 1e9, pixels, threads));
         b.append(String.format(java.util.Locale.ROOT, "rays       %,12d  primary %,d, shadow %,d, reflected %,d, refracted %,d%n",
-                rays.getTotal(), rays.getPrimary(), rays.getShadow(), rays.getReflected(), rays.getRefracted()));
+                getTotal(), primary, shadow, reflected, refracted));
         b.append(String.format(java.util.Locale.ROOT, "rays/s     %,12.0f%n", getRaysPerSecond()));
         b.append(String.format(java.util.Locale.ROOT, "peak heap  %10.1f MB%n", peakHeapBytes / 1048576.0));
         b.append(peakRssBytes < 0 ? "peak RSS   unknown" : String.format(java.util.Locale.ROOT, "peak RSS   %10.1f MB", peakRssBytes / 1048576.0));
         return b.toString();
+    }
+
+    /** @return the ray counts by kind, on one line */
+    public String raysToString() {
+        return "rays: primary " + primary + ", shadow " + shadow + ", reflected " + reflected
+                + ", refracted " + refracted;
     }
 }

@@ -1,11 +1,8 @@
 package org.raja.renderer;
 
 import java.awt.image.BufferedImage;
-import java.io.IOException;
 import java.io.UncheckedIOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Objects;
@@ -14,8 +11,9 @@ import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.atomic.AtomicReference;
-import javax.imageio.ImageIO;
 import org.raja.image.FloatRaster;
+import org.raja.image.ImageOutput;
+import org.raja.image.Quantization;
 import org.raja.image.Region;
 import org.raja.scene.Camera;
 import org.raja.scene.Scene;
@@ -48,54 +46,35 @@ public final class Renderer {
 
     /**
      * @param scene the scene
-     * @return the image, 8-bit RGB
+     * @return the image, 8-bit RGB, of the region's size when there is one
      */
     public BufferedImage render(Scene scene) {
-        return render(scene, new TraceStatistics());
+        return render(scene, new RenderStatistics());
     }
 
     /**
      * @param scene the scene
-     * @param statistics receives the counts of rays traced
-     * @return the image, 8-bit RGB
+     * @param statistics receives the rays traced, the times and peak memory
+     * @return the image, 8-bit RGB, of the region's size when there is one
      */
-    public BufferedImage render(Scene scene, TraceStatistics statistics) {
-        return render(scene, statistics, ProgressListener.NONE);
-    }
-
-    /**
-     * @param scene the scene
-     * @param statistics receives the counts of rays traced
-     * @param listener told of the progress, from the render threads
-     * @return the image, 8-bit RGB
-     */
-    public BufferedImage render(Scene scene, TraceStatistics statistics, ProgressListener listener) {
-        checkMemory(options);
-        Region win = options.getWindow();
-        int[] rgb = new int[win.getWidth() * win.getHeight()];
-        RenderStatistics rs = new RenderStatistics();
-        renderCore(scene, (p, c, a) -> rgb[p] = toPixel(c), null, listener, RenderProgress.Listener.NONE,
-                new AtomicBoolean(), rs);
-        statistics.add(rs.getRays());
-        BufferedImage image = new BufferedImage(win.getWidth(), win.getHeight(), BufferedImage.TYPE_INT_RGB);
-        image.setRGB(0, 0, win.getWidth(), win.getHeight(), rgb, 0, win.getWidth());
-        return image;
+    public BufferedImage render(Scene scene, RenderStatistics statistics) {
+        return render(scene, statistics, RenderListener.NONE);
     }
 
     /**
      * Renders to an 8-bit image and fills in the figures of the render.
      *
      * @param scene the scene
-     * @param statistics receives the times, rays and peak memory
+     * @param statistics receives the rays traced, the times and peak memory
      * @param listener told of the progress, from the render threads
      * @return the image, 8-bit RGB, of the region's size when there is one
      */
-    public BufferedImage render(Scene scene, RenderStatistics statistics, ProgressListener listener) {
+    public BufferedImage render(Scene scene, RenderStatistics statistics, RenderListener listener) {
         checkMemory(options);
         Region win = options.getWindow();
         int[] rgb = new int[win.getWidth() * win.getHeight()];
-        renderCore(scene, (p, c, a) -> rgb[p] = toPixel(c), null, listener, RenderProgress.Listener.NONE,
-                new AtomicBoolean(), statistics);
+        renderCore(scene, (p, c, a) -> rgb[p] = Quantization.toPixel(c), null, listener, new AtomicBoolean(),
+                statistics);
         BufferedImage image = new BufferedImage(win.getWidth(), win.getHeight(), BufferedImage.TYPE_INT_RGB);
         image.setRGB(0, 0, win.getWidth(), win.getHeight(), rgb, 0, win.getWidth());
         return image;
@@ -109,7 +88,7 @@ public final class Renderer {
      * @return the raster, of the region's size when there is one
      */
     public FloatRaster renderRaster(Scene scene) {
-        return renderRaster(scene, new RenderStatistics(), ProgressListener.NONE);
+        return renderRaster(scene, new RenderStatistics(), RenderListener.NONE);
     }
 
     /**
@@ -118,11 +97,10 @@ public final class Renderer {
      * @param listener told of the progress, from the render threads
      * @return the raster, of the region's size when there is one
      */
-    public FloatRaster renderRaster(Scene scene, RenderStatistics statistics, ProgressListener listener) {
+    public FloatRaster renderRaster(Scene scene, RenderStatistics statistics, RenderListener listener) {
         checkMemory(options, RASTER_BYTES);
         FloatRaster raster = newRaster();
-        renderCore(scene, rasterSink(raster), null, listener, RenderProgress.Listener.NONE, new AtomicBoolean(),
-                statistics);
+        renderCore(scene, rasterSink(raster), null, listener, new AtomicBoolean(), statistics);
         return raster;
     }
 
@@ -133,7 +111,7 @@ public final class Renderer {
      * @param listener told of the progress after every tile
      * @return the job
      */
-    public RenderJob<FloatRaster> start(Scene scene, RenderProgress.Listener listener) {
+    public RenderJob<FloatRaster> start(Scene scene, RenderListener listener) {
         checkMemory(options, RASTER_BYTES);
         FloatRaster raster = newRaster();
         return launch(scene, rasterSink(raster), null, listener, () -> raster);
@@ -146,7 +124,7 @@ public final class Renderer {
      * @return the job
      */
     public RenderJob<FloatRaster> start(Scene scene) {
-        return start(scene, RenderProgress.Listener.NONE);
+        return start(scene, RenderListener.NONE);
     }
 
     /**
@@ -161,7 +139,7 @@ public final class Renderer {
      * @return the job, whose result is {@code target}
      * @throws IllegalArgumentException when the image has the wrong size
      */
-    public RenderJob<BufferedImage> startInto(Scene scene, BufferedImage target, RenderProgress.Listener listener) {
+    public RenderJob<BufferedImage> startInto(Scene scene, BufferedImage target, RenderListener listener) {
         Region win = options.getWindow();
         if (target.getWidth() != win.getWidth() || target.getHeight() != win.getHeight()) {
             throw new IllegalArgumentException("the target image is " + target.getWidth() + "x" + target.getHeight()
@@ -175,15 +153,15 @@ public final class Renderer {
                 target.setRGB(x0, y0, x1 - x0, y1 - y0, rgb, y0 * w + x0, w);
             }
         };
-        return launch(scene, (p, c, a) -> rgb[p] = 0xff000000 | toPixel(c), copy, listener, () -> target);
+        return launch(scene, (p, c, a) -> rgb[p] = 0xff000000 | Quantization.toPixel(c), copy, listener, () -> target);
     }
 
-    private <T> RenderJob<T> launch(Scene scene, PixelSink sink, TileSink tiles, RenderProgress.Listener listener,
+    private <T> RenderJob<T> launch(Scene scene, PixelSink sink, TileSink tiles, RenderListener listener,
             java.util.function.Supplier<T> value) {
         Objects.requireNonNull(scene, "scene");
         Objects.requireNonNull(listener, "listener");
         RenderJob<T> job = new RenderJob<>();
-        RenderProgress.Listener both = p -> {
+        RenderListener both = p -> {
             job.setProgress(p);
             listener.progress(p);
         };
@@ -191,7 +169,7 @@ public final class Renderer {
             T v = null;
             Throwable failure = null;
             try {
-                renderCore(scene, sink, tiles, ProgressListener.NONE, both, job.cancelFlag(), job.getStatistics());
+                renderCore(scene, sink, tiles, both, job.cancelFlag(), job.getStatistics());
                 v = value.get();
             } catch (RuntimeException | Error e) {
                 failure = e;
@@ -265,95 +243,22 @@ public final class Renderer {
     }
 
     /**
-     * The prefix of the temporary files this process writes beside a target: a hidden name
-     * with the target's name and the process id, so that a shutdown hook can remove them.
-     *
-     * @param target the file to be written
-     * @return the prefix
-     */
-    public static String temporaryPrefix(Path target) {
-        return "." + target.getFileName() + "." + ProcessHandle.current().pid() + ".";
-    }
-
-    /**
-     * Renders to a PNG file: the image is written to a temporary file beside the target and
-     * moved into place, so that the target is never half-written.
+     * Renders to a PNG file with {@link ImageOutput#writePng(BufferedImage, Path)}: the target
+     * is never half-written.
      *
      * @param scene the scene
      * @param file the PNG file to write
-     * @return the counts of rays traced
+     * @return the figures of the render (rays traced, times, peak memory)
      * @throws UncheckedIOException when the file cannot be written
      */
-    public TraceStatistics renderToPng(Scene scene, Path file) {
-        TraceStatistics stats = new TraceStatistics();
-        BufferedImage image = render(scene, stats);
-        writePng(image, file);
+    public RenderStatistics renderToPng(Scene scene, Path file) {
+        RenderStatistics stats = new RenderStatistics();
+        ImageOutput.writePng(render(scene, stats), file);
         return stats;
     }
 
-    /**
-     * Writes an image as PNG through a temporary file beside the target.
-     *
-     * @param image the image
-     * @param file the target
-     * @throws UncheckedIOException when the file cannot be written
-     */
-    public static void writePng(BufferedImage image, Path file) {
-        Path target = file.toAbsolutePath();
-        Path dir = target.getParent();
-        Path tmp = null;
-        try {
-            if (dir != null && !Files.isDirectory(dir)) {
-                throw new IOException("directory " + dir + " does not exist");
-            }
-            tmp = Files.createTempFile(dir, temporaryPrefix(target), ".tmp");
-            if (!ImageIO.write(image, "png", tmp.toFile())) {
-                throw new IOException("no PNG writer available");
-            }
-            try {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            } catch (java.nio.file.AtomicMoveNotSupportedException e) {
-                Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING);
-            }
-            tmp = null;
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + file + ": " + e.getMessage(), e);
-        } finally {
-            if (tmp != null) {
-                try {
-                    Files.deleteIfExists(tmp);
-                } catch (IOException ignored) {
-                    // best effort: the temporary file is hidden and named after the target
-                }
-            }
-        }
-    }
-
-    /**
-     * The 8-bit value of a channel as the original computed it: clamped to [0, 1], then
-     * {@code floor(v·255 + 0.5)} in single precision. NaN gives 0.
-     *
-     * @param v the channel value
-     * @return the 8-bit value
-     */
-    public static int toChannel(double v) {
-        if (!(v > 0)) {
-            return 0;
-        }
-        float f = (float) Math.min(v, 1.0);
-        return (int) (f * 255f + 0.5f);
-    }
-
-    /**
-     * @param c three channel values
-     * @return the packed 0xRRGGBB pixel
-     */
-    public static int toPixel(double[] c) {
-        return toChannel(c[0]) << 16 | toChannel(c[1]) << 8 | toChannel(c[2]);
-    }
-
-    private void renderCore(Scene scene, PixelSink sink, TileSink tiles, ProgressListener listener,
-            RenderProgress.Listener jobListener, AtomicBoolean cancel, RenderStatistics rs) {
+    private void renderCore(Scene scene, PixelSink sink, TileSink tiles, RenderListener listener, AtomicBoolean cancel,
+            RenderStatistics rs) {
         long t0 = System.nanoTime();
         int fw = options.getWidth();
         int fh = options.getHeight();
@@ -394,7 +299,7 @@ public final class Renderer {
         AtomicLong heapPeak = new AtomicLong();
         java.lang.management.MemoryMXBean memory = java.lang.management.ManagementFactory.getMemoryMXBean();
         long t1 = System.nanoTime();
-        jobListener.progress(new RenderProgress(0, tileCount, 0, all, 0));
+        listener.progress(new RenderProgress(0, tileCount, 0, all, 0));
         for (int step = top; step >= 1; step /= 2) {
             int pass = step;
             boolean first = pass == top;
@@ -452,15 +357,14 @@ public final class Renderer {
                 long d = done.addAndGet(count);
                 int td = tilesDone.incrementAndGet();
                 heapPeak.accumulateAndGet(memory.getHeapMemoryUsage().getUsed(), Math::max);
-                listener.progress(d, all);
-                jobListener.progress(new RenderProgress(td, tileCount, d, all, System.nanoTime() - t1));
+                listener.progress(new RenderProgress(td, tileCount, d, all, System.nanoTime() - t1));
             });
         }
         long t2 = System.nanoTime();
-        TraceStatistics traced = new TraceStatistics();
+        RenderStatistics traced = new RenderStatistics();
         for (TraceContext ctx : contexts) {
             if (ctx != null) {
-                traced.add(ctx.getStatistics());
+                traced.addRays(ctx.getStatistics());
             }
         }
         rs.record(t1 - t0, t2 - t1, (long) w * h, threads, traced, heapPeak.get());

@@ -9,7 +9,7 @@ import org.raja.intersection.IntersectionState;
  */
 public final class TraceContext {
     private final IntersectionState state = new IntersectionState();
-    private final TraceStatistics statistics = new TraceStatistics();
+    private final RenderStatistics statistics = new RenderStatistics();
     private Hit[] hits = new Hit[0];
     private final Hit shadowHit = new Hit();
     private long covered;
@@ -24,8 +24,8 @@ public final class TraceContext {
         return state;
     }
 
-    /** @return the ray counts of this thread */
-    public TraceStatistics getStatistics() {
+    /** @return the ray counts of this thread (only the counts are filled) */
+    public RenderStatistics getStatistics() {
         return statistics;
     }
 

@@ -25,7 +25,6 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.raja.cli.MainTest.Run;
 import org.raja.io.SceneReader;
-import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.BasicSampler;
 import org.raja.renderer.DiadicSampler;
 import org.raja.renderer.GridSampler;
@@ -59,12 +58,12 @@ class RenderCommandTest {
     }
 
     /**
-     * The library's options with the command line's defaults (adaptive level 4, depth 8): the
-     * library's own defaults stay the original's (basic sampler, depth 5).
+     * The library's options with the command line's defaults, {@link RenderOptions#recommended()}
+     * (adaptive level 4, depth 8): the library's own defaults stay the original's (basic sampler,
+     * depth 5).
      */
     static RenderOptions.Builder cli() {
-        return RenderOptions.builder().depth(RenderCommand.DEFAULT_DEPTH)
-                .sampler(new AdaptiveSampler(RenderCommand.DEFAULT_ADAPTIVE_LEVEL, AdaptiveSampler.DEFAULT_THRESHOLD));
+        return RenderOptions.recommended().toBuilder();
     }
 
     /** The pixels the library gives for these options (the command line must give the same). */
@@ -117,6 +116,16 @@ class RenderCommandTest {
         assertArrayEquals(expected(nested, cli().size(64, 48)), pixels(image),
                 "the library's image with the command line's defaults: depth 8, accuracy 1, adaptive 4");
         assertEquals(List.of(out), filesIn(dir), "no temporary file is left behind");
+    }
+
+    @Test
+    void theCommandLinesPngIsTheLibrarysRecommendedPngByteForByte() throws IOException {
+        Path cli = dir.resolve("cli.png");
+        Run r = render(NESTED.toString(), "-o", cli.toString(), "-r", "40x30", "-q");
+        assertEquals(0, r.code(), r::toString);
+        Path library = dir.resolve("library.png");
+        new Renderer(RenderOptions.recommended().toBuilder().size(40, 30).build()).renderToPng(nested, library);
+        assertArrayEquals(Files.readAllBytes(library), Files.readAllBytes(cli));
     }
 
     @Test

@@ -17,6 +17,7 @@ import java.util.List;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.tradeoff.TradeoffStudy;
 
 /** {@code raja tradeoff} on a tiny image with the quick sweep. */
 class TradeoffCommandTest {
@@ -221,18 +222,6 @@ class TradeoffCommandTest {
         assertTrue(r.out().contains("--reference-accuracy=X"), r::toString);
         assertTrue(r.out().contains("--reference-budget=SECONDS"), r::toString);
         assertTrue(r.out().replaceAll("\\s+", " ").contains("0 disables the guard"), r::toString);
-    }
-
-    @Test
-    void durationsAndCountsReadWell() {
-        assertEquals("0.50 s", ReferenceGuard.duration(0.5));
-        assertEquals("41 s", ReferenceGuard.duration(41));
-        assertEquals("7 min", ReferenceGuard.duration(420));
-        assertEquals("3.2 h", ReferenceGuard.duration(3.2 * 3600));
-        assertEquals("3.0", ReferenceGuard.count(3));
-        assertEquals("51", ReferenceGuard.count(51.2));
-        assertEquals("1.3e3", ReferenceGuard.count(1318.7));
-        assertEquals("1.0e4", ReferenceGuard.count(9999));
     }
 
     @Test

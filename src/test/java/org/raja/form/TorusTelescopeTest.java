@@ -25,6 +25,7 @@ import org.raja.solid.BasicSolid;
 import org.raja.texture.DamierTexture;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
+import org.raja.image.Quantization;
 
 /**
  * The telescope of the numerical-stability suite, with a torus: a torus of major radius 0.9
@@ -85,7 +86,7 @@ class TorusTelescopeTest {
     @Test
     void theNearRenderShowsTheRingWithItsHole() {
         BufferedImage img = render(build(5, QuarticSolver.FAST));
-        int background = Renderer.toPixel(new double[] {0.1, 0.15, 0.3});
+        int background = Quantization.toPixel(new double[] {0.1, 0.15, 0.3});
         // The centre of the image looks through the hole at the background.
         assertTrue(ImageMetrics.maxDifference(crop(img, WIDTH / 2, HEIGHT / 2), crop(solid(background), 0, 0)) <= 1,
                 "the hole");

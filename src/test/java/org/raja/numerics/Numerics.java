@@ -9,6 +9,7 @@ import org.raja.renderer.Renderer;
 import org.raja.scene.Scene;
 import org.raja.texture.LocalTexture;
 import org.raja.texture.PlainTexture;
+import org.raja.image.Quantization;
 
 /** Helpers shared by the numerical-stability suite: small renders and the filtered PSNR. */
 final class Numerics {
@@ -69,6 +70,6 @@ final class Numerics {
 
     /** @return the 0xRRGGBB pixel of a colour, as the renderer rounds it */
     static int pixel(RGB c) {
-        return Renderer.toPixel(new double[] {c.getRed(), c.getGreen(), c.getBlue()});
+        return Quantization.toPixel(new double[] {c.getRed(), c.getGreen(), c.getBlue()});
     }
 }

@@ -20,7 +20,7 @@ import org.raja.light.LightSource;
 import org.raja.light.PointLightSource;
 import org.raja.renderer.AdvancedRayTracer;
 import org.raja.renderer.TraceContext;
-import org.raja.renderer.TraceStatistics;
+import org.raja.renderer.RenderStatistics;
 import org.raja.scene.HorizontalCamera;
 import org.raja.scene.Scene;
 import org.raja.scene.World;
@@ -229,7 +229,7 @@ class RandomScenesTest {
                 failures.add(where + ": " + e);
             }
         }
-        TraceStatistics st = context.getStatistics();
+        RenderStatistics st = context.getStatistics();
         System.out.println("Random scenes: " + SCENES + " scenes, " + rays + " sample rays (" + st.getReflected()
                 + " reflected, " + st.getRefracted() + " refracted, " + st.getShadow() + " shadow rays), "
                 + failures.size() + " failures");

@@ -17,9 +17,9 @@ import org.raja.image.ImageOutput;
 import org.raja.io.SceneReader;
 import org.raja.renderer.RenderJob;
 import org.raja.renderer.RenderOptions;
-import org.raja.renderer.RenderProgress;
 import org.raja.renderer.Renderer;
 import org.raja.scene.Scene;
+import org.raja.renderer.RenderListener;
 
 /** Keeps the example of docs/embedding.md compiled, running, and identical to the document. */
 class EmbeddingExampleTest {
@@ -42,7 +42,7 @@ class EmbeddingExampleTest {
 
         // 2. Into an image a UI shows while it fills; cancelled after the first tile.
         BufferedImage canvas = new BufferedImage(320, 240, BufferedImage.TYPE_INT_RGB);
-        RenderJob<BufferedImage> preview = renderer.startInto(scene, canvas, RenderProgress.Listener.NONE);
+        RenderJob<BufferedImage> preview = renderer.startInto(scene, canvas, RenderListener.NONE);
         preview.cancel();                                             // stops within a pixel's time
         preview.awaitTermination(10, TimeUnit.SECONDS);
         boolean cancelled = preview.getResult().isCancelled();       // true unless it had finished

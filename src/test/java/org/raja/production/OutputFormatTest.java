@@ -40,6 +40,7 @@ import org.raja.texture.LocalTexture;
 import org.raja.texture.PlainTexture;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
+import org.raja.image.Quantization;
 
 /** PNG, 16-bit PNG, PFM, alpha and gamma, read back and checked against the float raster. */
 class OutputFormatTest {
@@ -89,9 +90,9 @@ class OutputFormatTest {
             for (int j = 0; j < raster.getHeight(); j++) {
                 for (int i = 0; i < raster.getWidth(); i++) {
                     for (int c = 0; c < 3; c++) {
-                        assertEquals(Renderer.toChannel(g.encode(raster.get(i, j, c))), px.getSample(i, j, c));
+                        assertEquals(Quantization.toChannel(g.encode(raster.get(i, j, c))), px.getSample(i, j, c));
                     }
-                    assertEquals(Renderer.toChannel(raster.getAlpha(i, j)), px.getSample(i, j, 3));
+                    assertEquals(Quantization.toChannel(raster.getAlpha(i, j)), px.getSample(i, j, 3));
                 }
             }
         }
@@ -218,10 +219,10 @@ class OutputFormatTest {
     void statisticsCountTimesRaysAndMemory() {
         RenderStatistics st = new RenderStatistics();
         st.setParseNanos(5);
-        renderer(2).renderRaster(CsgScene.build(), st, (d, t) -> { });
+        renderer(2).renderRaster(CsgScene.build(), st, p -> { });
         assertEquals(5, st.getParseNanos());
-        assertEquals(61L * 43 * 4, st.getRays().getPrimary());
-        assertTrue(st.getRays().getShadow() > 0);
+        assertEquals(61L * 43 * 4, st.getPrimary());
+        assertTrue(st.getShadow() > 0);
         assertTrue(st.getRenderNanos() > 0 && st.getBuildNanos() > 0);
         assertTrue(st.getRaysPerSecond() > 0);
         assertTrue(st.getPeakHeapBytes() > 0);

@@ -23,6 +23,7 @@ import org.raja.renderer.RenderOptions;
 import org.raja.renderer.RenderProgress;
 import org.raja.renderer.Renderer;
 import org.raja.scene.Scene;
+import org.raja.renderer.RenderListener;
 
 /** Render jobs: concurrency, progress, cancellation, rendering into a caller's image. */
 class RenderJobTest {
@@ -44,7 +45,7 @@ class RenderJobTest {
             RenderJob<FloatRaster> jb = b.start(nested);
             assertArrayEquals(seqB, pixels(jb.join().toImage()));
             assertArrayEquals(seqA, pixels(ja.join().toImage()));
-            assertTrue(ja.getStatistics().getRays().getPrimary() == 160L * 120 * 4);
+            assertTrue(ja.getStatistics().getPrimary() == 160L * 120 * 4);
         }
     }
 
@@ -68,7 +69,7 @@ class RenderJobTest {
         for (var s : new org.raja.renderer.Sampler[] {DiadicSampler.INSTANCE, new GridSampler(2)}) {
             Renderer r = new Renderer(RenderOptions.builder().size(97, 65).sampler(s).threads(3).region(3, 5, 90, 57).build());
             BufferedImage target = new BufferedImage(90, 57, BufferedImage.TYPE_INT_ARGB);
-            RenderJob<BufferedImage> job = r.startInto(CsgScene.build(), target, RenderProgress.Listener.NONE);
+            RenderJob<BufferedImage> job = r.startInto(CsgScene.build(), target, RenderListener.NONE);
             BufferedImage out = job.join();
             assertTrue(out == target);
             int[] expected = pixels(r.render(CsgScene.build()));
@@ -79,7 +80,7 @@ class RenderJobTest {
         }
         Renderer r = new Renderer(RenderOptions.builder().size(10, 10).build());
         assertThrows(IllegalArgumentException.class, () -> r.startInto(CsgScene.build(),
-                new BufferedImage(9, 10, BufferedImage.TYPE_INT_RGB), RenderProgress.Listener.NONE));
+                new BufferedImage(9, 10, BufferedImage.TYPE_INT_RGB), RenderListener.NONE));
     }
 
     /** Measures the time from cancel() until the result is cancelled and every render thread has stopped. */

@@ -190,9 +190,9 @@ class AdaptiveSamplerTest {
         Scene scene = CsgScene.build();
         RenderOptions base = RenderOptions.builder().size(120, 90).threads(2).build();
         BufferedImage reference = new Renderer(base.toBuilder().sampler(new GridSampler(16)).build()).render(scene);
-        TraceStatistics gridRays = new TraceStatistics();
+        RenderStatistics gridRays = new RenderStatistics();
         BufferedImage grid = new Renderer(base.toBuilder().sampler(new GridSampler(4)).build()).render(scene, gridRays);
-        TraceStatistics adaptiveRays = new TraceStatistics();
+        RenderStatistics adaptiveRays = new RenderStatistics();
         BufferedImage adaptive = new Renderer(base.toBuilder()
                 .sampler(new AdaptiveSampler(4, AdaptiveSampler.DEFAULT_THRESHOLD)).build()).render(scene, adaptiveRays);
         double gridPsnr = ImageComparison.filteredPsnr(reference, grid);

@@ -171,7 +171,7 @@ class AdvancedRayTracerTest {
                     assertEquals(expected, c, 1e-14, "n " + n + " depth " + depth);
                 }
                 // every hit of depth >= 2 sends one refracted and one mirror ray
-                TraceStatistics st = ctx.getStatistics();
+                RenderStatistics st = ctx.getStatistics();
                 assertEquals(1, st.getPrimary());
                 assertEquals(0, st.getShadow());
                 assertEquals(Math.max(0, depth - 1), st.getRefracted());
@@ -374,8 +374,8 @@ class AdvancedRayTracerTest {
     void accuracyOneTracesFewerRaysThanExactWithinOneLevel() {
         Scene scene = new NestedScene().scene();
         RenderOptions.Builder b = RenderOptions.builder().size(64, 48).depth(8).threads(2);
-        TraceStatistics approx = new TraceStatistics();
-        TraceStatistics exact = new TraceStatistics();
+        RenderStatistics approx = new RenderStatistics();
+        RenderStatistics exact = new RenderStatistics();
         BufferedImage a = new Renderer(b.accuracy(1).build()).render(scene, approx);
         BufferedImage e = new Renderer(b.exact().build()).render(scene, exact);
         assertEquals(64 * 48, approx.getPrimary());

@@ -35,8 +35,8 @@ class DiadicSamplerTest {
             int h = size[1];
             for (int threads : new int[] {1, 3}) {
                 RenderOptions.Builder opt = RenderOptions.builder().size(w, h).threads(threads);
-                TraceStatistics sb = new TraceStatistics();
-                TraceStatistics sd = new TraceStatistics();
+                RenderStatistics sb = new RenderStatistics();
+                RenderStatistics sd = new RenderStatistics();
                 BufferedImage basic = new Renderer(opt.build()).render(CsgScene.build(), sb);
                 BufferedImage diadic = new Renderer(opt.sampler(DiadicSampler.INSTANCE).build()).render(CsgScene.build(), sd);
                 for (int y = 0; y < h; y++) {

@@ -60,7 +60,7 @@ class GridSamplerTest {
     @Test
     void rendererTracesLevelSquaredPrimaryRaysPerPixel() {
         for (int level : new int[] {1, 2, 3}) {
-            TraceStatistics st = new TraceStatistics();
+            RenderStatistics st = new RenderStatistics();
             new Renderer(RenderOptions.builder().size(20, 15).sampler(new GridSampler(level)).threads(2).build())
                     .render(CsgScene.build(), st);
             assertEquals(20L * 15 * level * level, st.getPrimary(), "level " + level);

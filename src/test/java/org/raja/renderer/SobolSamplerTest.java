@@ -12,6 +12,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.raja.golden.CsgScene;
 import org.raja.scene.Scene;
+import org.raja.image.Quantization;
 
 class SobolSamplerTest {
 
@@ -72,7 +73,7 @@ class SobolSamplerTest {
         Scene scene = CsgScene.build();
         SobolSampler s = new SobolSampler(2);
         RenderOptions o = RenderOptions.builder().size(32, 24).sampler(s).threads(2).build();
-        TraceStatistics st = new TraceStatistics();
+        RenderStatistics st = new RenderStatistics();
         BufferedImage a = new Renderer(o).render(scene, st);
         assertTrue(st.getPrimary() <= 32L * 24 * 4 && st.getPrimary() > 0);
         AdaptiveSamplerTest.assertImagesEqual(a, new Renderer(o.toBuilder().threads(1).build()).render(scene));
@@ -82,7 +83,7 @@ class SobolSamplerTest {
             for (int i = 0; i < 32; i += 3) {
                 double[] c = AdaptiveSamplerTest.value(s, i, j, 32, 24,
                         (x, y, acc) -> tracer.trace(scene.getCamera().ray(x, y), ctx, acc));
-                assertEquals(a.getRGB(i, j) & 0xffffff, Renderer.toPixel(c), "pixel " + i + ", " + j);
+                assertEquals(a.getRGB(i, j) & 0xffffff, Quantization.toPixel(c), "pixel " + i + ", " + j);
             }
         }
     }

@@ -1,8 +1,8 @@
-package org.raja.cli;
+package org.raja.tradeoff;
 
 import java.util.Locale;
 import org.raja.renderer.BasicSampler;
-import org.raja.renderer.ProgressListener;
+import org.raja.renderer.RenderListener;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.RenderStatistics;
 import org.raja.renderer.Renderer;
@@ -135,9 +135,9 @@ final class ReferenceGuard {
         RenderStatistics stats = new RenderStatistics();
         Renderer renderer = new Renderer(options(w, h, depth));
         long t0 = System.nanoTime();
-        renderer.render(scene, stats, ProgressListener.NONE);
+        renderer.render(scene, stats, RenderListener.NONE);
         double s = (System.nanoTime() - t0) / 1e9;
-        return new Probe(stats.getRays().getTotal(), stats.getRays().getPrimary(), s);
+        return new Probe(stats.getTotal(), stats.getPrimary(), s);
     }
 
     /** The threads the reference render will use (the renderer uses no more than one per 32x32 pixels). */

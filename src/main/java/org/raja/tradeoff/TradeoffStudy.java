@@ -1,4 +1,4 @@
-package org.raja.cli;
+package org.raja.tradeoff;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
@@ -21,30 +21,34 @@ import org.knowm.xchart.XYChartBuilder;
 import org.knowm.xchart.XYSeries;
 import org.knowm.xchart.style.markers.SeriesMarkers;
 import org.raja.image.ImageComparison;
+import org.raja.image.ImageOutput;
 import org.raja.renderer.AdaptiveSampler;
-import org.raja.renderer.BasicSampler;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
+import org.raja.renderer.RenderStatistics;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.Sampler;
-import org.raja.renderer.SobolSampler;
-import org.raja.renderer.TraceStatistics;
+import org.raja.renderer.Samplers;
 import org.raja.scene.Scene;
 
 /**
  * The speed-for-accuracy study of {@code raja tradeoff}: renders a reference, then each
  * setting of a sweep (timed in-process, median of repeats after a warm-up, the settings
  * interleaved), compares it with the reference and writes a CSV, a markdown table and a
- * chart of filtered PSNR against time with the Pareto front.
+ * chart of filtered PSNR against time with the Pareto front. Invalid input is an
+ * {@link IllegalArgumentException} whose message is meant for the user.
  */
-final class TradeoffStudy {
+public final class TradeoffStudy {
     /** PSNR plotted for images equal to the reference. */
     static final double PSNR_CAP = 99;
     /** Channel difference (in 1/255) beyond which a pixel counts as off. */
     static final int OFF_TOLERANCE = 2;
 
-    /** One point of a sweep: a sampler, a depth and an accuracy. */
-    static final class Setting {
+    /**
+     * One point of a sweep: a sampler (by its {@link Samplers#parse} name, level and
+     * threshold), a depth and an accuracy, in a family of the chart. Immutable.
+     */
+    public static final class Setting {
         final String family;
         final String sampler;
         final int level;
@@ -52,7 +56,16 @@ final class TradeoffStudy {
         final int depth;
         final double accuracy;
 
-        Setting(String family, String sampler, int level, double threshold, int depth, double accuracy) {
+        /**
+         * @param family the series of the chart it belongs to
+         * @param sampler the sampler's name
+         * @param level the sampler's level
+         * @param threshold the adaptive sampler's threshold
+         * @param depth the maximum depth
+         * @param accuracy the cut-level factor (0: exact)
+         * @throws IllegalArgumentException when {@link Samplers#parse} rejects the sampler
+         */
+        public Setting(String family, String sampler, int level, double threshold, int depth, double accuracy) {
             this.family = family;
             this.sampler = sampler;
             this.level = level;
@@ -65,11 +78,15 @@ final class TradeoffStudy {
         /**
          * Parses {@code SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY]}, e.g.
          * {@code adaptive:4:t0.1:d5:a1}; depth 5 and accuracy 1 by default.
+         *
+         * @param spec the setting
+         * @return the setting
+         * @throws IllegalArgumentException when it is invalid, with a message for the user
          */
-        static Setting parse(String spec) {
+        public static Setting parse(String spec) {
             String[] t = spec.trim().split(":");
             String s = t[0].toLowerCase(Locale.ROOT);
-            int level = s.equals("basic") ? 1 : s.equals("adaptive") ? RenderCommand.DEFAULT_ADAPTIVE_LEVEL : 2;
+            int level = s.equals("basic") ? 1 : s.equals("adaptive") ? Samplers.DEFAULT_ADAPTIVE_LEVEL : 2;
             double threshold = AdaptiveSampler.DEFAULT_THRESHOLD;
             int depth = 5;
             double accuracy = 1;
@@ -88,24 +105,14 @@ final class TradeoffStudy {
                 }
                 return new Setting(s, s, level, threshold, depth, accuracy);
             } catch (IllegalArgumentException e) {
-                throw new UsageException("invalid setting '" + spec + "': " + e.getMessage()
+                throw new IllegalArgumentException("invalid setting '" + spec + "': " + e.getMessage()
                         + " (expected SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY])");
             }
         }
 
+        /** @return the sampler, as {@link Samplers#parse} makes it */
         Sampler toSampler() {
-            switch (sampler) {
-                case "basic":
-                    return BasicSampler.INSTANCE;
-                case "grid":
-                    return level == 1 ? BasicSampler.INSTANCE : new GridSampler(level);
-                case "adaptive":
-                    return new AdaptiveSampler(level, threshold);
-                case "sobol":
-                    return new SobolSampler(level);
-                default:
-                    throw new IllegalArgumentException("unknown sampler " + sampler);
-            }
+            return Samplers.parse(sampler, level, threshold);
         }
 
         String label() {
@@ -122,18 +129,18 @@ final class TradeoffStudy {
     }
 
     /** The measures of one setting on one scene. */
-    static final class Result {
+    public static final class Result {
         final String scene;
         final Setting setting;
         final double medianSeconds;
         final double minSeconds;
         final ImageComparison comparison;
-        final TraceStatistics rays;
+        final RenderStatistics rays;
         final long pixels;
         boolean pareto;
 
         Result(String scene, Setting setting, double medianSeconds, double minSeconds, ImageComparison comparison,
-                TraceStatistics rays, long pixels) {
+                RenderStatistics rays, long pixels) {
             this.scene = scene;
             this.setting = setting;
             this.medianSeconds = medianSeconds;
@@ -143,13 +150,18 @@ final class TradeoffStudy {
             this.pixels = pixels;
         }
 
+        /** @return the scene's name in the outputs */
+        public String getScene() {
+            return scene;
+        }
+
         double plottedPsnr() {
             return Math.min(PSNR_CAP, comparison.getFilteredPsnr());
         }
     }
 
-    /** The full sweep of issue 7: depth, accuracy, then samplers and levels. */
-    static List<Setting> fullSweep() {
+    /** @return the full sweep: depth, accuracy, then samplers and levels, then around the recommended settings */
+    public static List<Setting> fullSweep() {
         List<Setting> l = new ArrayList<>();
         for (int d : new int[] {1, 2, 3, 5, 8}) {
             l.add(new Setting("depth", "basic", 1, 0, d, 1));
@@ -169,20 +181,20 @@ final class TradeoffStudy {
         for (int lv : new int[] {2, 4}) {
             l.add(new Setting("sobol", "sobol", lv, 0, 5, 1));
         }
-        // depth and cut level around the command line's default sampler (adaptive 4, t 0.1)
+        // depth and cut level around the recommended sampler (adaptive 4, t 0.1)
         for (int d : new int[] {3, 8}) {
-            l.add(new Setting("default", "adaptive", RenderCommand.DEFAULT_ADAPTIVE_LEVEL,
+            l.add(new Setting("default", "adaptive", Samplers.DEFAULT_ADAPTIVE_LEVEL,
                     AdaptiveSampler.DEFAULT_THRESHOLD, d, 1));
         }
         for (double a : new double[] {0, 4}) {
-            l.add(new Setting("default", "adaptive", RenderCommand.DEFAULT_ADAPTIVE_LEVEL,
+            l.add(new Setting("default", "adaptive", Samplers.DEFAULT_ADAPTIVE_LEVEL,
                     AdaptiveSampler.DEFAULT_THRESHOLD, 5, a));
         }
         return l;
     }
 
-    /** A sweep of a few cheap settings, for tests and quick looks. */
-    static List<Setting> quickSweep() {
+    /** @return a sweep of a few cheap settings, for tests and quick looks */
+    public static List<Setting> quickSweep() {
         return Arrays.asList(new Setting("depth", "basic", 1, 0, 1, 1), new Setting("depth", "basic", 1, 0, 5, 1),
                 new Setting("grid", "grid", 2, 0, 5, 1), new Setting("adaptive", "adaptive", 2, 0.1, 5, 1),
                 new Setting("sobol", "sobol", 2, 0, 5, 1));
@@ -203,7 +215,7 @@ final class TradeoffStudy {
     private final Map<String, Reference> references = new LinkedHashMap<>();
 
     /** The reference a scene was compared with: its settings, and what the cost guard decided. */
-    static final class Reference {
+    public static final class Reference {
         /** The grid level. */
         final int level;
         /** The depth asked for. */
@@ -222,18 +234,35 @@ final class TradeoffStudy {
             this.accuracy = accuracy;
             this.decision = decision;
         }
+
+        /** @return the depth asked for */
+        public int getRequestedDepth() {
+            return requestedDepth;
+        }
+
+        /** @return the depth rendered (or read from the cache) and compared with */
+        public int getDepth() {
+            return depth;
+        }
     }
 
-    /** @return "exact" for accuracy 0, else "accuracy X" */
-    static String accuracyLabel(double accuracy) {
+    /**
+     * @param accuracy a cut-level factor
+     * @return "exact" for accuracy 0, else "accuracy X"
+     */
+    public static String accuracyLabel(double accuracy) {
         return accuracy == 0 ? "exact" : "accuracy " + fmt(accuracy);
     }
 
     /**
      * Writes each reference into a directory, and reads it back from there instead of
      * rendering it again when {@code reuse} is set and the file exists.
+     *
+     * @param dir the directory of the references
+     * @param reuse whether to read a reference from there rather than render it
+     * @return this study
      */
-    TradeoffStudy referenceCache(Path dir, boolean reuse) {
+    public TradeoffStudy referenceCache(Path dir, boolean reuse) {
         this.referenceDir = dir;
         this.reuseReference = reuse;
         return this;
@@ -250,7 +279,7 @@ final class TradeoffStudy {
      * @param threads render threads, or null for the default
      * @param log receives the progress lines
      */
-    TradeoffStudy(int width, int height, int referenceLevel, int referenceDepth, double referenceAccuracy,
+    public TradeoffStudy(int width, int height, int referenceLevel, int referenceDepth, double referenceAccuracy,
             double referenceBudget, int repeats, Integer threads, PrintStream log) {
         this.width = width;
         this.height = height;
@@ -264,7 +293,7 @@ final class TradeoffStudy {
     }
 
     /** @return the reference of each scene run so far, by scene name, in run order */
-    Map<String, Reference> references() {
+    public Map<String, Reference> references() {
         return Collections.unmodifiableMap(references);
     }
 
@@ -333,7 +362,7 @@ final class TradeoffStudy {
                 accuracyLabel(referenceAccuracy), (System.nanoTime() - t0) / 1e9);
         Path cached = referenceFile(name, depth);
         if (cached != null) {
-            Renderer.writePng(image, cached);
+            ImageOutput.writePng(image, cached);
         }
         return image;
     }
@@ -376,15 +405,15 @@ final class TradeoffStudy {
      * @param sweep the settings
      * @return one result per setting, in sweep order, with the Pareto front marked
      */
-    List<Result> run(String name, Scene scene, List<Setting> sweep) {
+    public List<Result> run(String name, Scene scene, List<Setting> sweep) {
         BufferedImage reference = reference(name, scene);
         int n = sweep.size();
         ImageComparison[] cmp = new ImageComparison[n];
-        TraceStatistics[] stats = new TraceStatistics[n];
+        RenderStatistics[] stats = new RenderStatistics[n];
         double[][] times = new double[n][repeats];
         for (int k = 0; k < n; k++) { // the warm-up render gives the image and the ray counts
             Setting s = sweep.get(k);
-            stats[k] = new TraceStatistics();
+            stats[k] = new RenderStatistics();
             BufferedImage img = new Renderer(options(s.toSampler(), s.depth, s.accuracy)).render(scene, stats[k]);
             cmp[k] = ImageComparison.compare(reference, img, OFF_TOLERANCE);
         }
@@ -424,10 +453,18 @@ final class TradeoffStudy {
         }
     }
 
-    static final String CSV_HEADER = "scene,setting,family,sampler,level,threshold,depth,accuracy,median_s,min_s,"
+    /** The first line of {@code tradeoff.csv}: the names of its columns. */
+    public static final String CSV_HEADER = "scene,setting,family,sampler,level,threshold,depth,accuracy,median_s,min_s,"
             + "filtered_psnr_db,max_error,share_off_2,rays_total,rays_primary,rays_per_pixel,pareto";
 
-    static void writeCsv(Path file, List<Result> results) {
+    /**
+     * Writes the results as CSV, with {@link #CSV_HEADER} first.
+     *
+     * @param file the target
+     * @param results the results
+     * @throws UncheckedIOException when the file cannot be written
+     */
+    public static void writeCsv(Path file, List<Result> results) {
         StringBuilder b = new StringBuilder(CSV_HEADER).append('\n');
         for (Result r : results) {
             Setting s = r.setting;
@@ -443,8 +480,15 @@ final class TradeoffStudy {
         write(file, b.toString());
     }
 
-    /** Reads back the results of {@link #writeCsv} (for redrawing the charts). */
-    static List<Result> readCsv(Path file) {
+    /**
+     * Reads back the results of {@link #writeCsv} (for redrawing the charts).
+     *
+     * @param file the CSV
+     * @return the results, without ray counts
+     * @throws IllegalArgumentException when the file is not a CSV of this version
+     * @throws UncheckedIOException when the file cannot be read
+     */
+    public static List<Result> readCsv(Path file) {
         List<String> lines;
         try {
             lines = Files.readAllLines(file, StandardCharsets.UTF_8);
@@ -452,14 +496,14 @@ final class TradeoffStudy {
             throw new UncheckedIOException(e);
         }
         if (lines.isEmpty() || !lines.get(0).equals(CSV_HEADER)) {
-            throw new UsageException(file + " is not a tradeoff.csv of this version");
+            throw new IllegalArgumentException(file + " is not a tradeoff.csv of this version");
         }
         List<Result> out = new ArrayList<>();
         for (String line : lines.subList(1, lines.size())) {
             String[] f = line.split(",", -1);
             Setting s = new Setting(f[2], f[3], Integer.parseInt(f[4]),
                     f[5].isEmpty() ? 0 : Double.parseDouble(f[5]), Integer.parseInt(f[6]), Double.parseDouble(f[7]));
-            TraceStatistics rays = new TraceStatistics();
+            RenderStatistics rays = new RenderStatistics();
             Result r = new Result(f[0], s, Double.parseDouble(f[8]), Double.parseDouble(f[9]),
                     ImageComparison.of(f[10].equals("inf") ? Double.POSITIVE_INFINITY : Double.parseDouble(f[10]),
                             Integer.parseInt(f[11]), Double.parseDouble(f[12])), rays, 1);
@@ -469,7 +513,15 @@ final class TradeoffStudy {
         return out;
     }
 
-    static void writeMarkdown(Path file, List<Result> results, String header) {
+    /**
+     * Writes the results as markdown tables, one per scene.
+     *
+     * @param file the target
+     * @param results the results
+     * @param header the text before the tables
+     * @throws UncheckedIOException when the file cannot be written
+     */
+    public static void writeMarkdown(Path file, List<Result> results, String header) {
         StringBuilder b = new StringBuilder(header);
         String scene = null;
         for (Result r : results) {
@@ -487,8 +539,16 @@ final class TradeoffStudy {
         write(file, b.toString());
     }
 
-    /** Draws filtered PSNR against time (logarithmic) for one scene, the Pareto front as a line. */
-    static void writeChart(Path file, List<Result> results, String title) {
+    /**
+     * Draws filtered PSNR against time (logarithmic) for one scene, the Pareto front as a line,
+     * as a PNG.
+     *
+     * @param file the target
+     * @param results the results of the scene
+     * @param title the chart's title
+     * @throws UncheckedIOException when the file cannot be written
+     */
+    public static void writeChart(Path file, List<Result> results, String title) {
         XYChart chart = new XYChartBuilder().width(900).height(600).title(title).xAxisTitle("median render time (s)")
                 .yAxisTitle("filtered PSNR against the reference (dB)").build();
         double lo = results.stream().mapToDouble(r -> r.medianSeconds).min().orElse(1);
@@ -549,8 +609,11 @@ final class TradeoffStudy {
         return Double.isInfinite(v) ? "inf" : String.format(Locale.ROOT, "%.2f", v);
     }
 
-    /** @return a number as it was probably typed: "600", "0.5", "0.000001" */
-    static String plain(double v) {
+    /**
+     * @param v a number
+     * @return it as it was probably typed: "600", "0.5", "0.000001"
+     */
+    public static String plain(double v) {
         return Double.isFinite(v) ? java.math.BigDecimal.valueOf(v).stripTrailingZeros().toPlainString()
                 : Double.toString(v);
     }

@@ -1,0 +1,20 @@
+package org.raja.tradeoff;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import org.junit.jupiter.api.Test;
+
+/** The words of the cost guard's log lines; its decisions are tested through {@code raja tradeoff}. */
+class ReferenceGuardTest {
+    @Test
+    void durationsAndCountsReadWell() {
+        assertEquals("0.50 s", ReferenceGuard.duration(0.5));
+        assertEquals("41 s", ReferenceGuard.duration(41));
+        assertEquals("7 min", ReferenceGuard.duration(420));
+        assertEquals("3.2 h", ReferenceGuard.duration(3.2 * 3600));
+        assertEquals("3.0", ReferenceGuard.count(3));
+        assertEquals("51", ReferenceGuard.count(51.2));
+        assertEquals("1.3e3", ReferenceGuard.count(1318.7));
+        assertEquals("1.0e4", ReferenceGuard.count(9999));
+    }
+}
