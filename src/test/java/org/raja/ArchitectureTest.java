@@ -20,7 +20,7 @@ import org.junit.jupiter.api.Test;
  * the root values, then {@code math}, {@code texture}, {@code volume} and {@code shape}, then
  * {@code geometry}, {@code form}, {@code intersection}, {@code texturedform}, {@code solid},
  * {@code light}, {@code scene}; beside them {@code image}; above, {@code renderer} and
- * {@code io}; at the top {@code tradeoff} and {@code cli}. A package may use only packages
+ * {@code io} (which writes scene files through the image package's atomic write); at the top {@code tradeoff} and {@code cli}. A package may use only packages
  * below it, so there is no cycle; the core never uses {@code cli} or {@code io}; the command
  * line's libraries stay in the command line.
  */
@@ -107,7 +107,7 @@ class ArchitectureTest {
                         "light")
                 .whereLayer("image").mayOnlyAccessLayers("values")
                 .whereLayer("renderer").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image"))
-                .whereLayer("io").mayOnlyAccessLayers(CORE_AND_SCENE)
+                .whereLayer("io").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image"))
                 .whereLayer("tradeoff").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image", "renderer", "io"))
                 .check(MAIN);
     }
