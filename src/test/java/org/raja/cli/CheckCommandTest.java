@@ -17,6 +17,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.cli.MainTest.Run;
+import org.raja.golden.Conformance;
 
 /** {@code raja check}: validates a scene and prints what it holds. */
 class CheckCommandTest {
@@ -29,6 +30,7 @@ class CheckCommandTest {
     }
 
     @Test
+    @Conformance
     void nestedRaj() {
         Path scene = original("nested.raj");
         Run r = run("check", scene.toString());
@@ -43,6 +45,7 @@ class CheckCommandTest {
     }
 
     @Test
+    @Conformance
     void csgRaj() {
         Path scene = original("csg.raj");
         Run r = run("check", scene.toString());
@@ -57,6 +60,7 @@ class CheckCommandTest {
     }
 
     @Test
+    @Conformance
     void transparencyRaj() {
         Path scene = original("transparency.raj");
         Run r = run("check", scene.toString());
@@ -69,6 +73,7 @@ class CheckCommandTest {
     }
 
     @Test
+    @Conformance
     void countsMatchTheFileText() throws IOException {
         // independent of the summary code: count the class names in the files
         for (String name : new String[] {"nested.raj", "csg.raj", "transparency.raj"}) {

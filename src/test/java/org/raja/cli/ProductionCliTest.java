@@ -18,6 +18,7 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.cli.MainTest.Run;
+import org.raja.golden.Conformance;
 import org.raja.io.SceneReader;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
@@ -25,6 +26,7 @@ import org.raja.renderer.Renderer;
 import org.raja.renderer.Scene;
 
 /** {@code raja render --region/--tile/--format/--alpha/--gamma/--stats} and {@code raja merge}. */
+@Conformance
 class ProductionCliTest {
     private static final Path CSG = original("csg.raj");
 

@@ -17,6 +17,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.cli.MainTest.Run;
+import org.raja.golden.Conformance;
 
 /**
  * Issue 4 at the command line: limits and validation with their messages and exit codes,
@@ -102,6 +103,7 @@ class ReliabilityTest {
     }
 
     @Test
+    @Conformance
     void refractiveIndexMustBePositiveWhereLightIsTransmitted(@TempDir Path dir) throws IOException {
         Path f = write(dir, "n.raj", String.format(SPHERE_SCENE, glass("g", 0, 0.0), ""));
         Run r = MainTest.run("check", f.toString());
@@ -140,6 +142,7 @@ class ReliabilityTest {
     }
 
     @Test
+    @Conformance
     void samePngBytesWhateverTheThreadCount(@TempDir Path dir) throws IOException {
         String scene = MainTest.original("nested.raj").toString();
         Path one = dir.resolve("one.png");
@@ -152,6 +155,7 @@ class ReliabilityTest {
     }
 
     @Test
+    @Conformance
     void refusesToWriteOverTheScene(@TempDir Path dir) throws IOException {
         Path scene = Files.copy(MainTest.original("csg.raj"), dir.resolve("csg.raj"));
         byte[] before = Files.readAllBytes(scene);
@@ -161,6 +165,7 @@ class ReliabilityTest {
 
     /** A separate JVM, killed while it renders, leaves the old image and no temporary file. */
     @Test
+    @Conformance
     void anInterruptedRenderLeavesTheOldFileAndNoTemporaryFile(@TempDir Path dir) throws Exception {
         Path out = dir.resolve("big.png");
         byte[] before = "the previous image".getBytes(StandardCharsets.UTF_8);

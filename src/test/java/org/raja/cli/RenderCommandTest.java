@@ -24,6 +24,8 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.raja.cli.MainTest.Run;
+import org.raja.golden.Conformance;
+import org.raja.golden.Shared;
 import org.raja.io.SceneReader;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.BasicSampler;
@@ -44,7 +46,8 @@ class RenderCommandTest {
 
     @BeforeAll
     static void readScene() {
-        nested = SceneReader.standard().read(NESTED);
+        // without ../shared only the tests that need no scene of it run (the others are @Conformance)
+        nested = Shared.isPresent() ? SceneReader.standard().read(NESTED) : null;
     }
 
     static int[] pixels(BufferedImage image) {
@@ -105,6 +108,7 @@ class RenderCommandTest {
     // ------------------------------------------------------------------ success
 
     @Test
+    @Conformance
     void rendersAScene() throws IOException {
         Path out = dir.resolve("nested.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "64x48", "-q");
@@ -120,6 +124,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void longOptionNames() throws IOException {
         Path out = dir.resolve("long.png");
         Run r = render(NESTED.toString(), "--output", out.toString(), "--resolution", "40X30", "--quiet",
@@ -132,6 +137,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void withoutQuietASummaryGoesToStandardError() throws IOException {
         Path out = dir.resolve("summary.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "16x12");
@@ -167,6 +173,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void antialiasingUsesTheGridSampler() throws IOException {
         Path out = dir.resolve("a2.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "48x36", "-q", "-a", "2");
@@ -178,6 +185,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void antialiasLevelZeroIsTheBasicSampler() throws IOException {
         Path out = dir.resolve("a0.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "-a", "0");
@@ -187,6 +195,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void diadicGivesTheSamePixelsAsBasicAndOverridesAntialiasing() throws IOException {
         Path basic = dir.resolve("basic.png");
         Path diadic = dir.resolve("diadic.png");
@@ -204,6 +213,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void exactMode() throws IOException {
         Path out = dir.resolve("exact.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "-e");
@@ -216,6 +226,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void accuracyOption() throws IOException {
         Path out = dir.resolve("acc.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "--accuracy", "0.5");
@@ -224,6 +235,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void threadsOptionDoesNotChangeThePixels() throws IOException {
         Path out = dir.resolve("t1.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "--threads", "1");
@@ -232,6 +244,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void depthOption() throws IOException {
         Path out = dir.resolve("d3.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "-d", "3");
@@ -244,6 +257,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void existingOutputIsReplaced() throws IOException {
         Path out = dir.resolve("replace.png");
         Files.writeString(out, "not a png");
@@ -283,6 +297,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void badValueInASceneExitsTwo() throws IOException {
         Path scene = dir.resolve("neg.raj");
         Files.writeString(scene, Files.readString(NESTED).replace("radius = 1.25", "radius = -1.25"));
@@ -308,6 +323,7 @@ class RenderCommandTest {
 
     @ParameterizedTest
     @ValueSource(strings = {"abc", "0x10", "10x", "x10", "10x0", "-5x10", "10x10x10", "", "1.5x2", "99999999999x1"})
+    @Conformance
     void badResolutionExitsTwo(String resolution) throws IOException {
         Path out = dir.resolve("r.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-q", "-r", resolution);
@@ -321,6 +337,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void tooManyPixelsExitsTwo() {
         Run r = render(NESTED.toString(), "-o", dir.resolve("huge.png").toString(), "-q", "-r", "100000x100000");
         assertEquals(2, r.code(), r::toString);
@@ -332,6 +349,7 @@ class RenderCommandTest {
     @ParameterizedTest
     @ValueSource(strings = {"-a=-1", "-a=65", "--threads=0", "-d=0", "-d=1001", "--accuracy=-1", "-d=x", "-a=two",
         "--accuracy=NaN", "--threads=-3"})
+    @Conformance
     void badNumericOptionExitsTwo(String option) throws IOException {
         String[] kv = option.split("=", 2);
         Path out = dir.resolve("n.png");
@@ -344,6 +362,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void unknownOptionExitsTwo() {
         Run r = render(NESTED.toString(), "--frobnicate");
         assertEquals(2, r.code(), r::toString);
@@ -353,6 +372,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void twoScenesExitTwo() {
         Run r = render(NESTED.toString(), original("csg.raj").toString(), "-o", dir.resolve("x.png").toString());
         assertEquals(2, r.code(), r::toString);
@@ -361,6 +381,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void outputOverTheSceneFileIsRefused() throws IOException {
         Path scene = dir.resolve("scene.raj");
         Files.copy(NESTED, scene);
@@ -382,6 +403,7 @@ class RenderCommandTest {
     // ------------------------------------------------------------------ failures (exit 1)
 
     @Test
+    @Conformance
     void unwritableOutputDirectoryExitsOne() throws IOException {
         Path out = dir.resolve("no").resolve("such").resolve("dir").resolve("x.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "8x6", "-q");
@@ -392,6 +414,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void outputBelowARegularFileExitsOne() throws IOException {
         Path file = dir.resolve("plain.txt");
         Files.writeString(file, "hello");
@@ -404,6 +427,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void outputThatIsADirectoryExitsOneAndKeepsTheDirectory() throws IOException {
         Path target = Files.createDirectory(dir.resolve("images"));
         Run r = render(NESTED.toString(), "-o", target.toString(), "-r", "8x6", "-q");
@@ -425,6 +449,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void debugShowsTheStackTrace() throws IOException {
         Path out = dir.resolve("no").resolve("x.png");
         for (String flag : new String[] {"--debug", "-v"}) {
@@ -460,6 +485,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void overlapFailureLeavesAnExistingOutputUntouched() throws IOException {
         Path scene = dir.resolve("overlap.raj");
         Files.writeString(scene, OVERLAP, StandardCharsets.UTF_8);

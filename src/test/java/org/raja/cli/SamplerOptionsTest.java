@@ -10,6 +10,7 @@ import java.nio.file.Path;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.golden.Conformance;
 import org.raja.io.SceneReader;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.DiadicSampler;
@@ -19,6 +20,7 @@ import org.raja.renderer.Scene;
 import org.raja.renderer.SobolSampler;
 
 /** {@code raja render --sampler ... -a ... --threshold ...} (issue 7). */
+@Conformance
 class SamplerOptionsTest {
     private static final Path CSG = original("csg.raj");
     private static Scene csg;

@@ -9,6 +9,7 @@ import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Ray;
+import org.raja.golden.Conformance;
 import org.raja.io.SceneReader;
 import org.raja.light.LightSource;
 import org.raja.renderer.Camera;
@@ -36,6 +37,7 @@ class SceneSummaryTest {
     }
 
     @Test
+    @Conformance
     void nestedRaj() {
         SceneSummary s = SceneSummary.of(READER.read(original("nested.raj")));
         assertEquals(4, s.getSolids());
@@ -48,6 +50,7 @@ class SceneSummaryTest {
     }
 
     @Test
+    @Conformance
     void csgRajCountsTheMembersOfCompositesAndComplements() {
         SceneSummary s = SceneSummary.of(READER.read(original("csg.raj")));
         assertEquals(5, s.getSolids());

@@ -17,6 +17,7 @@ import java.util.List;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.golden.Conformance;
 
 /** {@code raja tradeoff} on a tiny image with the quick sweep. */
 class TradeoffCommandTest {
@@ -24,6 +25,7 @@ class TradeoffCommandTest {
     Path dir;
 
     @Test
+    @Conformance
     void quickSweepWritesCsvMarkdownAndChart() throws Exception {
         Path out = dir.resolve("study");
         MainTest.Run r = run("tradeoff", original("csg.raj").toString(), original("nested.raj").toString(),
@@ -90,6 +92,7 @@ class TradeoffCommandTest {
     }
 
     @Test
+    @Conformance
     void absurdBudgetLowersTheDepthAndSaysSo() throws Exception {
         Path out = dir.resolve("tiny");
         MainTest.Run r = run(nested(out, "--reference-budget", "0.000000001").toArray(new String[0]));
@@ -115,6 +118,7 @@ class TradeoffCommandTest {
     }
 
     @Test
+    @Conformance
     void aDeeperCachedReferenceIsReadRatherThanRenderedAgain() throws Exception {
         Path out = dir.resolve("deeper");
         List<String> depth3 = nested(out, "--reference-budget", "0");
@@ -134,6 +138,7 @@ class TradeoffCommandTest {
     }
 
     @Test
+    @Conformance
     void withoutTheGuardAShallowerCacheIsNotRead() throws Exception {
         Path out = dir.resolve("shallower");
         List<String> depth5 = nested(out, "--reference-budget", "0");
@@ -148,6 +153,7 @@ class TradeoffCommandTest {
     }
 
     @Test
+    @Conformance
     void depthOneOverBudgetIsSaidToBeOver() throws Exception {
         List<String> args = nested(dir.resolve("over"), "--reference-budget", "0.000000001");
         args.set(args.indexOf("--reference-depth") + 1, "1");
@@ -159,6 +165,7 @@ class TradeoffCommandTest {
     }
 
     @Test
+    @Conformance
     void aSceneWhoseProbesTraceNoRayGetsNoNaN() throws Exception {
         // at this cut level even a primary ray weighs too little to be traced
         MainTest.Run r = run(nested(dir.resolve("none"), "--reference-accuracy", "1e9").toArray(new String[0]));
@@ -169,6 +176,7 @@ class TradeoffCommandTest {
     }
 
     @Test
+    @Conformance
     void budgetZeroDisablesTheGuard() throws Exception {
         Path out = dir.resolve("off");
         MainTest.Run r = run(nested(out, "--reference-budget", "0").toArray(new String[0]));
@@ -189,6 +197,7 @@ class TradeoffCommandTest {
     }
 
     @Test
+    @Conformance
     void referenceAccuracyIsInTheHeaderAndTheFileName() throws Exception {
         Path out = dir.resolve("acc");
         MainTest.Run r = run(nested(out, "--reference-accuracy", "1").toArray(new String[0]));
@@ -236,6 +245,7 @@ class TradeoffCommandTest {
     }
 
     @Test
+    @Conformance
     void badSettingsExitTwo() {
         for (String[] bad : new String[][] {{"--setting", "nope:2"}, {"--setting", "grid:x"}, {"--sweep", "huge"},
             {"--repeats", "0"}}) {

@@ -7,19 +7,41 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.List;
+import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
+import org.raja.golden.Conformance;
 import org.raja.io.SceneException;
 
 /** Tests of the fuzz machinery itself: the oracle's checks, the tokenizer, the mutations. */
 class FuzzMachineryTest {
 
     @Test
+    @Conformance
     void theSeedsAreEveryShippedScene() {
         List<FuzzSeeds.Seed> seeds = FuzzSeeds.all();
         assertTrue(seeds.stream().anyMatch(s -> s.name().equals("shared/scenes/original/csg.raj")), seeds::toString);
         assertTrue(seeds.stream().anyMatch(s -> s.name().equals("scenes/many-spheres.raj")), seeds::toString);
         for (FuzzSeeds.Seed s : seeds) {
+            Oracle.Result r = Oracle.check(s.text(), true);
+            assertTrue(r.verdict() == Oracle.Verdict.RENDERED, () -> s.name() + ": " + r.describe());
+        }
+    }
+
+    @Test
+    void theSeedsIncludeEveryProjectScene() throws IOException {
+        List<String> names = FuzzSeeds.all().stream().map(FuzzSeeds.Seed::name).toList();
+        Path scenes = FuzzSeeds.projectScenes();
+        try (Stream<Path> files = Files.walk(scenes)) {
+            List<String> expected = files.filter(p -> p.toString().endsWith(".raj"))
+                    .map(p -> "scenes/" + scenes.relativize(p).toString().replace('\\', '/')).sorted().toList();
+            assertTrue(expected.contains("scenes/many-spheres.raj"), expected::toString);
+            assertTrue(names.containsAll(expected), () -> "seeds " + names + " lack some of " + expected);
+        }
+        for (FuzzSeeds.Seed s : FuzzSeeds.all()) {
             Oracle.Result r = Oracle.check(s.text(), true);
             assertTrue(r.verdict() == Oracle.Verdict.RENDERED, () -> s.name() + ": " + r.describe());
         }
@@ -40,6 +62,7 @@ class FuzzMachineryTest {
     }
 
     @Test
+    @Conformance
     void theOracleSortsOutcomes() {
         Oracle.Result bad = Oracle.check("raja.shape.Sphere { }", true);
         assertEquals(Oracle.Verdict.SCENE_ERROR, bad.verdict(), bad::describe);
@@ -98,12 +121,18 @@ class FuzzMachineryTest {
         String t = "A (@a) { p = [[ ]] q = B (@b) { } r = @b }";
         assertEquals("A (@b) { p = [[ ]] q = B (@a) { } r = @b }", new Mutation.SwapLabels(0, 1).apply(t));
         assertEquals("A (@a) { p = [[ @a >> @b  ]] q = B (@b) { } r = @b }", new Mutation.AddPriority(0, 0, 1).apply(t));
+    }
+
+    @Test
+    @Conformance // the first seed is then shared/scenes/original/csg.raj, in the original notation
+    void aGraftTakesTheValueOfTheSameFieldOfASeed() {
         String g = new Mutation.Graft(0, 0, 0).apply("raja.renderer.Scene { world = @w camera = @c }");
         assertTrue(g.startsWith("raja.renderer.Scene { world = raja.renderer.World {"), g);
         assertTrue(!g.contains("(@"), "grafted values lose their label definitions");
     }
 
     @Test
+    @Conformance
     void theMinimizerKeepsWhatFails() {
         String text = FuzzSeeds.original("csg.raj");
         // "fails" when the text still holds a Cone and an unbalanced '{' before it

@@ -16,6 +16,7 @@ import java.util.Random;
 import java.util.function.IntFunction;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.golden.Conformance;
 import org.raja.io.SceneException;
 import org.raja.io.SceneReader;
 
@@ -99,6 +100,7 @@ class HostileInputTest {
     }
 
     @Test
+    @Conformance
     void fiftyThousandComplementsAroundTheSpheresOfCsgAreRefusedAtTheNestingLimit() {
         String csg = FuzzSeeds.original("csg.raj");
         int fields = (int) SceneText.tokens(csg).stream().filter(t -> t.in(csg).equals("texturedForm")).count();
@@ -201,6 +203,7 @@ class HostileInputTest {
     // ------------------------------------------------------------------ huge numbers
 
     @Test
+    @Conformance
     void csgWith1e308InEveryCoordinateIsRefusedAtRead() {
         String csg = FuzzSeeds.original("csg.raj");
         for (String v : new String[] {"1e308", "-1e308", "1.7976931348623157e308"}) {
@@ -212,6 +215,7 @@ class HostileInputTest {
     }
 
     @Test
+    @Conformance
     void csgWithCoordinatesAtTheLimitLoadsAndRendersOrReportsTheOverlap() {
         String csg = FuzzSeeds.original("csg.raj");
         for (String v : new String[] {"1e100", "-1e100", "1e99", "1e50", "1e-300"}) {
@@ -228,6 +232,7 @@ class HostileInputTest {
     }
 
     @Test
+    @Conformance
     void csgScaledBy1e90() {
         // The geometry of csg.raj with every point and length times 1e90 (the camera's too): lengths of
         // 1e91, squares of 1e182, within the double range; the picture should be that of csg.raj.

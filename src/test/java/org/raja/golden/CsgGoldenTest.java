@@ -7,6 +7,7 @@ import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 
 /** {@code csg.raj} built through the Java API against the original's images. */
+@Conformance
 class CsgGoldenTest {
 
     @Test

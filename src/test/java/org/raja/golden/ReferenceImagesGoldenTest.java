@@ -14,6 +14,7 @@ import org.raja.renderer.Scene;
  * Every image of {@code ../shared/reference/}, rendered from the original scene file with
  * the options its README names, by the two measures that README defines.
  */
+@Conformance
 class ReferenceImagesGoldenTest {
 
     @ParameterizedTest(name = "{0} from {1} (depth {2}, supersampling {3}, accuracy {4})")

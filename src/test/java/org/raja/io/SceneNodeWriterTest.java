@@ -18,6 +18,7 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.raja.golden.Conformance;
 
 class SceneNodeWriterTest {
 
@@ -71,6 +72,7 @@ class SceneNodeWriterTest {
     }
 
     @Test
+    @Conformance
     void writesTheOriginalLayoutBackExceptForCommentsAndGraphs() throws IOException {
         String csg = originalText("csg.raj");
         String expectedCsg = csg.replaceAll("(?m)^//.*\n", "").replace("[[\n      ]]", "[[ ]]");
@@ -84,6 +86,7 @@ class SceneNodeWriterTest {
 
     @ParameterizedTest
     @ValueSource(strings = {"csg.raj", "nested.raj", "transparency.raj"})
+    @Conformance
     void roundTripsTheOriginalScenes(String name) throws IOException {
         SceneNode original = parse(originalText(name));
         String written = SceneNodeWriter.write(original);

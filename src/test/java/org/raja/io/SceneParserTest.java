@@ -28,6 +28,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.raja.golden.Conformance;
 
 class SceneParserTest {
 
@@ -56,6 +57,7 @@ class SceneParserTest {
     // ------------------------------------------------------------ the original scenes
 
     @Test
+    @Conformance
     void parsesNestedRajWithItsPriorityGraph() {
         Path path = original("nested.raj");
         ObjectNode scene = object(SceneParser.parse(path));
@@ -97,6 +99,7 @@ class SceneParserTest {
     }
 
     @Test
+    @Conformance
     void parsesTransparencyRajWithDottedLabels() {
         Path path = original("transparency.raj");
         ObjectNode scene = object(SceneParser.parse(path));
@@ -127,6 +130,7 @@ class SceneParserTest {
     }
 
     @Test
+    @Conformance
     void parsesCsgRajWithEmptyGraphSpanningLines() {
         Path path = original("csg.raj");
         ObjectNode scene = object(SceneParser.parse(path));
@@ -157,6 +161,7 @@ class SceneParserTest {
     }
 
     @Test
+    @Conformance
     void readsTheOriginalFilesAsTheirText() throws IOException {
         for (String name : List.of("csg.raj", "nested.raj", "transparency.raj")) {
             assertEquals(SceneParser.parse(original(name)), SceneParser.parse(originalText(name), name), name);
@@ -657,6 +662,7 @@ class SceneParserTest {
     };
 
     @Test
+    @Conformance
     void mutatedFilesGiveOnlySceneExceptions() throws IOException {
         Random random = new Random(20240531L);
         int parsed = 0;

@@ -40,6 +40,7 @@ import org.raja.form.Cone;
 import org.raja.form.Cylinder;
 import org.raja.form.Plane;
 import org.raja.form.Sphere;
+import org.raja.golden.Conformance;
 import org.raja.light.DirectionalLightSource;
 import org.raja.light.LightSource;
 import org.raja.light.PointLightSource;
@@ -222,6 +223,7 @@ class SceneReaderTest {
 
     @ParameterizedTest
     @ValueSource(strings = {"nested.raj", "csg.raj", "transparency.raj"})
+    @Conformance
     void everyOriginalSceneLoadsUnchanged(String name) throws IOException {
         Path p = original(name);
         assertTrue(Files.isRegularFile(p), "missing shared scene " + p.toAbsolutePath());
@@ -237,6 +239,7 @@ class SceneReaderTest {
 
     @TestFactory
     @DisplayName("every .raj file in the shared scenes directory loads")
+    @Conformance
     Stream<DynamicTest> everySharedRajFileLoads() {
         List<Path> files = rajFiles(original("."));
         assertTrue(files.size() >= 3, "the three original scenes are expected, found " + files);
@@ -255,6 +258,7 @@ class SceneReaderTest {
     }
 
     @Test
+    @Conformance
     void nestedRajHoldsWhatTheFileSays() {
         Scene s = readOriginal("nested.raj");
         World w = s.getWorld();
@@ -338,6 +342,7 @@ class SceneReaderTest {
     }
 
     @Test
+    @Conformance
     void transparencyRajSharesLabelledObjects() {
         Scene s = readOriginal("transparency.raj");
         Aggregate a = assertInstanceOf(Aggregate.class, s.getWorld().getSolid());
@@ -376,6 +381,7 @@ class SceneReaderTest {
     }
 
     @Test
+    @Conformance
     void csgRajHoldsItsCompositesAndSharedTextures() {
         Scene s = readOriginal("csg.raj");
         Aggregate a = assertInstanceOf(Aggregate.class, s.getWorld().getSolid());
@@ -1023,6 +1029,7 @@ class SceneReaderTest {
     }
 
     @Test
+    @Conformance
     void eachReadMakesNewObjects() {
         Scene a = readOriginal("nested.raj");
         Scene b = readOriginal("nested.raj");
@@ -1031,6 +1038,7 @@ class SceneReaderTest {
     }
 
     @Test
+    @Conformance
     void twoThreadsReadingAtOnceGetEqualScenes() throws Exception {
         String text = Files.readString(original("transparency.raj"), StandardCharsets.UTF_8);
         String csg = Files.readString(original("csg.raj"), StandardCharsets.UTF_8);
@@ -1135,6 +1143,7 @@ class SceneReaderTest {
     }
 
     @Test
+    @Conformance
     void fingerprintTellsScenesApart() {
         // guards the fingerprint used above: differing scenes must give differing fingerprints
         assertFalse(fingerprint(readOriginal("nested.raj")).equals(fingerprint(readOriginal("csg.raj"))));

@@ -26,6 +26,7 @@ import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.form.BasicForm;
 import org.raja.form.Sphere;
+import org.raja.golden.Conformance;
 import org.raja.renderer.HorizontalCamera;
 import org.raja.renderer.Scene;
 import org.raja.solid.Aggregate;
@@ -88,6 +89,7 @@ class SceneWriterTest {
 
     @ParameterizedTest
     @ValueSource(strings = {"nested.raj", "csg.raj", "transparency.raj"})
+    @Conformance
     void sharedScenesRoundTripToAnEqualScene(String name) {
         assertRoundTripEqual(READER.read(SceneReaderTest.original(name)), name);
     }
@@ -99,6 +101,7 @@ class SceneWriterTest {
     }
 
     @Test
+    @Conformance
     void writtenTextOfASharedSceneParsesAndNamesTheOriginalClasses() {
         Scene s = READER.read(SceneReaderTest.original("nested.raj"));
         String text = WRITER.write(s);
@@ -122,6 +125,7 @@ class SceneWriterTest {
     }
 
     @Test
+    @Conformance
     void transparencyKeepsItsSharedColoursThroughTheRoundTrip() {
         Scene s1 = READER.read(SceneReaderTest.original("transparency.raj"));
         Scene s2 = READER.read(WRITER.write(s1), "w.raj");
@@ -154,6 +158,7 @@ class SceneWriterTest {
     }
 
     @Test
+    @Conformance
     void writeToAFileReplacesItWholeAndReadsBack(@TempDir Path dir) throws IOException {
         Scene s = READER.read(SceneReaderTest.original("csg.raj"));
         Path f = dir.resolve("out.raj");

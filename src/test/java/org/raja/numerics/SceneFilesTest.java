@@ -7,6 +7,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
+import org.raja.golden.Conformance;
 import org.raja.golden.ImageMetrics;
 import org.raja.io.SceneParser;
 import org.raja.io.SceneReader;
@@ -22,6 +23,7 @@ class SceneFilesTest {
 
     /** The files parse to the same trees as the generated texts (layout and comments aside). */
     @Test
+    @Conformance
     void filesAreUpToDate() throws IOException {
         for (Map.Entry<String, String> e : SceneFiles.all().entrySet()) {
             String found = Files.readString(SceneFiles.DIR.resolve(e.getKey()), StandardCharsets.UTF_8);

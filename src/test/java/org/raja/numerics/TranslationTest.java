@@ -9,12 +9,14 @@ import java.util.Locale;
 import java.util.Map;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import org.raja.golden.Conformance;
 import org.raja.golden.ImageMetrics;
 
 /**
  * Issue 5, goal 2: the whole of csg.raj moved by (T, T, T), against T = 0. The original:
  * unchanged to 1e6, 10 dB at 1e12, exceptions at 1e15. Goal: at least 30 dB at 1e12.
  */
+@Conformance
 class TranslationTest {
     static final double[] OFFSETS = {1e3, 1e6, 1e9, 1e12, 1e15};
     private static final Map<Double, Double> PSNR = new LinkedHashMap<>();

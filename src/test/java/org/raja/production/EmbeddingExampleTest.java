@@ -12,6 +12,7 @@ import java.nio.file.Paths;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.golden.Conformance;
 import org.raja.io.SceneReader;
 import org.raja.renderer.FloatRaster;
 import org.raja.renderer.ImageOutput;
@@ -58,6 +59,7 @@ class EmbeddingExampleTest {
     }
 
     @Test
+    @Conformance
     void theExampleRuns(@TempDir Path dir) throws Exception {
         FloatRaster raster = example(org.raja.golden.Shared.originalScene("csg.raj"), dir);
         assertEquals(320, raster.getWidth());

@@ -11,6 +11,7 @@ import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.golden.Conformance;
 import org.raja.golden.CsgScene;
 import org.raja.golden.Shared;
 import org.raja.io.SceneReader;
@@ -38,7 +39,8 @@ class RegionTest {
     @BeforeAll
     static void scenes() {
         csg = CsgScene.build();
-        nested = SceneReader.standard().read(Shared.originalScene("nested.raj"));
+        // without ../shared only the tests that need no scene of it run (the others are @Conformance)
+        nested = Shared.isPresent() ? SceneReader.standard().read(Shared.originalScene("nested.raj")) : null;
     }
 
     static RenderOptions.Builder opts(Sampler s) {
@@ -57,6 +59,7 @@ class RegionTest {
     };
 
     @Test
+    @Conformance
     void regionPixelsAreThoseOfTheFullRenderForEverySampler() {
         for (Scene scene : List.of(csg, nested)) {
             for (Sampler s : new Sampler[] {BasicSampler.INSTANCE, new GridSampler(3), DiadicSampler.INSTANCE}) {

@@ -12,6 +12,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
+import org.raja.golden.Conformance;
 import org.raja.golden.CsgScene;
 import org.raja.golden.Shared;
 import org.raja.io.SceneReader;
@@ -32,6 +33,7 @@ class RenderJobTest {
     }
 
     @Test
+    @Conformance
     void twoConcurrentJobsGiveTheirSequentialResults() {
         Scene csg = CsgScene.build();
         Scene nested = SceneReader.standard().read(Shared.originalScene("nested.raj"));
