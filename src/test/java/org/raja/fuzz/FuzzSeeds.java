@@ -9,11 +9,14 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.stream.Stream;
+import org.raja.golden.Shared;
 
 /**
  * The seeds of the fuzz test: the text of every shipped scene, {@code shared/scenes/original/*.raj}
- * (found through {@code -Draja.shared}, default {@code ../shared}) and {@code scenes/**}{@code /*.raj}
- * of the project, in a fixed order (by path) so that a jqwik seed always means the same cases.
+ * (found through {@code -Draja.shared}, default {@code ../shared}; left out when absent, as in a
+ * clone of the repository alone) and {@code scenes/**}{@code /*.raj} of the project directory,
+ * in a fixed order (by path) so that a jqwik seed always means the same cases (given the same
+ * files).
  */
 final class FuzzSeeds {
 
@@ -30,14 +33,14 @@ final class FuzzSeeds {
     private FuzzSeeds() {
     }
 
-    /** The directory of the original scenes. */
+    /** The directory of the original scenes (absent from a clone without ../shared). */
     static Path originalScenes() {
-        return Path.of(System.getProperty("raja.shared", "../shared")).resolve("scenes").resolve("original");
+        return Shared.location().resolve("scenes").resolve("original");
     }
 
-    /** The directory of the project's scenes. */
+    /** The directory of the project's scenes, {@code scenes/} of the project directory. */
     static Path projectScenes() {
-        return Path.of("scenes");
+        return Shared.projectDir().resolve("scenes");
     }
 
     /** @return every seed, loaded once */
