@@ -66,7 +66,8 @@
       <version>${junit.version}</version>
       <scope>test</scope>
     </dependency>
-    <!-- Micro-benchmarks of the kernels (src/test/java/org/raja/bench, run by scripts/jmh.sh). -->
+    <!-- Micro-benchmarks of the kernels (src/jmh/java, run by scripts/jmh.sh): test scope,
+         because src/jmh/java is compiled with the test sources (see build-helper below). -->
     <dependency>
       <groupId>org.openjdk.jmh</groupId>
       <artifactId>jmh-core</artifactId>
@@ -100,6 +101,29 @@
             <arg>-Xlint:all</arg>
           </compilerArgs>
         </configuration>
+      </plugin>
+      <!-- The benchmarks (src/jmh/java: the JMH KernelBenchmark, the hand-run
+           TorusSolverBenchmark) are not unit tests, so they live apart from src/test/java; they
+           are compiled with the test sources on every build, so that they cannot rot, and may
+           use the test helpers of their package. scripts/jmh.sh runs them. -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>build-helper-maven-plugin</artifactId>
+        <version>3.6.0</version>
+        <executions>
+          <execution>
+            <id>add-jmh-source</id>
+            <phase>generate-test-sources</phase>
+            <goals>
+              <goal>add-test-source</goal>
+            </goals>
+            <configuration>
+              <sources>
+                <source>src/jmh/java</source>
+              </sources>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

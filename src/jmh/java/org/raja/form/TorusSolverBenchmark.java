@@ -22,12 +22,11 @@ import org.raja.renderer.Scene;
 import org.raja.shape.Bounds;
 
 /**
- * The figures of the solver comparison in {@code docs/extending.md} (not a test: run it by
- * hand, from the project directory, after {@code mvn test-compile}):
+ * The figures of the solver comparison in {@code docs/extending.md} (not a test, nor JMH:
+ * run it by hand, from the project directory):
  *
  * <pre>
- * mvn -q dependency:build-classpath -Dmdep.outputFile=target/cp.txt
- * java -cp target/classes:target/test-classes:$(cat target/cp.txt) org.raja.form.TorusSolverBenchmark [W H RUNS]
+ * scripts/jmh.sh --main org.raja.form.TorusSolverBenchmark [W H RUNS]
  * </pre>
  *
  * <ul>
