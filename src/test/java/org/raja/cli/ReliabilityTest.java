@@ -14,6 +14,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.cli.MainTest.Run;
@@ -23,6 +24,7 @@ import org.raja.golden.Conformance;
  * Issue 4 at the command line: limits and validation with their messages and exit codes,
  * output that is never half-written, and pixels independent of the thread count.
  */
+@Tag("slow")
 class ReliabilityTest {
 
     private static final String SPHERE_SCENE = "Scene { world = World { solid = Aggregate { solids = [ %s ] "

@@ -15,11 +15,13 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import javax.imageio.ImageIO;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.golden.Conformance;
 
 /** {@code raja tradeoff} on a tiny image with the quick sweep. */
+@Tag("slow")
 class TradeoffCommandTest {
     @TempDir
     Path dir;

@@ -10,6 +10,7 @@ import java.math.BigDecimal;
 import java.util.Arrays;
 import java.util.Locale;
 import java.util.Random;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.EnumSource;
@@ -19,6 +20,7 @@ import org.junit.jupiter.params.provider.EnumSource;
  * {@link TorusReference#polynomialRoots} (Laguerre, then Newton in BigDecimal) for the very
  * double coefficients the solvers get.
  */
+@Tag("slow")
 class QuarticSolverTest {
 
     private static double[] quartic(QuarticSolver s, double b, double c, double d, double e) {

@@ -3,6 +3,7 @@ package org.raja.fuzz;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 
 import java.util.List;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -16,6 +17,7 @@ import org.junit.jupiter.api.Test;
  * from the quadratic sort of intersection candidates, which sharing exposed and which needs no
  * labels.
  */
+@Tag("slow")
 class FuzzRegressionTest {
 
     static void assertDocumentedBehaviour(String text) {

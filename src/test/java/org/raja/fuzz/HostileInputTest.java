@@ -14,6 +14,7 @@ import java.time.Duration;
 import java.util.List;
 import java.util.Random;
 import java.util.function.IntFunction;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.golden.Conformance;
@@ -26,6 +27,7 @@ import org.raja.io.SceneReader;
  * or IllegalArgumentException; never another throwable, never a hang). Each test prints what
  * happened ("HOSTILE ...") for docs/reliability.md.
  */
+@Tag("slow")
 class HostileInputTest {
 
     private static final long TIMEOUT_MILLIS = 20_000;

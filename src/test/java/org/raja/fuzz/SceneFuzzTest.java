@@ -10,6 +10,7 @@ import net.jqwik.api.GenerationMode;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
 import net.jqwik.api.ShrinkingMode;
+import net.jqwik.api.Tag;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 
 /**
@@ -21,6 +22,7 @@ import net.jqwik.api.lifecycle.AddLifecycleHook;
  * distinct failure. A failing case is minimized before it is reported (jqwik's own shrinking is
  * off: it would shrink the mutation parameters, not the text). See {@code docs/reliability.md}.
  */
+@Tag("slow")
 class SceneFuzzTest {
 
     /** The fixed seed of the normal runs. */

@@ -1,6 +1,7 @@
 package org.raja.golden;
 
 import java.awt.image.BufferedImage;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 import org.raja.io.SceneReader;
@@ -15,6 +16,7 @@ import org.raja.renderer.Scene;
  * the options its README names, by the two measures that README defines.
  */
 @Conformance
+@Tag("slow")
 class ReferenceImagesGoldenTest {
 
     @ParameterizedTest(name = "{0} from {1} (depth {2}, supersampling {3}, accuracy {4})")

@@ -7,6 +7,7 @@ import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.raja.Point3D;
 import org.raja.RGB;
@@ -39,6 +40,7 @@ import org.raja.volume.IsotropicVolume;
  * pixel can then be classified (background, or which texture) without tolerance, and compared
  * with an analytic classification of its primary ray.
  */
+@Tag("slow")
 class CoincidentCsgTest {
     static final RGB BACKGROUND = new RGB(0.1, 0.15, 0.3);
     static final RGB SIDE = new RGB(0.8, 0.1, 0.1);

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.Arrays;
 import java.util.Random;
 import java.util.function.BiFunction;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.raja.Point3D;
 import org.raja.Ray;
@@ -25,6 +26,7 @@ import org.raja.geometry.LocalGeometry;
  * the line (60-digit arithmetic on the same doubles) are computed; the one at the start (the
  * root nearest 0) is dropped, and the form must report exactly the others that lie ahead.
  */
+@Tag("slow")
 class SurfaceStartTest {
     static final double[] SCALES = {1e-6, 1e-3, 1, 1e3, 1e6, 1e9};
     /** Cosines of the leaving direction with the normal: straight out to nearly tangent, both sides. */

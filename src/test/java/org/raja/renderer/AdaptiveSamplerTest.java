@@ -8,9 +8,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.awt.image.BufferedImage;
 import java.util.ArrayList;
 import java.util.List;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.raja.golden.CsgScene;
 
+@Tag("slow")
 class AdaptiveSamplerTest {
 
     /** Black and white checkers of 0.37 pixel on a 10x8 image: detail finer than a pixel. */
