@@ -15,6 +15,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.form.Plane;
 import org.raja.form.Sphere;
+import org.raja.image.Quantization;
 import org.raja.light.PointLightSource;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
@@ -29,7 +30,6 @@ import org.raja.texture.LocalTexture;
 import org.raja.texture.PlainTexture;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
-import org.raja.image.Quantization;
 
 /** Keeps the embedding example of README.md compiled, running, and identical to the README. */
 class ReadmeExampleTest {

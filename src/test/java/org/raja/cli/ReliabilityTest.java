@@ -14,14 +14,17 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Stream;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.cli.MainTest.Run;
+import org.raja.golden.Conformance;
 
 /**
  * Issue 4 at the command line: limits and validation with their messages and exit codes,
  * output that is never half-written, and pixels independent of the thread count.
  */
+@Tag("slow")
 class ReliabilityTest {
 
     private static final String SPHERE_SCENE = "Scene { world = World { solid = Aggregate { solids = [ %s ] "
@@ -102,6 +105,7 @@ class ReliabilityTest {
     }
 
     @Test
+    @Conformance
     void refractiveIndexMustBePositiveWhereLightIsTransmitted(@TempDir Path dir) throws IOException {
         Path f = write(dir, "n.raj", String.format(SPHERE_SCENE, glass("g", 0, 0.0), ""));
         Run r = MainTest.run("check", f.toString());
@@ -140,6 +144,7 @@ class ReliabilityTest {
     }
 
     @Test
+    @Conformance
     void samePngBytesWhateverTheThreadCount(@TempDir Path dir) throws IOException {
         String scene = MainTest.original("nested.raj").toString();
         Path one = dir.resolve("one.png");
@@ -152,6 +157,7 @@ class ReliabilityTest {
     }
 
     @Test
+    @Conformance
     void refusesToWriteOverTheScene(@TempDir Path dir) throws IOException {
         Path scene = Files.copy(MainTest.original("csg.raj"), dir.resolve("csg.raj"));
         byte[] before = Files.readAllBytes(scene);
@@ -161,6 +167,7 @@ class ReliabilityTest {
 
     /** A separate JVM, killed while it renders, leaves the old image and no temporary file. */
     @Test
+    @Conformance
     void anInterruptedRenderLeavesTheOldFileAndNoTemporaryFile(@TempDir Path dir) throws Exception {
         Path out = dir.resolve("big.png");
         byte[] before = "the previous image".getBytes(StandardCharsets.UTF_8);

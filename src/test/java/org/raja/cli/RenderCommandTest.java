@@ -24,6 +24,8 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import org.raja.cli.MainTest.Run;
+import org.raja.golden.Conformance;
+import org.raja.golden.Shared;
 import org.raja.io.SceneReader;
 import org.raja.renderer.BasicSampler;
 import org.raja.renderer.DiadicSampler;
@@ -43,7 +45,8 @@ class RenderCommandTest {
 
     @BeforeAll
     static void readScene() {
-        nested = SceneReader.standard().read(NESTED);
+        // without ../shared only the tests that need no scene of it run (the others are @Conformance)
+        nested = Shared.isPresent() ? SceneReader.standard().read(NESTED) : null;
     }
 
     static int[] pixels(BufferedImage image) {
@@ -104,6 +107,7 @@ class RenderCommandTest {
     // ------------------------------------------------------------------ success
 
     @Test
+    @Conformance
     void rendersAScene() throws IOException {
         Path out = dir.resolve("nested.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "64x48", "-q");
@@ -120,15 +124,19 @@ class RenderCommandTest {
 
     @Test
     void theCommandLinesPngIsTheLibrarysRecommendedPngByteForByte() throws IOException {
+        // the README's first scene, shipped with the project
+        Path scene = java.nio.file.Paths.get("scenes", "nested-glass.raj");
         Path cli = dir.resolve("cli.png");
-        Run r = render(NESTED.toString(), "-o", cli.toString(), "-r", "40x30", "-q");
+        Run r = render(scene.toString(), "-o", cli.toString(), "-r", "40x30", "-q");
         assertEquals(0, r.code(), r::toString);
         Path library = dir.resolve("library.png");
-        new Renderer(RenderOptions.recommended().toBuilder().size(40, 30).build()).renderToPng(nested, library);
+        new Renderer(RenderOptions.recommended().toBuilder().size(40, 30).build())
+                .renderToPng(SceneReader.standard().read(scene), library);
         assertArrayEquals(Files.readAllBytes(library), Files.readAllBytes(cli));
     }
 
     @Test
+    @Conformance
     void longOptionNames() throws IOException {
         Path out = dir.resolve("long.png");
         Run r = render(NESTED.toString(), "--output", out.toString(), "--resolution", "40X30", "--quiet",
@@ -141,6 +149,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void withoutQuietASummaryGoesToStandardError() throws IOException {
         Path out = dir.resolve("summary.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "16x12");
@@ -176,6 +185,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void antialiasingUsesTheGridSampler() throws IOException {
         Path out = dir.resolve("a2.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "48x36", "-q", "-a", "2");
@@ -187,6 +197,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void antialiasLevelZeroIsTheBasicSampler() throws IOException {
         Path out = dir.resolve("a0.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "-a", "0");
@@ -196,6 +207,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void diadicGivesTheSamePixelsAsBasicAndOverridesAntialiasing() throws IOException {
         Path basic = dir.resolve("basic.png");
         Path diadic = dir.resolve("diadic.png");
@@ -213,6 +225,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void exactMode() throws IOException {
         Path out = dir.resolve("exact.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "-e");
@@ -225,6 +238,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void accuracyOption() throws IOException {
         Path out = dir.resolve("acc.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "--accuracy", "0.5");
@@ -233,6 +247,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void threadsOptionDoesNotChangeThePixels() throws IOException {
         Path out = dir.resolve("t1.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "--threads", "1");
@@ -241,6 +256,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void depthOption() throws IOException {
         Path out = dir.resolve("d3.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "32x24", "-q", "-d", "3");
@@ -253,6 +269,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void existingOutputIsReplaced() throws IOException {
         Path out = dir.resolve("replace.png");
         Files.writeString(out, "not a png");
@@ -292,6 +309,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void badValueInASceneExitsTwo() throws IOException {
         Path scene = dir.resolve("neg.raj");
         Files.writeString(scene, Files.readString(NESTED).replace("radius = 1.25", "radius = -1.25"));
@@ -317,6 +335,7 @@ class RenderCommandTest {
 
     @ParameterizedTest
     @ValueSource(strings = {"abc", "0x10", "10x", "x10", "10x0", "-5x10", "10x10x10", "", "1.5x2", "99999999999x1"})
+    @Conformance
     void badResolutionExitsTwo(String resolution) throws IOException {
         Path out = dir.resolve("r.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-q", "-r", resolution);
@@ -330,6 +349,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void tooManyPixelsExitsTwo() {
         Run r = render(NESTED.toString(), "-o", dir.resolve("huge.png").toString(), "-q", "-r", "100000x100000");
         assertEquals(2, r.code(), r::toString);
@@ -341,6 +361,7 @@ class RenderCommandTest {
     @ParameterizedTest
     @ValueSource(strings = {"-a=-1", "-a=65", "--threads=0", "-d=0", "-d=1001", "--accuracy=-1", "-d=x", "-a=two",
         "--accuracy=NaN", "--threads=-3"})
+    @Conformance
     void badNumericOptionExitsTwo(String option) throws IOException {
         String[] kv = option.split("=", 2);
         Path out = dir.resolve("n.png");
@@ -353,6 +374,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void unknownOptionExitsTwo() {
         Run r = render(NESTED.toString(), "--frobnicate");
         assertEquals(2, r.code(), r::toString);
@@ -362,6 +384,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void twoScenesExitTwo() {
         Run r = render(NESTED.toString(), original("csg.raj").toString(), "-o", dir.resolve("x.png").toString());
         assertEquals(2, r.code(), r::toString);
@@ -370,6 +393,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void outputOverTheSceneFileIsRefused() throws IOException {
         Path scene = dir.resolve("scene.raj");
         Files.copy(NESTED, scene);
@@ -391,6 +415,7 @@ class RenderCommandTest {
     // ------------------------------------------------------------------ failures (exit 1)
 
     @Test
+    @Conformance
     void unwritableOutputDirectoryExitsOne() throws IOException {
         Path out = dir.resolve("no").resolve("such").resolve("dir").resolve("x.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "8x6", "-q");
@@ -401,6 +426,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void outputBelowARegularFileExitsOne() throws IOException {
         Path file = dir.resolve("plain.txt");
         Files.writeString(file, "hello");
@@ -413,6 +439,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void outputThatIsADirectoryExitsOneAndKeepsTheDirectory() throws IOException {
         Path target = Files.createDirectory(dir.resolve("images"));
         Run r = render(NESTED.toString(), "-o", target.toString(), "-r", "8x6", "-q");
@@ -434,6 +461,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void debugShowsTheStackTrace() throws IOException {
         Path out = dir.resolve("no").resolve("x.png");
         for (String flag : new String[] {"--debug", "-v"}) {
@@ -469,6 +497,7 @@ class RenderCommandTest {
     }
 
     @Test
+    @Conformance
     void overlapFailureLeavesAnExistingOutputUntouched() throws IOException {
         Path scene = dir.resolve("overlap.raj");
         Files.writeString(scene, OVERLAP, StandardCharsets.UTF_8);

@@ -14,6 +14,7 @@ import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Vector3D;
 import org.raja.golden.ImageMetrics;
+import org.raja.image.Quantization;
 import org.raja.light.DirectionalLightSource;
 import org.raja.math.QuarticSolver;
 import org.raja.renderer.RenderOptions;
@@ -25,7 +26,6 @@ import org.raja.solid.BasicSolid;
 import org.raja.texture.DamierTexture;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
-import org.raja.image.Quantization;
 
 /**
  * The telescope of the numerical-stability suite, with a torus: a torus of major radius 0.9

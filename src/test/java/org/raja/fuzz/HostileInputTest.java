@@ -14,8 +14,10 @@ import java.time.Duration;
 import java.util.List;
 import java.util.Random;
 import java.util.function.IntFunction;
+import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.golden.Conformance;
 import org.raja.io.SceneException;
 import org.raja.io.SceneReader;
 
@@ -25,6 +27,7 @@ import org.raja.io.SceneReader;
  * or IllegalArgumentException; never another throwable, never a hang). Each test prints what
  * happened ("HOSTILE ...") for docs/reliability.md.
  */
+@Tag("slow")
 class HostileInputTest {
 
     private static final long TIMEOUT_MILLIS = 20_000;
@@ -99,6 +102,7 @@ class HostileInputTest {
     }
 
     @Test
+    @Conformance
     void fiftyThousandComplementsAroundTheSpheresOfCsgAreRefusedAtTheNestingLimit() {
         String csg = FuzzSeeds.original("csg.raj");
         int fields = (int) SceneText.tokens(csg).stream().filter(t -> t.in(csg).equals("texturedForm")).count();
@@ -201,6 +205,7 @@ class HostileInputTest {
     // ------------------------------------------------------------------ huge numbers
 
     @Test
+    @Conformance
     void csgWith1e308InEveryCoordinateIsRefusedAtRead() {
         String csg = FuzzSeeds.original("csg.raj");
         for (String v : new String[] {"1e308", "-1e308", "1.7976931348623157e308"}) {
@@ -212,6 +217,7 @@ class HostileInputTest {
     }
 
     @Test
+    @Conformance
     void csgWithCoordinatesAtTheLimitLoadsAndRendersOrReportsTheOverlap() {
         String csg = FuzzSeeds.original("csg.raj");
         for (String v : new String[] {"1e100", "-1e100", "1e99", "1e50", "1e-300"}) {
@@ -228,6 +234,7 @@ class HostileInputTest {
     }
 
     @Test
+    @Conformance
     void csgScaledBy1e90() {
         // The geometry of csg.raj with every point and length times 1e90 (the camera's too): lengths of
         // 1e91, squares of 1e182, within the double range; the picture should be that of csg.raj.

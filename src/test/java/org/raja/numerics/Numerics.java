@@ -4,12 +4,12 @@ import java.awt.image.BufferedImage;
 import java.util.Locale;
 import org.raja.RGB;
 import org.raja.golden.ImageMetrics;
+import org.raja.image.Quantization;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.scene.Scene;
 import org.raja.texture.LocalTexture;
 import org.raja.texture.PlainTexture;
-import org.raja.image.Quantization;
 
 /** Helpers shared by the numerical-stability suite: small renders and the filtered PSNR. */
 final class Numerics {

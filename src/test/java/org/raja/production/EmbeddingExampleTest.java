@@ -12,14 +12,15 @@ import java.nio.file.Paths;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.golden.Conformance;
 import org.raja.image.FloatRaster;
 import org.raja.image.ImageOutput;
 import org.raja.io.SceneReader;
 import org.raja.renderer.RenderJob;
+import org.raja.renderer.RenderListener;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.scene.Scene;
-import org.raja.renderer.RenderListener;
 
 /** Keeps the example of docs/embedding.md compiled, running, and identical to the document. */
 class EmbeddingExampleTest {
@@ -58,6 +59,7 @@ class EmbeddingExampleTest {
     }
 
     @Test
+    @Conformance
     void theExampleRuns(@TempDir Path dir) throws Exception {
         FloatRaster raster = example(org.raja.golden.Shared.originalScene("csg.raj"), dir);
         assertEquals(320, raster.getWidth());

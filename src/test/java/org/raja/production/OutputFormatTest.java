@@ -25,6 +25,7 @@ import org.raja.image.FloatRaster;
 import org.raja.image.ImageOutput.Format;
 import org.raja.image.ImageOutput.Gamma;
 import org.raja.image.ImageOutput;
+import org.raja.image.Quantization;
 import org.raja.light.PointLightSource;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
@@ -40,7 +41,6 @@ import org.raja.texture.LocalTexture;
 import org.raja.texture.PlainTexture;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
-import org.raja.image.Quantization;
 
 /** PNG, 16-bit PNG, PFM, alpha and gamma, read back and checked against the float raster. */
 class OutputFormatTest {

@@ -12,6 +12,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
+import org.raja.golden.Conformance;
 import org.raja.golden.CsgScene;
 import org.raja.golden.Shared;
 import org.raja.image.FloatRaster;
@@ -19,11 +20,11 @@ import org.raja.io.SceneReader;
 import org.raja.renderer.DiadicSampler;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderJob;
+import org.raja.renderer.RenderListener;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.RenderProgress;
 import org.raja.renderer.Renderer;
 import org.raja.scene.Scene;
-import org.raja.renderer.RenderListener;
 
 /** Render jobs: concurrency, progress, cancellation, rendering into a caller's image. */
 class RenderJobTest {
@@ -33,6 +34,7 @@ class RenderJobTest {
     }
 
     @Test
+    @Conformance
     void twoConcurrentJobsGiveTheirSequentialResults() {
         Scene csg = CsgScene.build();
         Scene nested = SceneReader.standard().read(Shared.originalScene("nested.raj"));

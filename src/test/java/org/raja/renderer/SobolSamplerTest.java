@@ -11,8 +11,8 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.raja.golden.CsgScene;
-import org.raja.scene.Scene;
 import org.raja.image.Quantization;
+import org.raja.scene.Scene;
 
 class SobolSamplerTest {
 
