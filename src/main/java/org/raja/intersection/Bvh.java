@@ -17,6 +17,10 @@ import org.raja.shape.Bounds;
  * bvh.close(state, cursor);
  * }</pre>
  *
+ * A point query needs no state at all: {@link #firstAt} and {@link #nextAt} walk the
+ * hierarchy through precomputed escape links and return positions ({@link #itemAt} gives
+ * the item there).
+ *
  * Box tests are conservative (the far distance is widened by a few ulps, pbrt's rule), so
  * the hierarchy never hides a hit that the item itself would report.
  */
@@ -35,6 +39,10 @@ public final class Bvh {
     private final int[] items;
     private final int depth;
     private final double[] itemBoxes; // 6 per item, in item order
+    // escape[e]: the node a depth-first walk visiting right children first goes to once
+    // the subtree of e is done (-1 after the root's).
+    private final int[] escape;
+    private final int[] leafOf;       // the leaf holding each item slot
 
     /**
      * Builds the hierarchy.
@@ -69,6 +77,23 @@ public final class Bvh {
         this.count = Arrays.copyOf(builder.count, builder.nodes);
         this.axis = Arrays.copyOf(builder.axis, builder.nodes);
         this.depth = builder.maxDepth;
+        int nodes = count.length;
+        this.escape = new int[nodes];
+        this.leafOf = new int[items.length];
+        if (nodes > 0) {
+            escape[0] = -1;
+        }
+        for (int e = 0; e < nodes; e++) {
+            // Nodes are in preorder: a parent's escape is known before its children's.
+            if (count[e] > 0) {
+                for (int k = 0; k < count[e]; k++) {
+                    leafOf[first[e] + k] = e;
+                }
+            } else if (items.length > 0) {
+                escape[first[e]] = e + 1;
+                escape[e + 1] = escape[e];
+            }
+        }
     }
 
     /** @return the number of items */
@@ -233,6 +258,59 @@ public final class Bvh {
         System.arraycopy(s, stack + HEADER + depth + 2, s, base, found);
         state.releaseInts(base + found);
         return found;
+    }
+
+    /**
+     * Starts a point query: the items of the leaves whose box holds the point, leaf by
+     * leaf in a depth-first order visiting right children first, items of a leaf in their
+     * stored order. Needs no scratch state: the position returned is the whole iteration.
+     *
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @return the first position, for {@link #itemAt} and {@link #nextAt}, or -1 if none
+     */
+    public int firstAt(double x, double y, double z) {
+        return items.length == 0 ? -1 : leafAt(0, x, y, z);
+    }
+
+    /**
+     * @param position a position of {@link #firstAt} or {@link #nextAt} for the same point
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @return the next position of the point query, or -1 at the end
+     */
+    public int nextAt(int position, double x, double y, double z) {
+        int leaf = leafOf[position];
+        if (position + 1 < first[leaf] + count[leaf]) {
+            return position + 1;
+        }
+        return leafAt(escape[leaf], x, y, z);
+    }
+
+    /**
+     * @param position a position of {@link #firstAt} or {@link #nextAt}
+     * @return the item there
+     */
+    public int itemAt(int position) {
+        return items[position];
+    }
+
+    /** From node e on, the first item slot of the next leaf whose box holds the point. */
+    private int leafAt(int e, double x, double y, double z) {
+        while (e >= 0) {
+            int o = 6 * e;
+            if (!(x >= box[o] && x <= box[o + 3] && y >= box[o + 1] && y <= box[o + 4] && z >= box[o + 2]
+                    && z <= box[o + 5])) {
+                e = escape[e];
+            } else if (count[e] > 0) {
+                return first[e];
+            } else {
+                e = first[e];
+            }
+        }
+        return -1;
     }
 
     /**

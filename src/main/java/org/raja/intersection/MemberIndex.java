@@ -9,7 +9,9 @@ import org.raja.shape.Bounds;
  * textured forms of a union): members with finite bounds go in a {@link Bvh}; unbounded
  * ones (planes, infinite cylinders and cones, complements) are kept on the side and always
  * visited. Members with empty bounds hold nothing and are never visited. Immutable and
- * thread-safe; iteration state lives on the caller's {@link IntersectionState}.
+ * thread-safe. Iteration along a ray keeps its state on the caller's
+ * {@link IntersectionState}; a point query needs none: the position returned by
+ * {@link #firstAt} and {@link #nextAt} is the whole iteration, so queries nest freely.
  */
 public final class MemberIndex {
     private final int[] unbounded;
@@ -139,5 +141,62 @@ public final class MemberIndex {
             c += n;
         }
         return c;
+    }
+
+    /**
+     * Starts a point query: the members whose bounds may hold the point. Those are every
+     * unbounded member, in order, then (when {@code boundedToo}) the bounded members of
+     * each hierarchy leaf whose box holds the point, which include all those whose own
+     * box holds it. Members with empty bounds are never returned.
+     *
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param boundedToo whether to include the bounded members
+     * @return the first position, for {@link #memberAt} and {@link #nextAt}, or -1 if none
+     */
+    public int firstAt(double x, double y, double z, boolean boundedToo) {
+        if (unbounded.length > 0) {
+            return 0;
+        }
+        return boundedToo ? bvhFirstAt(x, y, z) : -1;
+    }
+
+    /**
+     * @param position a position of {@link #firstAt} or {@link #nextAt} for the same point
+     *        and the same {@code boundedToo}
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param boundedToo whether to include the bounded members
+     * @return the next position of the point query, or -1 at the end
+     */
+    public int nextAt(int position, double x, double y, double z, boolean boundedToo) {
+        int u = unbounded.length;
+        if (position < u - 1) {
+            return position + 1;
+        }
+        if (!boundedToo) {
+            return -1;
+        }
+        if (position == u - 1) {
+            return bvhFirstAt(x, y, z);
+        }
+        int next = bvh.nextAt(position - u, x, y, z);
+        return next < 0 ? -1 : u + next;
+    }
+
+    /**
+     * @param position a position of {@link #firstAt} or {@link #nextAt}
+     * @return the member there
+     */
+    public int memberAt(int position) {
+        int u = unbounded.length;
+        return position < u ? unbounded[position] : bvhMember[bvh.itemAt(position - u)];
+    }
+
+    private int bvhFirstAt(double x, double y, double z) {
+        int first = bvh == null ? -1 : bvh.firstAt(x, y, z);
+        return first < 0 ? -1 : unbounded.length + first;
     }
 }

@@ -3,7 +3,7 @@ package org.raja.texturedform;
 import java.util.List;
 import org.raja.form.BasicForm;
 import org.raja.intersection.Hit;
-import org.raja.intersection.IntersectionState;
+import org.raja.intersection.MemberIndex;
 import org.raja.shape.Bounds;
 
 /**
@@ -80,39 +80,33 @@ public final class Union extends CompositeForm {
     /**
      * The three queries through the hierarchy: only the members whose bounds hold the point
      * can contain it or supply its boundary. With {@code out}, the boundary test; else
-     * (strict) containment.
+     * (strict) containment. The point query of the index needs no scratch state.
      */
     private boolean indexed(double x, double y, double z, BasicForm on, Hit out, boolean strict) {
-        IntersectionState state = SCRATCH.get();
-        int base = state.pushInts(0);
-        try {
-            int n = index().at(state, x, y, z, false);
-            int[] s = state.ints();
-            for (int k = 0; k < n; k++) {
-                int i = s[base + k];
-                if (out == null) {
-                    if (strict ? member(i).strictlyContains(x, y, z, on) : member(i).contains(x, y, z, on)) {
-                        return true;
-                    }
-                } else if (member(i).boundary(x, y, z, on, out)) {
-                    boolean covered = false;
-                    for (int q = 0; q < n && !covered; q++) {
-                        int j = s[base + q];
-                        covered = j != i && member(j).strictlyContains(x, y, z, on);
-                    }
-                    if (!covered) {
-                        return true;
-                    }
+        MemberIndex index = index();
+        for (int p = index.firstAt(x, y, z, true); p >= 0; p = index.nextAt(p, x, y, z, true)) {
+            int i = index.memberAt(p);
+            if (out == null) {
+                if (strict ? member(i).strictlyContains(x, y, z, on) : member(i).contains(x, y, z, on)) {
+                    return true;
                 }
+            } else if (member(i).boundary(x, y, z, on, out) && !coveredByAnother(index, i, x, y, z, on)) {
+                return true;
             }
-            return false;
-        } finally {
-            state.releaseInts(base);
         }
+        return false;
     }
 
-    /** Scratch space of containment queries, which do not receive the caller's. */
-    private static final ThreadLocal<IntersectionState> SCRATCH = ThreadLocal.withInitial(IntersectionState::new);
+    /** Whether a member other than {@code i} among those at the point strictly contains it. */
+    private boolean coveredByAnother(MemberIndex index, int i, double x, double y, double z, BasicForm on) {
+        for (int q = index.firstAt(x, y, z, true); q >= 0; q = index.nextAt(q, x, y, z, true)) {
+            int j = index.memberAt(q);
+            if (j != i && member(j).strictlyContains(x, y, z, on)) {
+                return true;
+            }
+        }
+        return false;
+    }
 
     @Override
     public String toString() {
