@@ -113,37 +113,6 @@ public final class MemberIndex {
     }
 
     /**
-     * Pushes on the integer stack the members whose bounds may hold a point: every
-     * unbounded member, and the bounded ones whose box holds it (only those when
-     * {@code skipBounded} is false).
-     *
-     * @param state the calling thread's scratch space
-     * @param x point x
-     * @param y point y
-     * @param z point z
-     * @param skipBounded whether to leave out the bounded members
-     * @return how many were pushed, at {@code state.ints()[top .. top + count)}
-     */
-    public int at(IntersectionState state, double x, double y, double z, boolean skipBounded) {
-        int c = 0;
-        for (int m : unbounded) {
-            int slot = state.pushInts(1);
-            state.ints()[slot] = m;
-            c++;
-        }
-        if (bvh != null && !skipBounded) {
-            int base = state.pushInts(0);
-            int n = bvh.itemsAt(state, x, y, z);
-            int[] s = state.ints();
-            for (int i = 0; i < n; i++) {
-                s[base + i] = bvhMember[s[base + i]];
-            }
-            c += n;
-        }
-        return c;
-    }
-
-    /**
      * Starts a point query: the members whose bounds may hold the point. Those are every
      * unbounded member, in order, then (when {@code boundedToo}) the bounded members of
      * each hierarchy leaf whose box holds the point, which include all those whose own

@@ -113,38 +113,59 @@ public final class Aggregate implements Solid {
         return index.bounds();
     }
 
-    private int openMembers(IntersectionState state) {
-        return index.open(state);
-    }
+    // The resolution of a hit, one method per step of the package documentation:
+    //   1. nearestMemberHit: H, the nearest of the members' nearest hits;
+    //   2. firstInS / nextInS: S, the members strictly containing H, plus the member hit at
+    //      H if the ray leaves it there;
+    //   3. answerOutsideAll: S is empty, H is the answer;
+    //   4. mainOf (M), walk (the hits in order) and answerOnMain (a hit on M).
+    // S is never stored: it is an iteration over the point query of the member index,
+    // so that neither the rays nor the point queries (contains, refractiveIndex) need a
+    // buffer for it.
 
-    private int nextMember(IntersectionState state, int c, double ox, double oy, double oz, double ix, double iy,
-            double iz, double limit) {
-        return index.next(state, c, ox, oy, oz, ix, iy, iz, limit);
+    @Override
+    public boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
+        int hb = state.pushHits(2);
+        try {
+            Hit tmp = state.hit(hb);
+            Hit first = state.hit(hb + 1);
+            if (!nearestMemberHit(ray, tMax, state, tmp, first)) {
+                return false;
+            }
+            Point3D o = ray.getOrigin();
+            Vector3D d = ray.getDirection();
+            double t = first.getT();
+            double x = o.getX() + t * d.getX();
+            double y = o.getY() + t * d.getY();
+            double z = o.getZ() + t * d.getZ();
+            int hm = first.getMember();
+            boolean leaving = first.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
+            BasicForm on = first.getForm();
+            int s = firstInS(x, y, z, on, hm, leaving);
+            if (s == END) {
+                return answerOutsideAll(first, out);
+            }
+            int main = mainOf(s, x, y, z, on, hm, leaving, false);
+            return walk(ray, tMax, state, first, main, out);
+        } finally {
+            state.releaseHits(hb);
+        }
     }
 
     /**
-     * Between two members hit at exactly the same distance (a surface they share), the one
-     * with priority wins, else the first in the list.
+     * Step 1: each member's nearest hit, the nearest of them into {@code best} (ties: see
+     * {@link #tieWins}). The bound shrinks to the best hit so far, so the index skips the
+     * members beyond it.
      */
-    private boolean tieWins(int m, int best) {
-        return over(m, best) || (!over(best, m) && m < best);
-    }
-
-    /** The nearest member hit (ties: see {@link #tieWins}), into {@code best}. */
-    private boolean closest(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best) {
+    private boolean nearestMemberHit(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
-        double ox = o.getX();
-        double oy = o.getY();
-        double oz = o.getZ();
-        double ix = 1 / d.getX();
-        double iy = 1 / d.getY();
-        double iz = 1 / d.getZ();
         best.setMember(-1);
         double limit = tMax;
-        int c = openMembers(state);
+        int c = index.open(state);
         try {
-            for (int m; (m = nextMember(state, c, ox, oy, oz, ix, iy, iz, limit)) >= 0;) {
+            for (int m; (m = index.next(state, c, o.getX(), o.getY(), o.getZ(), 1 / d.getX(), 1 / d.getY(),
+                    1 / d.getZ(), limit)) >= 0;) {
                 if (solids[m].nearestHit(ray, limit, state, tmp)) {
                     if (best.getMember() < 0 || tmp.getT() < best.getT()
                             || (tmp.getT() == best.getT() && tieWins(m, best.getMember()))) {
@@ -161,70 +182,201 @@ public final class Aggregate implements Solid {
         return best.getMember() >= 0;
     }
 
-    @Override
-    public boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
-        int hb = state.pushHits(2);
-        try {
-            Hit tmp = state.hit(hb);
-            Hit first = state.hit(hb + 1);
-            if (!closest(ray, tMax, state, tmp, first)) {
-                return false;
-            }
-            Point3D o = ray.getOrigin();
-            Vector3D d = ray.getDirection();
-            double t = first.getT();
-            double x = o.getX() + t * d.getX();
-            double y = o.getY() + t * d.getY();
-            double z = o.getZ() + t * d.getZ();
-            int hm = first.getMember();
-            boolean leaving = first.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
-            int ib = state.pushInts(0);
-            try {
-                int s = strictlyContaining(state, x, y, z, first.getForm(), hm);
-                if (leaving) {
-                    int slot = state.pushInts(1);
-                    state.ints()[slot] = hm;
-                    s++;
-                }
-                if (s == 0) {
-                    out.copyFrom(first);
-                    return true;
-                }
-                int main = main(state.ints(), ib, s, x, y, z);
-                state.releaseInts(ib);
-                return walk(ray, tMax, state, first, main, out);
-            } finally {
-                state.releaseInts(ib);
-            }
-        } finally {
-            state.releaseHits(hb);
-        }
+    /**
+     * Between two members hit at exactly the same distance (a surface they share), the one
+     * with priority wins, else the first in the list.
+     */
+    private boolean tieWins(int m, int best) {
+        return over(m, best) || (!over(best, m) && m < best);
+    }
+
+    /** The end of an iteration over S. */
+    private static final int END = -1;
+    /** The position in S of the member {@code except} itself, after all the others. */
+    private static final int EXCEPT = Integer.MAX_VALUE;
+
+    /**
+     * Step 2: the first position of S at a point. S is the members other than
+     * {@code except} that strictly contain the point, in the order of the index's point
+     * query, then {@code except} itself when {@code withExcept}. Next to a member whose box
+     * meets no other bounded one's, only the unbounded members are asked.
+     *
+     * @param on the basic form the point lies on, or null
+     * @param except a member, or -1 for none
+     * @return a position for {@link #nextInS} and {@link #memberInS}, or {@link #END}
+     */
+    private int firstInS(double x, double y, double z, BasicForm on, int except, boolean withExcept) {
+        boolean boundedToo = except < 0 || !index.isIsolated(except);
+        return strictlyContainingFrom(index.firstAt(x, y, z, boundedToo), x, y, z, on, except, withExcept,
+                boundedToo);
     }
 
     /**
-     * The walk of the original's rule inside the main solid {@code main}: the hits before
-     * the main solid's own, in order, then that one.
+     * Step 2, continued: the position in S after {@code p}, for the arguments of
+     * {@link #firstInS}.
+     */
+    private int nextInS(int p, double x, double y, double z, BasicForm on, int except, boolean withExcept) {
+        if (p == EXCEPT) {
+            return END;
+        }
+        boolean boundedToo = except < 0 || !index.isIsolated(except);
+        return strictlyContainingFrom(index.nextAt(p, x, y, z, boundedToo), x, y, z, on, except, withExcept,
+                boundedToo);
+    }
+
+    /** From position {@code p} of the index's point query on, the first member of S. */
+    private int strictlyContainingFrom(int p, double x, double y, double z, BasicForm on, int except,
+            boolean withExcept, boolean boundedToo) {
+        for (; p >= 0; p = index.nextAt(p, x, y, z, boundedToo)) {
+            int m = index.memberAt(p);
+            if (m != except && solids[m].strictlyContains(x, y, z, on)) {
+                return p;
+            }
+        }
+        return withExcept ? EXCEPT : END;
+    }
+
+    /** @return the member at a position of S whose last argument was {@code except} */
+    private int memberInS(int p, int except) {
+        return p == EXCEPT ? except : index.memberAt(p);
+    }
+
+    /** Step 3: no member contains H, which is the answer with an undefined outer volume. */
+    private static boolean answerOutsideAll(Hit h, Hit out) {
+        out.copyFrom(h);
+        return true;
+    }
+
+    /**
+     * Step 4, M: the member of the non-empty S (from its first position {@code s}, and
+     * the arguments of {@link #firstInS}) with priority over all the others. One pass keeps the only member that can be M (a
+     * member without priority over a later one is not M; M, once met, stays), a second
+     * checks it against the members before it, asking containment only of those it has no
+     * priority over.
+     *
+     * @param inMemberOrder whether the error message names S in the order of the members
+     *        rather than that of the point query
+     * @throws UnknownPriorityException when no member of S has priority over the others
+     */
+    private int mainOf(int s, double x, double y, double z, BasicForm on, int except, boolean withExcept,
+            boolean inMemberOrder) {
+        int cp = s;
+        int c = memberInS(cp, except);
+        for (int p = nextInS(cp, x, y, z, on, except, withExcept); p != END; p = nextInS(p, x, y, z, on, except,
+                withExcept)) {
+            int m = memberInS(p, except);
+            if (!over(c, m)) {
+                cp = p;
+                c = m;
+            }
+        }
+        if (beatsAllBefore(c, cp, x, y, z, on, except)) {
+            return c;
+        }
+        throw noMain(x, y, z, on, except, withExcept, inMemberOrder);
+    }
+
+    /**
+     * Whether {@code c} has priority over every member of S before position {@code cp},
+     * which are the members of the index's point query before it that strictly contain
+     * the point (all of them when {@code cp} is {@link #EXCEPT}).
+     */
+    private boolean beatsAllBefore(int c, int cp, double x, double y, double z, BasicForm on, int except) {
+        boolean boundedToo = except < 0 || !index.isIsolated(except);
+        for (int p = index.firstAt(x, y, z, boundedToo); p >= 0 && p != cp; p = index.nextAt(p, x, y, z,
+                boundedToo)) {
+            int m = index.memberAt(p);
+            if (m != except && m != c && !over(c, m) && solids[m].strictlyContains(x, y, z, on)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** The error of a point where no member of S has priority over the others. */
+    private UnknownPriorityException noMain(double x, double y, double z, BasicForm on, int except,
+            boolean withExcept, boolean inMemberOrder) {
+        List<Integer> in = new java.util.ArrayList<>();
+        for (int p = firstInS(x, y, z, on, except, withExcept); p != END; p = nextInS(p, x, y, z, on, except,
+                withExcept)) {
+            in.add(memberInS(p, except));
+        }
+        if (inMemberOrder) {
+            java.util.Collections.sort(in);
+        }
+        StringBuilder names = new StringBuilder();
+        int s = in.size();
+        for (int a = 0; a < s; a++) {
+            names.append(a == 0 ? "" : a == s - 1 ? " and " : ", ").append(describe(in.get(a)));
+        }
+        return new UnknownPriorityException("no priority between " + names + ", which overlap at "
+                + new Point3D(x, y, z));
+    }
+
+    /**
+     * Step 4, the walk inside the main member {@code main}: the hits before the main
+     * member's own, in order, then that one. A hit on M is the answer
+     * ({@link #answerOnMain}); one on a member with priority over M is the answer with
+     * outer volume M; one on a member M has priority over is skipped; any other is an
+     * {@link UnknownPriorityException}.
      */
     private boolean walk(Ray ray, double tMax, IntersectionState state, Hit first, int main, Hit out) {
         if (first.getMember() == main) {
-            // The main solid's own hit is the nearest of all: the walk ends there at once.
-            return answerOnMain(ray, state, first, main, out);
+            // The main member's own hit is the nearest of all: the walk ends there at once.
+            return answerOnMain(ray, first, main, out);
         }
         int wb = state.pushHits(1);
-        Hit mainHit = state.hit(wb);
-        boolean mainFound;
-        {
-            mainFound = solids[main].nearestHit(ray, tMax, state, mainHit);
-            mainHit.setMember(main);
-        }
-        double limit = mainFound ? mainHit.getT() : tMax;
-        int lb = state.pushHits(0);
-        Point3D ro = ray.getOrigin();
-        Vector3D rd = ray.getDirection();
-        int c = openMembers(state);
         try {
-            for (int m; (m = nextMember(state, c, ro.getX(), ro.getY(), ro.getZ(), 1 / rd.getX(), 1 / rd.getY(),
-                    1 / rd.getZ(), limit)) >= 0;) {
+            Hit mainHit = state.hit(wb);
+            boolean mainFound = solids[main].nearestHit(ray, tMax, state, mainHit);
+            mainHit.setMember(main);
+            double limit = mainFound ? mainHit.getT() : tMax;
+            int lb = state.pushHits(0);
+            collectHitsBefore(ray, limit, state, main);
+            int count = state.hitTop() - lb;
+            if (mainFound) {
+                int slot = state.pushHits(1);
+                state.hit(slot).copyFrom(mainHit);
+                count++;
+            }
+            for (int i = lb + 1; i < lb + count; i++) {
+                for (int j = i; j > lb && before(state.hit(j), state.hit(j - 1)); j--) {
+                    state.swapHits(j - 1, j);
+                }
+            }
+            Point3D o = ray.getOrigin();
+            Vector3D d = ray.getDirection();
+            for (int k = 0; k < count; k++) {
+                Hit h = state.hit(lb + k);
+                int m = h.getMember();
+                if (m == main) {
+                    return answerOnMain(ray, h, main, out);
+                } else if (over(m, main)) {
+                    out.copyFrom(h);
+                    out.setOuter(solids[main]);
+                    return true;
+                } else if (!over(main, m)) {
+                    double hx = o.getX() + h.getT() * d.getX();
+                    double hy = o.getY() + h.getT() * d.getY();
+                    double hz = o.getZ() + h.getT() * d.getZ();
+                    throw new UnknownPriorityException("no priority between " + describe(main) + " and "
+                            + describe(m) + ", which overlap at " + new Point3D(hx, hy, hz));
+                }
+            }
+            return false;
+        } finally {
+            state.releaseHits(wb);
+        }
+    }
+
+    /** Pushes on the hit stack the nearest hit of each member other than {@code main} before {@code limit}. */
+    private void collectHitsBefore(Ray ray, double limit, IntersectionState state, int main) {
+        Point3D o = ray.getOrigin();
+        Vector3D d = ray.getDirection();
+        int c = index.open(state);
+        try {
+            for (int m; (m = index.next(state, c, o.getX(), o.getY(), o.getZ(), 1 / d.getX(), 1 / d.getY(),
+                    1 / d.getZ(), limit)) >= 0;) {
                 if (m == main) {
                     continue;
                 }
@@ -239,48 +391,18 @@ public final class Aggregate implements Solid {
         } finally {
             state.releaseInts(c);
         }
-        int count = state.hitTop() - lb;
-        if (mainFound) {
-            int slot = state.pushHits(1);
-            state.hit(slot).copyFrom(mainHit);
-            count++;
-        }
-        for (int i = lb + 1; i < lb + count; i++) {
-            for (int j = i; j > lb && before(state.hit(j), state.hit(j - 1)); j--) {
-                state.swapHits(j - 1, j);
-            }
-        }
-        try {
-            Point3D o = ray.getOrigin();
-            Vector3D d = ray.getDirection();
-            for (int k = 0; k < count; k++) {
-                Hit h = state.hit(lb + k);
-                int m = h.getMember();
-                double hx = o.getX() + h.getT() * d.getX();
-                double hy = o.getY() + h.getT() * d.getY();
-                double hz = o.getZ() + h.getT() * d.getZ();
-                if (m == main) {
-                    return answerOnMain(ray, state, h, main, out);
-                } else if (over(m, main)) {
-                    out.copyFrom(h);
-                    out.setOuter(solids[main]);
-                    return true;
-                } else if (!over(main, m)) {
-                    throw new UnknownPriorityException("no priority between " + describe(main) + " and "
-                            + describe(m) + ", which overlap at " + new Point3D(hx, hy, hz));
-                }
-            }
-            return false;
-        } finally {
-            state.releaseHits(wb);
-        }
+    }
+
+    /** The order of the walk: by distance, then by member. */
+    private static boolean before(Hit a, Hit b) {
+        return a.getT() < b.getT() || (a.getT() == b.getT() && a.getMember() < b.getMember());
     }
 
     /**
-     * A hit on the main solid is the answer; leaving it, the outer volume is the main member
+     * Step 4, a hit on M: it is the answer; leaving M, the outer volume is the main member
      * still strictly containing the point (undefined if none).
      */
-    private boolean answerOnMain(Ray ray, IntersectionState state, Hit h, int main, Hit out) {
+    private boolean answerOnMain(Ray ray, Hit h, int main, Hit out) {
         out.copyFrom(h);
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
@@ -288,41 +410,11 @@ public final class Aggregate implements Solid {
         double hy = o.getY() + h.getT() * d.getY();
         double hz = o.getZ() + h.getT() * d.getZ();
         if (h.normalDot(hx, hy, hz, d.getX(), d.getY(), d.getZ()) > 0) {
-            int ib = state.pushInts(0);
-            try {
-                int k = strictlyContaining(state, hx, hy, hz, h.getForm(), main);
-                out.setOuter(k == 0 ? null : solids[main(state.ints(), ib, k, hx, hy, hz)]);
-            } finally {
-                state.releaseInts(ib);
-            }
+            BasicForm on = h.getForm();
+            int s = firstInS(hx, hy, hz, on, main, false);
+            out.setOuter(s == END ? null : solids[mainOf(s, hx, hy, hz, on, main, false, false)]);
         }
         return true;
-    }
-
-    private static boolean before(Hit a, Hit b) {
-        return a.getT() < b.getT() || (a.getT() == b.getT() && a.getMember() < b.getMember());
-    }
-
-    /**
-     * Pushes on the integer stack the members other than {@code except} that strictly
-     * contain the point.
-     *
-     * @return how many were pushed
-     */
-    private int strictlyContaining(IntersectionState state, double x, double y, double z, BasicForm on, int except) {
-        int base = state.pushInts(0);
-        int n = index.at(state, x, y, z, except >= 0 && index.isIsolated(except));
-        // Filter in place: keep the members that really contain the point.
-        int[] s = state.ints();
-        int kept = 0;
-        for (int i = 0; i < n; i++) {
-            int m = s[base + i];
-            if (m != except && solids[m].strictlyContains(x, y, z, on)) {
-                s[base + kept++] = m;
-            }
-        }
-        state.releaseInts(base + kept);
-        return kept;
     }
 
     /**
@@ -338,25 +430,19 @@ public final class Aggregate implements Solid {
         Hit h = state.hit(hb);
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
-        double ix = 1 / d.getX();
-        double iy = 1 / d.getY();
-        double iz = 1 / d.getZ();
-        int c = openMembers(state);
+        int c = index.open(state);
         try {
-            for (int m; (m = nextMember(state, c, o.getX(), o.getY(), o.getZ(), ix, iy, iz, tMax)) >= 0;) {
+            for (int m; (m = index.next(state, c, o.getX(), o.getY(), o.getZ(), 1 / d.getX(), 1 / d.getY(),
+                    1 / d.getZ(), tMax)) >= 0;) {
                 if (!solids[m].nearestHit(ray, tMax, state, h)) {
                     continue;
                 }
                 double x = o.getX() + h.getT() * d.getX();
                 double y = o.getY() + h.getT() * d.getY();
                 double z = o.getZ() + h.getT() * d.getZ();
-                if (h.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) <= 0) {
-                    int ib = state.pushInts(0);
-                    int k = strictlyContaining(state, x, y, z, h.getForm(), m);
-                    state.releaseInts(ib);
-                    if (k == 0) {
-                        return true;
-                    }
+                if (h.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) <= 0
+                        && firstInS(x, y, z, h.getForm(), m, false) == END) {
+                    return true;
                 }
                 undecided = true;
             }
@@ -367,66 +453,38 @@ public final class Aggregate implements Solid {
         return undecided && nearestHit(ray, tMax, state, scratch);
     }
 
-    /** The member of {@code in[ib .. ib+s)} with priority over all the others. */
-    private int main(int[] in, int ib, int s, double x, double y, double z) {
-        if (s == 1) {
-            return in[ib];
-        }
-        for (int a = 0; a < s; a++) {
-            int ca = in[ib + a];
-            boolean all = true;
-            for (int b = 0; b < s && all; b++) {
-                all = b == a || over(ca, in[ib + b]);
-            }
-            if (all) {
-                return ca;
-            }
-        }
-        StringBuilder names = new StringBuilder();
-        for (int a = 0; a < s; a++) {
-            names.append(a == 0 ? "" : a == s - 1 ? " and " : ", ").append(describe(in[ib + a]));
-        }
-        throw new UnknownPriorityException("no priority between " + names + ", which overlap at "
-                + new Point3D(x, y, z));
-    }
-
+    /** Closed containment: whether a member whose bounds hold the point contains it. */
     @Override
     public boolean contains(double x, double y, double z, BasicForm on) {
-        for (Solid s : solids) {
-            if (s.contains(x, y, z, on)) {
+        for (int p = index.firstAt(x, y, z, true); p >= 0; p = index.nextAt(p, x, y, z, true)) {
+            if (solids[index.memberAt(p)].contains(x, y, z, on)) {
                 return true;
             }
         }
         return false;
     }
 
+    /** Strict containment: whether S at the point (no member left out) is not empty. */
     @Override
     public boolean strictlyContains(double x, double y, double z, BasicForm on) {
-        for (Solid s : solids) {
-            if (s.strictlyContains(x, y, z, on)) {
-                return true;
-            }
-        }
-        return false;
+        return firstInS(x, y, z, on, -1, false) != END;
     }
 
     /**
      * The index of the main member strictly containing the point: the one with priority
      * over every other member that strictly contains it; NaN (undefined) where none does.
+     * Only the members whose bounds hold the point are asked.
      *
      * @throws UnknownPriorityException when no member has priority over the others there
      */
     @Override
     public double refractiveIndex(Point3D p) {
         BasicForm on = BasicForm.formOf(p);
-        int[] in = new int[solids.length];
-        int c = 0;
-        for (int j = 0; j < solids.length; j++) {
-            if (solids[j].strictlyContains(p.getX(), p.getY(), p.getZ(), on)) {
-                in[c++] = j;
-            }
-        }
-        return c == 0 ? Double.NaN : solids[main(in, 0, c, p.getX(), p.getY(), p.getZ())].refractiveIndex(p);
+        double x = p.getX();
+        double y = p.getY();
+        double z = p.getZ();
+        int s = firstInS(x, y, z, on, -1, false);
+        return s == END ? Double.NaN : solids[mainOf(s, x, y, z, on, -1, false, true)].refractiveIndex(p);
     }
 
     @Override

@@ -496,4 +496,74 @@ class AggregateTest {
             assertEquals(1.0, pairs.get(1)[1], 0, "order " + order);
         }
     }
+
+    @Test
+    void pointQueriesAgreeWithAScanOfEveryMember() {
+        // Overlapping spheres and a few half-spaces, priorities on a random subset of the
+        // pairs: contains, strictlyContains and refractiveIndex go through the member index
+        // and must answer as a scan of every member does, error messages included.
+        Random rnd = new Random(13002);
+        int defined = 0;
+        int unknown = 0;
+        for (int scene = 0; scene < 20; scene++) {
+            List<Solid> members = new ArrayList<>();
+            int n = 4 + rnd.nextInt(40);
+            for (int i = 0; i < n; i++) {
+                if (rnd.nextInt(10) == 0) {
+                    members.add(new BasicSolid(tf(new Plane(new Point3D(0, 0, -2 - 2 * rnd.nextDouble()),
+                            TestGeometry.randomUnit(rnd))), new IsotropicVolume(1 + rnd.nextDouble()), "p" + i));
+                } else {
+                    members.add(ball(TestGeometry.randomPoint(rnd, 4), 0.3 + 1.5 * rnd.nextDouble(),
+                            1 + rnd.nextDouble(), "s" + i));
+                }
+            }
+            boolean[][] over = new boolean[n][n];
+            List<DirectedGraph.Edge<Solid>> edges = new ArrayList<>();
+            int[] rank = new int[n];
+            for (int i = 0; i < n; i++) {
+                rank[i] = rnd.nextInt(1000);
+            }
+            for (int a = 0; a < n; a++) {
+                for (int b = 0; b < n; b++) {
+                    if (rank[a] > rank[b] && (scene % 2 == 0 || rnd.nextInt(8) != 0)) {
+                        over[a][b] = true;
+                        edges.add(new DirectedGraph.Edge<>(members.get(a), members.get(b)));
+                    }
+                }
+            }
+            Aggregate agg = new Aggregate(members, new DirectedGraph<>(edges));
+            for (int k = 0; k < 400; k++) {
+                Point3D p = TestGeometry.randomPoint(rnd, 6);
+                assertEquals(members.stream().anyMatch(m -> m.contains(p)), agg.contains(p), "contains " + p);
+                List<Integer> in = new ArrayList<>();
+                for (int j = 0; j < n; j++) {
+                    if (members.get(j).strictlyContains(p)) {
+                        in.add(j);
+                    }
+                }
+                assertEquals(!in.isEmpty(), agg.strictlyContains(p), "strictlyContains " + p);
+                String expected;
+                try {
+                    expected = in.isEmpty() ? "NaN" : Double.toString(members.get(mainOf(in, over)).refractiveIndex(p));
+                } catch (UnknownPriorityException e) {
+                    StringBuilder names = new StringBuilder();
+                    for (int a = 0; a < in.size(); a++) {
+                        names.append(a == 0 ? "" : a == in.size() - 1 ? " and " : ", ").append("@")
+                                .append(members.get(in.get(a)).getLabel());
+                    }
+                    expected = "no priority between " + names + ", which overlap at " + p;
+                }
+                String actual;
+                try {
+                    actual = Double.toString(agg.refractiveIndex(p));
+                    defined += in.isEmpty() ? 0 : 1;
+                } catch (UnknownPriorityException e) {
+                    actual = e.getMessage();
+                    unknown++;
+                }
+                assertEquals(expected, actual, "refractiveIndex " + p);
+            }
+        }
+        assertTrue(defined > 500 && unknown > 50, defined + " defined, " + unknown + " unknown");
+    }
 }
