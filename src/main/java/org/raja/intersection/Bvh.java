@@ -6,15 +6,15 @@ import org.raja.shape.Bounds;
 /**
  * A bounding volume hierarchy over items with finite {@link Bounds}, built with the
  * surface area heuristic over binned centroids and stored in flat arrays (after Sunflow
- * and pbrt). Immutable and thread-safe; traversal state lives on the integer stack of the
- * caller's {@link IntersectionState}, so that a traversal allocates nothing:
+ * and pbrt). Immutable and thread-safe. A ray traversal keeps its stack in an {@code int[]}
+ * the caller owns (of {@link #cursorSize} ints), so that it allocates nothing:
  *
  * <pre>{@code
- * int cursor = bvh.open(state);
- * for (int item; (item = bvh.next(state, cursor, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, tMax)) >= 0; ) {
+ * int[] cursor = new int[bvh.cursorSize()]; // once, then reused
+ * bvh.open(cursor);
+ * for (int item; (item = bvh.next(cursor, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, tMax)) >= 0; ) {
  *     ... intersect item, maybe lower tMax ...
  * }
- * bvh.close(state, cursor);
  * }</pre>
  *
  * A point query needs no state at all: {@link #firstAt} and {@link #nextAt} walk the
@@ -28,7 +28,7 @@ public final class Bvh {
     private static final int BINS = 16;
     private static final int MAX_LEAF = 4;
     private static final double WIDEN = 1 + 2 * (3 * 0x1p-53 / (1 - 3 * 0x1p-53));
-    // Cursor layout on the integer stack: [sp, then the stack]. Entries >= 0 are nodes,
+    // Cursor layout: [sp, then the stack]. Entries >= 0 are nodes,
     // entries < 0 are items (-item - 1) of a leaf whose box the ray met.
     private static final int HEADER = 1;
 
@@ -106,26 +106,26 @@ public final class Bvh {
         return count.length;
     }
 
-    /**
-     * Starts a traversal along a ray.
-     *
-     * @param state the calling thread's scratch space
-     * @return the cursor, to pass to {@link #next} and {@link #close}
-     */
-    public int open(IntersectionState state) {
-        int base = state.pushInts(HEADER + depth + 2 + MAX_LEAF + 1);
-        int[] s = state.ints();
-        s[base] = 0;
-        if (items.length > 0) {
-            s[base + HEADER] = 0;
-            s[base] = 1;
-        }
-        return base;
+    /** @return the length of the {@code int[]} a ray traversal needs */
+    public int cursorSize() {
+        return HEADER + depth + 2 + MAX_LEAF + 1;
     }
 
     /**
-     * @param state the calling thread's scratch space
-     * @param cursor a value of {@link #open}
+     * Starts a traversal along a ray.
+     *
+     * @param cursor the caller's traversal stack, at least {@link #cursorSize} long
+     */
+    public void open(int[] cursor) {
+        cursor[0] = 0;
+        if (items.length > 0) {
+            cursor[HEADER] = 0;
+            cursor[0] = 1;
+        }
+    }
+
+    /**
+     * @param s the traversal stack passed to {@link #open}
      * @param ox ray origin x
      * @param oy ray origin y
      * @param oz ray origin z
@@ -135,9 +135,8 @@ public final class Bvh {
      * @param tMax the current bound on the distance
      * @return the next item whose box the ray meets before {@code tMax}, or -1 at the end
      */
-    public int next(IntersectionState state, int cursor, double ox, double oy, double oz, double ix, double iy,
-            double iz, double tMax) {
-        int[] s = state.ints();
+    public int next(int[] s, double ox, double oy, double oz, double ix, double iy, double iz, double tMax) {
+        final int cursor = 0;
         int sp = s[cursor];
         while (sp > 0) {
             int e = s[cursor + HEADER + --sp];
@@ -165,16 +164,6 @@ public final class Bvh {
         }
         s[cursor] = 0;
         return -1;
-    }
-
-    /**
-     * Ends a traversal.
-     *
-     * @param state the calling thread's scratch space
-     * @param cursor a value of {@link #open}
-     */
-    public void close(IntersectionState state, int cursor) {
-        state.releaseInts(cursor);
     }
 
     private boolean hits(int node, double ox, double oy, double oz, double ix, double iy, double iz, double tMax) {
@@ -212,52 +201,6 @@ public final class Bvh {
         tn = t0 > tn ? t0 : tn;
         tf = t1 < tf ? t1 : tf;
         return tn <= tf;
-    }
-
-    /**
-     * Pushes on the integer stack of {@code state} every item whose box holds a point.
-     * The items lie at {@code state.ints()[base .. base + count)}, with {@code base} the
-     * stack top before the call and {@code count} the value returned; release them with
-     * {@code state.releaseInts(base)}.
-     *
-     * @param state the calling thread's scratch space
-     * @param x point x
-     * @param y point y
-     * @param z point z
-     * @return the number of items pushed
-     */
-    public int itemsAt(IntersectionState state, double x, double y, double z) {
-        int base = state.pushInts(0);
-        if (items.length == 0) {
-            return 0;
-        }
-        int stack = state.pushInts(HEADER + depth + 2);
-        int found = 0;
-        int sp = 0;
-        state.ints()[stack + HEADER + sp++] = 0;
-        while (sp > 0) {
-            int e = state.ints()[stack + HEADER + --sp];
-            int o = 6 * e;
-            if (!(x >= box[o] && x <= box[o + 3] && y >= box[o + 1] && y <= box[o + 4] && z >= box[o + 2]
-                    && z <= box[o + 5])) {
-                continue;
-            }
-            if (count[e] > 0) {
-                for (int k = 0; k < count[e]; k++) {
-                    int slot = state.pushInts(1);
-                    state.ints()[slot] = items[first[e] + k];
-                    found++;
-                }
-            } else {
-                int[] s = state.ints();
-                s[stack + HEADER + sp++] = e + 1;
-                s[stack + HEADER + sp++] = first[e];
-            }
-        }
-        int[] s = state.ints();
-        System.arraycopy(s, stack + HEADER + depth + 2, s, base, found);
-        state.releaseInts(base + found);
-        return found;
     }
 
     /**

@@ -5,9 +5,11 @@ import org.raja.form.BasicForm;
 
 /**
  * Per-thread scratch space of phase one: a buffer of roots, a stack of candidate hits
- * (distance and form) for constructive geometry, and a stack of hit records for
- * aggregates. One instance per thread; not thread-safe; reused for every ray so that
- * the hot path allocates nothing once the buffers have grown.
+ * (distance and form) for constructive geometry, a stack of hit records for
+ * aggregates, and a stack of {@link MemberIndex.Traversal}s lent by
+ * {@link MemberIndex#open} and given back when closed. One instance per thread; not
+ * thread-safe; reused for every ray so that the hot path allocates nothing once the
+ * buffers have grown.
  */
 public final class IntersectionState {
     private double[] roots = new double[8];
@@ -16,8 +18,8 @@ public final class IntersectionState {
     private int candidates;
     private Hit[] hits = new Hit[16];
     private int hitTop;
-    private int[] ints = new int[32];
-    private int intTop;
+    private MemberIndex.Traversal[] traversals = new MemberIndex.Traversal[0];
+    private int openTraversals;
     private final CoincidentForms coincident = new CoincidentForms();
 
     /** Creates empty scratch space. */
@@ -223,32 +225,30 @@ public final class IntersectionState {
         hitTop = base;
     }
 
-    /**
-     * Reserves integers on the stack.
-     *
-     * @param n how many
-     * @return the index of the first
-     */
-    public int pushInts(int n) {
-        int base = intTop;
-        if (base + n > ints.length) {
-            ints = Arrays.copyOf(ints, Math.max(base + n, 2 * ints.length));
+    /** @return how many member traversals are open (0 between rays) */
+    public int openTraversals() {
+        return openTraversals;
+    }
+
+    /** Lends the traversal above the open ones, made on first use. */
+    MemberIndex.Traversal openTraversal() {
+        if (openTraversals == traversals.length) {
+            traversals = Arrays.copyOf(traversals, Math.max(4, 2 * traversals.length));
         }
-        intTop = base + n;
-        return base;
+        MemberIndex.Traversal t = traversals[openTraversals];
+        if (t == null) {
+            t = new MemberIndex.Traversal(this);
+            traversals[openTraversals] = t;
+        }
+        openTraversals++;
+        return t;
     }
 
-    /** @return the integer stack (valid between {@link #pushInts} and {@link #releaseInts}) */
-    public int[] ints() {
-        return ints;
-    }
-
-    /**
-     * Releases the integers from {@code base} upwards.
-     *
-     * @param base a value returned by {@link #pushInts}
-     */
-    public void releaseInts(int base) {
-        intTop = base;
+    /** Takes back the innermost open traversal. */
+    void closeTraversal(MemberIndex.Traversal t) {
+        if (openTraversals == 0 || traversals[openTraversals - 1] != t) {
+            throw new IllegalStateException("member traversal closed while one opened after it is still open");
+        }
+        openTraversals--;
     }
 }

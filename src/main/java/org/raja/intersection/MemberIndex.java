@@ -9,9 +9,30 @@ import org.raja.shape.Bounds;
  * textured forms of a union): members with finite bounds go in a {@link Bvh}; unbounded
  * ones (planes, infinite cylinders and cones, complements) are kept on the side and always
  * visited. Members with empty bounds hold nothing and are never visited. Immutable and
- * thread-safe. Iteration along a ray keeps its state on the caller's
- * {@link IntersectionState}; a point query needs none: the position returned by
- * {@link #firstAt} and {@link #nextAt} is the whole iteration, so queries nest freely.
+ * thread-safe.
+ *
+ * <p>Two queries, both allocation-free once warm:
+ * <ul>
+ * <li>along a ray, through a {@link Traversal} borrowed from the calling thread's
+ *     {@link IntersectionState} and closed once, by try-with-resources:
+ * <pre>{@code
+ * try (MemberIndex.Traversal t = index.open(state, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz)) {
+ *     for (int m; (m = t.next(tMax)) >= 0; ) {
+ *         ... intersect member m, maybe lower tMax ...
+ *     }
+ * }
+ * }</pre>
+ * </li>
+ * <li>at a point, with no scratch state at all: the position returned by {@link #firstAt}
+ *     and {@link #nextAt} is the whole iteration, so queries nest freely:
+ * <pre>{@code
+ * for (int p = index.firstAt(x, y, z, true); p >= 0; p = index.nextAt(p, x, y, z, true)) {
+ *     int m = index.memberAt(p);
+ *     ...
+ * }
+ * }</pre>
+ * </li>
+ * </ul>
  */
 public final class MemberIndex {
     private final int[] unbounded;
@@ -71,45 +92,24 @@ public final class MemberIndex {
     }
 
     /**
-     * Opens an iteration over the members a ray may meet: the unbounded ones first, then
+     * Opens a traversal of the members a ray may meet: the unbounded ones first, then
      * those of the hierarchy, nearest boxes first.
      *
-     * @param state the calling thread's scratch space
-     * @return the cursor, to release with {@code state.releaseInts(cursor)}
-     */
-    public int open(IntersectionState state) {
-        int c = state.pushInts(1);
-        state.ints()[c] = 0;
-        if (bvh != null) {
-            bvh.open(state); // at c + 1
-        }
-        return c;
-    }
-
-    /**
-     * @param state the calling thread's scratch space
-     * @param c a cursor of {@link #open}
+     * @param state the calling thread's scratch space, which lends the traversal
      * @param ox ray origin x
      * @param oy ray origin y
      * @param oz ray origin z
      * @param ix inverse direction x
      * @param iy inverse direction y
      * @param iz inverse direction z
-     * @param limit the current bound on the distance
-     * @return the next member, or -1 at the end
+     * @return the traversal, to close once (try-with-resources) before the traversals
+     *         opened before it
      */
-    public int next(IntersectionState state, int c, double ox, double oy, double oz, double ix, double iy,
-            double iz, double limit) {
-        int u = state.ints()[c];
-        if (u < unbounded.length) {
-            state.ints()[c] = u + 1;
-            return unbounded[u];
-        }
-        if (bvh == null) {
-            return -1;
-        }
-        int item = bvh.next(state, c + 1, ox, oy, oz, ix, iy, iz, limit);
-        return item < 0 ? -1 : bvhMember[item];
+    public Traversal open(IntersectionState state, double ox, double oy, double oz, double ix, double iy,
+            double iz) {
+        Traversal t = state.openTraversal();
+        t.start(this, ox, oy, oz, ix, iy, iz);
+        return t;
     }
 
     /**
@@ -167,5 +167,90 @@ public final class MemberIndex {
     private int bvhFirstAt(double x, double y, double z) {
         int first = bvh == null ? -1 : bvh.firstAt(x, y, z);
         return first < 0 ? -1 : unbounded.length + first;
+    }
+
+    /**
+     * A traversal of the members a ray may meet, opened by {@link MemberIndex#open}. Each
+     * {@link IntersectionState} keeps a stack of them, reused from ray to ray: a traversal
+     * opened while another is open (a member that is itself an aggregate or a union) is
+     * the next one on that stack. Closing is checked: closing a traversal twice, or before
+     * one opened after it, throws {@link IllegalStateException}, and so does asking a
+     * closed traversal for a member.
+     */
+    public static final class Traversal implements AutoCloseable {
+        private final IntersectionState owner;
+        private MemberIndex index;
+        private int[] cursor = new int[0];
+        private int nextUnbounded;
+        private double ox;
+        private double oy;
+        private double oz;
+        private double ix;
+        private double iy;
+        private double iz;
+
+        Traversal(IntersectionState owner) {
+            this.owner = owner;
+        }
+
+        private void start(MemberIndex index, double ox, double oy, double oz, double ix, double iy, double iz) {
+            this.index = index;
+            this.ox = ox;
+            this.oy = oy;
+            this.oz = oz;
+            this.ix = ix;
+            this.iy = iy;
+            this.iz = iz;
+            nextUnbounded = 0;
+            Bvh bvh = index.bvh;
+            if (bvh != null) {
+                if (cursor.length < bvh.cursorSize()) {
+                    cursor = new int[bvh.cursorSize()];
+                }
+                bvh.open(cursor);
+            }
+        }
+
+        /** @return whether the traversal is open */
+        boolean isOpen() {
+            return index != null;
+        }
+
+        /**
+         * @param limit the current bound on the distance
+         * @return the next member, or -1 at the end
+         * @throws IllegalStateException when the traversal is closed
+         */
+        public int next(double limit) {
+            MemberIndex x = index;
+            if (x == null) {
+                throw new IllegalStateException("member traversal used after it was closed");
+            }
+            int u = nextUnbounded;
+            if (u < x.unbounded.length) {
+                nextUnbounded = u + 1;
+                return x.unbounded[u];
+            }
+            if (x.bvh == null) {
+                return -1;
+            }
+            int item = x.bvh.next(cursor, ox, oy, oz, ix, iy, iz, limit);
+            return item < 0 ? -1 : x.bvhMember[item];
+        }
+
+        /**
+         * Gives the traversal back to its state.
+         *
+         * @throws IllegalStateException when it is already closed, or a traversal opened
+         *         after it is still open
+         */
+        @Override
+        public void close() {
+            if (index == null) {
+                throw new IllegalStateException("member traversal closed twice");
+            }
+            owner.closeTraversal(this);
+            index = null;
+        }
     }
 }

@@ -162,10 +162,9 @@ public final class Aggregate implements Solid {
         Vector3D d = ray.getDirection();
         best.setMember(-1);
         double limit = tMax;
-        int c = index.open(state);
-        try {
-            for (int m; (m = index.next(state, c, o.getX(), o.getY(), o.getZ(), 1 / d.getX(), 1 / d.getY(),
-                    1 / d.getZ(), limit)) >= 0;) {
+        try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
+                1 / d.getY(), 1 / d.getZ())) {
+            for (int m; (m = members.next(limit)) >= 0;) {
                 if (solids[m].nearestHit(ray, limit, state, tmp)) {
                     if (best.getMember() < 0 || tmp.getT() < best.getT()
                             || (tmp.getT() == best.getT() && tieWins(m, best.getMember()))) {
@@ -176,8 +175,6 @@ public final class Aggregate implements Solid {
                     limit = Math.nextUp(best.getT());
                 }
             }
-        } finally {
-            state.releaseInts(c);
         }
         return best.getMember() >= 0;
     }
@@ -373,10 +370,9 @@ public final class Aggregate implements Solid {
     private void collectHitsBefore(Ray ray, double limit, IntersectionState state, int main) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
-        int c = index.open(state);
-        try {
-            for (int m; (m = index.next(state, c, o.getX(), o.getY(), o.getZ(), 1 / d.getX(), 1 / d.getY(),
-                    1 / d.getZ(), limit)) >= 0;) {
+        try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
+                1 / d.getY(), 1 / d.getZ())) {
+            for (int m; (m = members.next(limit)) >= 0;) {
                 if (m == main) {
                     continue;
                 }
@@ -388,8 +384,6 @@ public final class Aggregate implements Solid {
                     state.releaseHits(slot);
                 }
             }
-        } finally {
-            state.releaseInts(c);
         }
     }
 
@@ -430,10 +424,9 @@ public final class Aggregate implements Solid {
         Hit h = state.hit(hb);
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
-        int c = index.open(state);
-        try {
-            for (int m; (m = index.next(state, c, o.getX(), o.getY(), o.getZ(), 1 / d.getX(), 1 / d.getY(),
-                    1 / d.getZ(), tMax)) >= 0;) {
+        try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
+                1 / d.getY(), 1 / d.getZ())) {
+            for (int m; (m = members.next(tMax)) >= 0;) {
                 if (!solids[m].nearestHit(ray, tMax, state, h)) {
                     continue;
                 }
@@ -447,7 +440,6 @@ public final class Aggregate implements Solid {
                 undecided = true;
             }
         } finally {
-            state.releaseInts(c);
             state.releaseHits(hb);
         }
         return undecided && nearestHit(ray, tMax, state, scratch);

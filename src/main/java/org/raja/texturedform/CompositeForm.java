@@ -151,13 +151,10 @@ public abstract class CompositeForm implements TexturedForm {
         double ix = 1 / d.getX();
         double iy = 1 / d.getY();
         double iz = 1 / d.getZ();
-        int c = index.open(state);
-        try {
-            for (int m; (m = index.next(state, c, o.getX(), o.getY(), o.getZ(), ix, iy, iz, tMax)) >= 0;) {
+        try (MemberIndex.Traversal t = index.open(state, o.getX(), o.getY(), o.getZ(), ix, iy, iz)) {
+            for (int m; (m = t.next(tMax)) >= 0;) {
                 members[m].collectCandidates(ray, tMax, state);
             }
-        } finally {
-            state.releaseInts(c);
         }
     }
 }

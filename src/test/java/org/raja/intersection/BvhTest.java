@@ -55,7 +55,7 @@ class BvhTest {
             Bounds[] boxes = randomBoxes(rnd, n);
             Bvh bvh = new Bvh(boxes);
             assertEquals(n, bvh.size());
-            IntersectionState state = new IntersectionState();
+            int[] cursor = new int[bvh.cursorSize()];
             for (int r = 0; r < 30; r++) {
                 double[] o = {30 * rnd.nextDouble() - 15, 30 * rnd.nextDouble() - 15, 30 * rnd.nextDouble() - 15};
                 Vector3D u = TestGeometry.randomUnit(rnd);
@@ -64,15 +64,12 @@ class BvhTest {
                     d[rnd.nextInt(3)] = 0; // axis-parallel rays: infinite inverses
                 }
                 double tMax = r % 2 == 0 ? Double.POSITIVE_INFINITY : 30 * rnd.nextDouble();
-                int top = state.pushInts(0);
-                int cursor = bvh.open(state);
+                bvh.open(cursor);
                 Set<Integer> seen = new HashSet<>();
-                for (int item; (item = bvh.next(state, cursor, o[0], o[1], o[2], 1 / d[0], 1 / d[1], 1 / d[2], tMax)) >= 0;) {
+                for (int item; (item = bvh.next(cursor, o[0], o[1], o[2], 1 / d[0], 1 / d[1], 1 / d[2], tMax)) >= 0;) {
                     assertTrue(seen.add(item), "an item returned twice");
                     assertTrue(item >= 0 && item < n);
                 }
-                bvh.close(state, cursor);
-                assertEquals(top, state.pushInts(0), "the traversal leaves the stack as it found it");
                 for (int i = 0; i < n; i++) {
                     double[] s = slab(boxes[i], o, d);
                     if (s != null && s[0] < tMax && s[1] - s[0] > 1e-9) {
@@ -90,20 +87,19 @@ class BvhTest {
         for (int trial = 0; trial < 200; trial++) {
             Bounds[] boxes = randomBoxes(rnd, 1 + rnd.nextInt(200));
             Bvh bvh = new Bvh(boxes);
-            IntersectionState state = new IntersectionState();
+            int[] cursor = new int[bvh.cursorSize()];
             double[] o = {30 * rnd.nextDouble() - 15, 30 * rnd.nextDouble() - 15, 30 * rnd.nextDouble() - 15};
             Vector3D u = TestGeometry.randomUnit(rnd);
             double[] d = {u.getX(), u.getY(), u.getZ()};
             // as the Aggregate does: lower the bound to the nearest entry found so far
             double limit = Double.POSITIVE_INFINITY;
-            int cursor = bvh.open(state);
-            for (int item; (item = bvh.next(state, cursor, o[0], o[1], o[2], 1 / d[0], 1 / d[1], 1 / d[2], limit)) >= 0;) {
+            bvh.open(cursor);
+            for (int item; (item = bvh.next(cursor, o[0], o[1], o[2], 1 / d[0], 1 / d[1], 1 / d[2], limit)) >= 0;) {
                 double[] s = slab(boxes[item], o, d);
                 if (s != null && s[0] < limit) {
                     limit = s[0];
                 }
             }
-            bvh.close(state, cursor);
             double nearest = Double.POSITIVE_INFINITY;
             for (Bounds b : boxes) {
                 double[] s = slab(b, o, d);
@@ -122,7 +118,6 @@ class BvhTest {
             int n = 1 + rnd.nextInt(trial % 2 == 0 ? 300 : 10);
             Bounds[] boxes = randomBoxes(rnd, n);
             Bvh bvh = new Bvh(boxes);
-            IntersectionState state = new IntersectionState();
             for (int k = 0; k < 50; k++) {
                 double x;
                 double y;
@@ -137,13 +132,12 @@ class BvhTest {
                     y = 24 * rnd.nextDouble() - 12;
                     z = 24 * rnd.nextDouble() - 12;
                 }
-                int base = state.pushInts(0);
-                int found = bvh.itemsAt(state, x, y, z);
+                int found = 0;
                 Set<Integer> got = new HashSet<>();
-                for (int i = 0; i < found; i++) {
-                    got.add(state.ints()[base + i]);
+                for (int p = bvh.firstAt(x, y, z); p >= 0; p = bvh.nextAt(p, x, y, z)) {
+                    got.add(bvh.itemAt(p));
+                    found++;
                 }
-                state.releaseInts(base);
                 assertEquals(found, got.size(), "no duplicates");
                 for (int i = 0; i < n; i++) {
                     if (boxes[i].contains(x, y, z)) {
@@ -169,18 +163,23 @@ class BvhTest {
             boxes[i] = Bounds.ofBall(1, 2, 3, 0.5);
         }
         Bvh bvh = new Bvh(boxes);
-        IntersectionState state = new IntersectionState();
-        int cursor = bvh.open(state);
+        int[] cursor = new int[bvh.cursorSize()];
+        bvh.open(cursor);
         Set<Integer> seen = new HashSet<>();
-        for (int item; (item = bvh.next(state, cursor, -5, 2, 3, 1, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
+        for (int item; (item = bvh.next(cursor, -5, 2, 3, 1, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
                 Double.POSITIVE_INFINITY)) >= 0;) {
             seen.add(item);
         }
-        bvh.close(state, cursor);
         assertEquals(100, seen.size());
-        int base = state.pushInts(0);
-        assertEquals(100, bvh.itemsAt(state, 1, 2, 3));
-        state.releaseInts(base);
-        assertEquals(0, bvh.itemsAt(state, 5, 2, 3));
+        assertEquals(100, countAt(bvh, 1, 2, 3));
+        assertEquals(0, countAt(bvh, 5, 2, 3));
+    }
+
+    private static int countAt(Bvh bvh, double x, double y, double z) {
+        int n = 0;
+        for (int p = bvh.firstAt(x, y, z); p >= 0; p = bvh.nextAt(p, x, y, z)) {
+            n++;
+        }
+        return n;
     }
 }

@@ -1,6 +1,7 @@
 package org.raja.intersection;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
@@ -102,6 +103,53 @@ class MemberIndexTest {
         }
         MemberIndex none = new MemberIndex(new Bounds[] {Bounds.EMPTY});
         assertEquals(List.of(), at(none, 0, 0, 0, true));
+    }
+
+    @Test
+    void traversalVisitsTheUnboundedMembersThenTheHierarchyAndIsClosedOnce() {
+        MemberIndex index = new MemberIndex(new Bounds[] {Bounds.ofBall(0, 0, 0, 1), Bounds.INFINITE,
+            Bounds.ofBall(5, 0, 0, 1), Bounds.EMPTY});
+        IntersectionState state = new IntersectionState();
+        List<Integer> seen = new ArrayList<>();
+        MemberIndex.Traversal kept;
+        try (MemberIndex.Traversal t = index.open(state, -10, 0, 0, 1, Double.POSITIVE_INFINITY,
+                Double.POSITIVE_INFINITY)) {
+            assertEquals(1, state.openTraversals());
+            for (int m; (m = t.next(Double.POSITIVE_INFINITY)) >= 0;) {
+                seen.add(m);
+            }
+            assertEquals(-1, t.next(Double.POSITIVE_INFINITY), "the end stays the end");
+            kept = t;
+        }
+        assertEquals(List.of(1, 0, 2), seen, "unbounded first, then the nearest box first");
+        assertEquals(0, state.openTraversals());
+        assertThrows(IllegalStateException.class, kept::close, "closed twice");
+        assertThrows(IllegalStateException.class, () -> kept.next(1), "used after closing");
+        assertEquals(0, state.openTraversals());
+    }
+
+    @Test
+    void nestedTraversalsAreIndependentAndClosedInOrder() {
+        MemberIndex outer = new MemberIndex(new Bounds[] {Bounds.ofBall(0, 0, 0, 1), Bounds.ofBall(3, 0, 0, 1)});
+        MemberIndex inner = new MemberIndex(new Bounds[] {Bounds.INFINITE, Bounds.ofBall(1, 0, 0, 1)});
+        IntersectionState state = new IntersectionState();
+        List<String> seen = new ArrayList<>();
+        double inf = Double.POSITIVE_INFINITY;
+        try (MemberIndex.Traversal a = outer.open(state, -10, 0, 0, 1, inf, inf)) {
+            for (int m; (m = a.next(inf)) >= 0;) {
+                try (MemberIndex.Traversal b = inner.open(state, -10, 0, 0, 1, inf, inf)) {
+                    assertEquals(2, state.openTraversals());
+                    for (int k; (k = b.next(inf)) >= 0;) {
+                        seen.add(m + "." + k);
+                    }
+                }
+            }
+            MemberIndex.Traversal leaked = inner.open(state, -10, 0, 0, 1, inf, inf);
+            assertThrows(IllegalStateException.class, a::close, "closing before an inner traversal");
+            leaked.close();
+        }
+        assertEquals(List.of("0.0", "0.1", "1.0", "1.1"), seen);
+        assertEquals(0, state.openTraversals());
     }
 
     @Test

@@ -443,10 +443,9 @@ class AggregateTest {
                 for (int step = 0; step < 12; step++) {
                     Hit expected = reference(m, over, ray, Double.POSITIVE_INFINITY);
                     Hit actual = new Hit();
-                    int ints = state.pushInts(0);
                     int hitsTop = state.hitTop();
                     boolean found = agg.nearestHit(ray, Double.POSITIVE_INFINITY, state, actual);
-                    assertEquals(ints, state.pushInts(0), "the integer stack is released");
+                    assertEquals(0, state.openTraversals(), "the member traversals are closed");
                     assertEquals(hitsTop, state.hitTop(), "the hit stack is released");
                     assertEquals(expected != null, found, "scene " + scene + " ray " + r + " step " + step);
                     double limit = 0.5 + 10 * rnd.nextDouble();
