@@ -152,6 +152,12 @@ public final class Bvh {
         state.releaseInts(cursor);
     }
 
+    /**
+     * The slab test of a node's box: the parameter interval of the ray within each axis's
+     * slab, intersected over the three axes. The three axes are unrolled on purpose (the
+     * blocks repeat but for the axis): this is the innermost loop of every traversal, and
+     * the unrolled form keeps it free of array indexing by axis and of calls.
+     */
     private boolean hits(int node, double ox, double oy, double oz, double ix, double iy, double iz, double tMax) {
         int o = 6 * node;
         double tn = 0;
