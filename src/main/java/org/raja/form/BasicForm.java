@@ -132,12 +132,14 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      * order, at most {@link #maxRoots()} of them; roots with {@code t <= 0} may be left in,
      * {@link #intersections} keeps only {@code 0 < t < tMax}.
      *
-     * <p>The default is the exact acne correction of the package documentation: the roots of
+     * <p>The default passes the ray's coordinates to
+     * {@link #rootsFromOwnSurface(double, double, double, double, double, double, double, double[])},
+     * whose default is the exact acne correction of the package documentation: the roots of
      * {@link #roots}, less every root {@code t > 0} whose outer normal faces the same way as
      * the normal at the start ({@code ray.getOriginDot() * normalDot(candidate) > 0}). It is
      * exact for forms that a line crosses at most twice, with opposite orientations (planes
-     * and quadrics). A form that a line may cross more often overrides this method, since a
-     * genuine crossing further along may face the same way as the start:
+     * and quadrics). A form that a line may cross more often overrides this method or that
+     * one, since a genuine crossing further along may face the same way as the start:
      * {@link Torus} removes the start by deflating its quartic instead.
      *
      * @param ray a ray whose origin lies on this form
@@ -147,14 +149,30 @@ public abstract class BasicForm implements Form, Surface, FormSet {
     protected int rootsFromOwnSurface(Ray ray, double[] out) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
-        double ox = o.getX();
-        double oy = o.getY();
-        double oz = o.getZ();
-        double dx = d.getX();
-        double dy = d.getY();
-        double dz = d.getZ();
+        return rootsFromOwnSurface(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(), ray.getOriginDot(),
+                out);
+    }
+
+    /**
+     * {@link #rootsFromOwnSurface(Ray, double[])} on primitive coordinates, which that method
+     * calls with the ray's origin, direction and {@link Ray#getOriginDot() origin dot}. The
+     * default is the acne correction described there: the roots of {@link #roots}, less
+     * every root {@code t > 0} with {@code originDot * normalDot(candidate) > 0}.
+     *
+     * @param ox origin x, a point of this form
+     * @param oy origin y
+     * @param oz origin z
+     * @param dx unit direction x
+     * @param dy unit direction y
+     * @param dz unit direction z
+     * @param originDot the dot product of the outer normal at the origin with the direction,
+     *        as {@link Ray#getOriginDot()} gives it
+     * @param out a buffer of length at least {@link #maxRoots()}
+     * @return the number of roots written to {@code out}
+     */
+    protected int rootsFromOwnSurface(double ox, double oy, double oz, double dx, double dy, double dz,
+            double originDot, double[] out) {
         int n = roots(ox, oy, oz, dx, dy, dz, out);
-        double originDot = ray.getOriginDot();
         int k = 0;
         for (int i = 0; i < n; i++) {
             double t = out[i];

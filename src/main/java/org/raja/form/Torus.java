@@ -1,7 +1,6 @@
 package org.raja.form;
 
 import org.raja.Point3D;
-import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.math.QuarticSolver;
 import org.raja.shape.Bounds;
@@ -29,7 +28,8 @@ import org.raja.shape.Bounds;
  * <p><b>Acne.</b> A line may cross a torus four times, and a crossing further along may face
  * the same way as the one a ray starts from (leave the tube, cross the hole, enter and leave
  * the other side): the orientation rule of {@link BasicForm} alone would drop that last
- * crossing. A ray starting on this torus ({@link #rootsFromOwnSurface}) therefore solves the
+ * crossing. A ray starting on this torus ({@link #rootsFromOwnSurface(double, double, double, double, double,
+ * double, double, double[])}) therefore solves the
  * quartic from its own origin, where t = 0 is a root: the constant coefficient is set to
  * zero and the quartic divided by t, and the remaining cubic gives the other crossings, so
  * the start is removed exactly whatever the orientations. The orientation rule is then
@@ -188,23 +188,7 @@ public final class Torus extends BasicForm {
         if (!(g <= reach * reach)) {
             return 0; // the line passes outside the bounding sphere (or is not finite)
         }
-        double h0 = qx * ax + qy * ay + qz * az;
-        double px = qx - h0 * ax;
-        double py = qy - h0 * ay;
-        double pz = qz - h0 * az;
-        double rho = Math.sqrt(px * px + py * py + pz * pz);
-        double da = dx * ax + dy * ay + dz * az;
-        double ux = dx - da * ax;
-        double uy = dy - da * ay;
-        double uz = dz - da * az;
-        double dp2 = ux * ux + uy * uy + uz * uz;
-        double phi0 = phi(rho, h0);
-        // The depressed quartic y⁴ + p y² + q y + r (q ⟂ d, |d| = 1), with r = φψ at y = 0.
-        double p = 2 * (g + k) - 4 * dp2;
-        double q = 8 * h0 * da;
-        double r = phi0 * (phi0 + 4 * rho);
-        int n = solver.solveQuartic(0, p, q, r, out);
-        polish(px, py, pz, h0, ux, uy, uz, da, out, n, false);
+        int n = crossings(qx, qy, qz, dx, dy, dz, g, false, out);
         for (int i = 0; i < n; i++) {
             out[i] = t0 + out[i] * majorRadius;
         }
@@ -217,51 +201,15 @@ public final class Torus extends BasicForm {
      * gives the other crossings. See the class documentation.
      */
     @Override
-    protected int rootsFromOwnSurface(Ray ray, double[] out) {
-        Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
-        double ox = o.getX();
-        double oy = o.getY();
-        double oz = o.getZ();
-        double dx = d.getX();
-        double dy = d.getY();
-        double dz = d.getZ();
+    protected int rootsFromOwnSurface(double ox, double oy, double oz, double dx, double dy, double dz,
+            double originDot, double[] out) {
         double qx = (ox - cx) / majorRadius;
         double qy = (oy - cy) / majorRadius;
         double qz = (oz - cz) / majorRadius;
         double g = qx * qx + qy * qy + qz * qz;
-        double bq = qx * dx + qy * dy + qz * dz;
-        double h0 = qx * ax + qy * ay + qz * az;
-        double px = qx - h0 * ax;
-        double py = qy - h0 * ay;
-        double pz = qz - h0 * az;
-        double rho = Math.sqrt(px * px + py * py + pz * pz);
-        double da = dx * ax + dy * ay + dz * az;
-        double ux = dx - da * ax;
-        double uy = dy - da * ay;
-        double uz = dz - da * az;
-        double dp2 = ux * ux + uy * uy + uz * uz;
-        if (!(rho > 0) || !Double.isFinite(g)) {
-            return 0; // not a point of a ring torus
-        }
-        // f(y) = (y² + 2 bq y + g + k)² - 4 |p + y u|² = y (y³ + c3 y² + c2 y + c1) when f(0) = 0;
-        // c1 = f'(0) = φ'(0) ψ(0), from the factors, exact in sign with the start's normal.
-        double c3 = 4 * bq;
-        double c2 = 4 * bq * bq + 2 * (g + k) - 4 * dp2;
-        double dphi = 2 * (rho - 1) * ((px * ux + py * uy + pz * uz) / rho) + 2 * h0 * da;
-        double c1 = dphi * (g + k + 2 * rho);
-        int n = solver.solveCubic(c3, c2, c1, out);
-        // Keep the roots ahead, polished on φ without crossing the removed root at 0.
-        int m = 0;
-        for (int i = 0; i < n; i++) {
-            if (out[i] > 0) {
-                out[m++] = out[i];
-            }
-        }
-        polish(px, py, pz, h0, ux, uy, uz, da, out, m, true);
+        int m = crossings(qx, qy, qz, dx, dy, dz, g, true, out);
         int kept = 0;
         boolean first = true;
-        double originDot = ray.getOriginDot();
         for (int i = 0; i < m; i++) {
             double t = out[i] * majorRadius;
             if (!(t > 0)) {
@@ -276,6 +224,61 @@ public final class Torus extends BasicForm {
             out[kept++] = t;
         }
         return kept;
+    }
+
+    /**
+     * The polished crossings y (in units of R, ascending) of the line {@code q + y d} with
+     * this torus, for {@code q} the origin relative to the centre in units of R and d a unit
+     * direction. From a general origin the depressed quartic is solved, q being the point
+     * of the line nearest the centre. From an origin on the torus ({@code fromOwnSurface})
+     * the quartic is deflated by its root y = 0 and only the roots y &gt; 0 of the cubic
+     * left are kept; none when the origin is no point of a ring torus.
+     *
+     * @param g {@code |q|²}
+     * @return the number of roots written to {@code out}
+     */
+    private int crossings(double qx, double qy, double qz, double dx, double dy, double dz, double g,
+            boolean fromOwnSurface, double[] out) {
+        double h0 = qx * ax + qy * ay + qz * az;
+        double px = qx - h0 * ax;
+        double py = qy - h0 * ay;
+        double pz = qz - h0 * az;
+        double rho = Math.sqrt(px * px + py * py + pz * pz);
+        double da = dx * ax + dy * ay + dz * az;
+        double ux = dx - da * ax;
+        double uy = dy - da * ay;
+        double uz = dz - da * az;
+        double dp2 = ux * ux + uy * uy + uz * uz;
+        int n;
+        if (fromOwnSurface) {
+            if (!(rho > 0) || !Double.isFinite(g)) {
+                return 0; // not a point of a ring torus
+            }
+            double bq = qx * dx + qy * dy + qz * dz;
+            // f(y) = (y² + 2 bq y + g + k)² - 4 |p + y u|² = y (y³ + c3 y² + c2 y + c1) when f(0) = 0;
+            // c1 = f'(0) = φ'(0) ψ(0), from the factors, exact in sign with the start's normal.
+            double c3 = 4 * bq;
+            double c2 = 4 * bq * bq + 2 * (g + k) - 4 * dp2;
+            double dphi = 2 * (rho - 1) * ((px * ux + py * uy + pz * uz) / rho) + 2 * h0 * da;
+            double c1 = dphi * (g + k + 2 * rho);
+            int found = solver.solveCubic(c3, c2, c1, out);
+            // Keep the roots ahead, polished on φ without crossing the removed root at 0.
+            n = 0;
+            for (int i = 0; i < found; i++) {
+                if (out[i] > 0) {
+                    out[n++] = out[i];
+                }
+            }
+        } else {
+            double phi0 = phi(rho, h0);
+            // The depressed quartic y⁴ + p y² + q y + r (q ⟂ d, |d| = 1), with r = φψ at y = 0.
+            double p = 2 * (g + k) - 4 * dp2;
+            double q = 8 * h0 * da;
+            double r = phi0 * (phi0 + 4 * rho);
+            n = solver.solveQuartic(0, p, q, r, out);
+        }
+        polish(px, py, pz, h0, ux, uy, uz, da, out, n, fromOwnSurface);
+        return n;
     }
 
     /** {@code (ρ - 1)² + h² - r²}, the factor φ of the quartic, in units of R. */
