@@ -2,7 +2,6 @@ package org.raja.form;
 
 import org.raja.Point3D;
 import org.raja.Vector3D;
-import org.raja.math.Quadratic;
 import org.raja.shape.Bounds;
 
 /**
@@ -88,13 +87,7 @@ public final class Cylinder extends BasicForm {
         py /= len;
         pz /= len;
         // In the plane perpendicular to the axis: a circle, a line of unit direction p.
-        double b = fx * px + fy * py + fz * pz;
-        double qx = fx - b * px;
-        double qy = fy - b * py;
-        double qz = fz - b * pz;
-        double disc = radius * radius - (qx * qx + qy * qy + qz * qz);
-        double c = fx * fx + fy * fy + fz * fz - radius * radius;
-        return Quadratic.monic(b, c, disc, len, out);
+        return Quadrics.ballRoots(fx, fy, fz, px, py, pz, radius, len, out);
     }
 
     @Override

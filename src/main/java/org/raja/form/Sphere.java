@@ -2,7 +2,6 @@ package org.raja.form;
 
 import org.raja.Point3D;
 import org.raja.Vector3D;
-import org.raja.math.Quadratic;
 import org.raja.shape.Bounds;
 
 /** The ball {@code |p - center| <= radius}; outer normal {@code (p - c)/|p - c|}. */
@@ -44,17 +43,7 @@ public final class Sphere extends BasicForm {
 
     @Override
     public int roots(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
-        double fx = ox - cx;
-        double fy = oy - cy;
-        double fz = oz - cz;
-        double b = fx * dx + fy * dy + fz * dz;
-        // Discriminant from the perpendicular distance to the centre (Haines et al., 2019).
-        double px = fx - b * dx;
-        double py = fy - b * dy;
-        double pz = fz - b * dz;
-        double disc = radius * radius - (px * px + py * py + pz * pz);
-        double c = fx * fx + fy * fy + fz * fz - radius * radius;
-        return Quadratic.monic(b, c, disc, 1, out);
+        return Quadrics.ballRoots(ox - cx, oy - cy, oz - cz, dx, dy, dz, radius, 1, out);
     }
 
     @Override
