@@ -1,15 +1,12 @@
 package org.raja.solid;
 
 import org.raja.LightRay;
-import org.raja.Point3D;
 import org.raja.Ray;
-import org.raja.form.BasicForm;
-import org.raja.form.FormSet;
+import org.raja.form.FormAwareShape;
 import org.raja.geometry.SolidLocalGeometry;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
-import org.raja.shape.Shape3D;
 import org.raja.volume.Volume;
 
 /**
@@ -17,7 +14,7 @@ import org.raja.volume.Volume;
  * volume. The methods taking an {@link IntersectionState} are the tracer's allocation-free
  * first phase.
  */
-public interface Solid extends Shape3D, Volume {
+public interface Solid extends FormAwareShape, Volume {
 
     /**
      * Phase one: the nearest resolved hit with {@code 0 < t < tMax}.
@@ -30,24 +27,6 @@ public interface Solid extends Shape3D, Volume {
      * @throws UnknownPriorityException when overlapping members have no stated priority
      */
     boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out);
-
-    /**
-     * @param x point x
-     * @param y point y
-     * @param z point z
-     * @param on the basic form the point lies on, or null
-     * @return membership of the closed region
-     */
-    boolean contains(double x, double y, double z, FormSet on);
-
-    /**
-     * @param x point x
-     * @param y point y
-     * @param z point z
-     * @param on the basic form the point lies on, or null
-     * @return membership of the interior
-     */
-    boolean strictlyContains(double x, double y, double z, FormSet on);
 
     /** @return an axis-aligned box holding the solid ({@link Bounds#INFINITE} when unbounded) */
     Bounds bounds();
@@ -94,15 +73,5 @@ public interface Solid extends Shape3D, Volume {
     @Override
     default boolean intersects(LightRay ray) {
         return anyHit(ray, ray.getDistance(), new IntersectionState(), new Hit());
-    }
-
-    @Override
-    default boolean contains(Point3D p) {
-        return contains(p.getX(), p.getY(), p.getZ(), BasicForm.formOf(p));
-    }
-
-    @Override
-    default boolean strictlyContains(Point3D p) {
-        return strictlyContains(p.getX(), p.getY(), p.getZ(), BasicForm.formOf(p));
     }
 }

@@ -1,22 +1,20 @@
 package org.raja.texturedform;
 
 import org.raja.LightRay;
-import org.raja.Point3D;
 import org.raja.Ray;
-import org.raja.form.BasicForm;
+import org.raja.form.FormAwareShape;
 import org.raja.form.FormSet;
 import org.raja.geometry.TexturedLocalGeometry;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
-import org.raja.shape.Shape3D;
 
 /**
  * A shape whose boundary carries textures: the intersection gives a
  * {@link TexturedLocalGeometry}. The methods taking an {@link IntersectionState} are the
  * tracer's allocation-free first phase.
  */
-public interface TexturedForm extends Shape3D {
+public interface TexturedForm extends FormAwareShape {
 
     /**
      * Phase one: the nearest boundary point with {@code 0 < t < tMax}.
@@ -53,24 +51,6 @@ public interface TexturedForm extends Shape3D {
     void collectCandidates(Ray ray, double tMax, IntersectionState state);
 
     /**
-     * @param x point x
-     * @param y point y
-     * @param z point z
-     * @param on the basic form the point lies on, or null
-     * @return membership of the closed set
-     */
-    boolean contains(double x, double y, double z, FormSet on);
-
-    /**
-     * @param x point x
-     * @param y point y
-     * @param z point z
-     * @param on the basic form the point lies on, or null
-     * @return membership of the interior
-     */
-    boolean strictlyContains(double x, double y, double z, FormSet on);
-
-    /**
      * Whether a point of the boundary of the basic form {@code on} lies on the boundary of
      * this shape; if so, records in {@code out} the leaf that supplies it and whether the
      * normal is reversed there.
@@ -101,15 +81,5 @@ public interface TexturedForm extends Shape3D {
     @Override
     default boolean intersects(LightRay ray) {
         return nearestHit(ray, ray.getDistance(), new IntersectionState(), new Hit());
-    }
-
-    @Override
-    default boolean contains(Point3D p) {
-        return contains(p.getX(), p.getY(), p.getZ(), BasicForm.formOf(p));
-    }
-
-    @Override
-    default boolean strictlyContains(Point3D p) {
-        return strictlyContains(p.getX(), p.getY(), p.getZ(), BasicForm.formOf(p));
     }
 }
