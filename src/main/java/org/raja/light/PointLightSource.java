@@ -35,22 +35,26 @@ public final class PointLightSource implements LightSource {
 
     @Override
     public LightRay lightRay(Point3D p) {
+        return towards(p, null);
+    }
+
+    @Override
+    public LightRay lightRayFrom(LocalGeometry from) {
+        return towards(from, from);
+    }
+
+    /**
+     * The ray from {@code p} to the light: spawned from the hit point {@code from} (which is
+     * {@code p}) when there is one, else a plain ray; null when {@code p} is the light's
+     * position.
+     */
+    private LightRay towards(Point3D p, LocalGeometry from) {
         Vector3D v = origin.subtract(p);
         double distance = v.norm();
         if (distance == 0) {
             return null;
         }
-        return new LightRay(p, v, light, distance);
-    }
-
-    @Override
-    public LightRay lightRayFrom(LocalGeometry from) {
-        Vector3D v = origin.subtract(from);
-        double distance = v.norm();
-        if (distance == 0) {
-            return null;
-        }
-        return from.spawnLightRay(v, light, distance);
+        return from == null ? new LightRay(p, v, light, distance) : from.spawnLightRay(v, light, distance);
     }
 
     @Override
