@@ -28,11 +28,11 @@ import org.raja.shape.Bounds;
  * <p><b>Acne.</b> A line may cross a torus four times, and a crossing further along may face
  * the same way as the one a ray starts from (leave the tube, cross the hole, enter and leave
  * the other side): the orientation rule of {@link BasicForm} alone would drop that last
- * crossing. A ray starting on this torus ({@link #rootsFromOwnSurface(double, double, double, double, double,
- * double, double, double[])}) therefore solves the
- * quartic from its own origin, where t = 0 is a root: the constant coefficient is set to
- * zero and the quartic divided by t, and the remaining cubic gives the other crossings, so
- * the start is removed exactly whatever the orientations. The orientation rule is then
+ * crossing. A ray starting on this torus
+ * ({@link #rootsFromOwnSurface(double, double, double, double, double, double, double, double[])})
+ * therefore solves the quartic from its own origin, where t = 0 is a root: the constant
+ * coefficient is set to zero and the quartic divided by t, and the remaining cubic gives
+ * the other crossings, so the start is removed exactly whatever the orientations. The orientation rule is then
  * applied to the first root ahead only: crossings alternate in orientation along a line,
  * so a first crossing that faces the same way as the start cannot be genuine; it is the
  * other half of a near-double root at a start where the ray leaves almost tangentially.
