@@ -9,18 +9,7 @@ import org.raja.RGB;
  * {@code kdUn} where {@code i - j} is even and {@code kdDeux} where it is odd; {@code kr}
  * is both the local and the global reflection, {@code kt} both transmissions.
  */
-public final class DamierTexture implements Texture {
-    private final RGB kdUn;
-    private final RGB kdDeux;
-    private final RGB kr;
-    private final RGB kt;
-    private final int ns;
-    private final int nt;
-    private final double step;
-    private final double x;
-    private final double y;
-    private final LocalTexture even;
-    private final LocalTexture odd;
+public final class DamierTexture extends GridTexture {
 
     /**
      * @param kdUn diffuse colour of the even squares
@@ -35,77 +24,23 @@ public final class DamierTexture implements Texture {
      * @throws IllegalArgumentException on a step that is not positive and finite, or invalid colours
      */
     public DamierTexture(RGB kdUn, RGB kdDeux, RGB kr, RGB kt, int ns, int nt, double step, double x, double y) {
+        super(kdUn, kdDeux, kr, kt, ns, nt, positiveStep(step), x, y);
+    }
+
+    private static double positiveStep(double step) {
         if (!(step > 0) || step == Double.POSITIVE_INFINITY) {
             throw new IllegalArgumentException("step must be positive and finite, was " + step);
         }
-        if (!Double.isFinite(x) || !Double.isFinite(y)) {
-            throw new IllegalArgumentException("x and y must be finite, were " + x + ", " + y);
-        }
-        this.kdUn = kdUn;
-        this.kdDeux = kdDeux;
-        this.kr = kr;
-        this.kt = kt;
-        this.ns = ns;
-        this.nt = nt;
-        this.step = step;
-        this.x = x;
-        this.y = y;
-        this.even = new LocalTexture(kdUn, kr, kr, kt, kt, ns, nt);
-        this.odd = new LocalTexture(kdDeux, kr, kr, kt, kt, ns, nt);
+        return step;
     }
 
     @Override
     public LocalTexture getLocalTexture(Point3D p) {
-        double i = Math.floor((p.getX() - x) / step);
-        double j = Math.floor((p.getY() - y) / step);
+        double i = Math.floor((p.getX() - getX()) / getStep());
+        double j = Math.floor((p.getY() - getY()) / getStep());
         double k = i - j;
         // Parity of a (possibly huge) integral double; exact while |k| < 2^53, and
         // beyond that every double is even.
-        return Math.IEEEremainder(k, 2) == 0 ? even : odd;
-    }
-
-    /** @return the diffuse colour of the even squares */
-    public RGB getKdUn() {
-        return kdUn;
-    }
-
-    /** @return the diffuse colour of the odd squares */
-    public RGB getKdDeux() {
-        return kdDeux;
-    }
-
-    /** @return the reflection coefficient */
-    public RGB getKr() {
-        return kr;
-    }
-
-    /** @return the transmission coefficient */
-    public RGB getKt() {
-        return kt;
-    }
-
-    /** @return the highlight exponent */
-    public int getNs() {
-        return ns;
-    }
-
-    /** @return the transmission exponent */
-    public int getNt() {
-        return nt;
-    }
-
-    /** @return the side of a square */
-    public double getStep() {
-        return step;
-    }
-
-    /** @return the abscissa of a corner */
-    public double getX() {
-        return x;
-    }
-
-    /** @return the ordinate of a corner */
-    public double getY() {
-        return y;
+        return Math.IEEEremainder(k, 2) == 0 ? un() : deux();
     }
 }
