@@ -17,12 +17,15 @@ import org.raja.math.QuarticSolver;
 import org.raja.scene.Camera;
 import org.raja.scene.HorizontalCamera;
 import org.raja.scene.Scene;
+import org.raja.scene.StereoCamera;
 import org.raja.scene.World;
 import org.raja.solid.Aggregate;
 import org.raja.solid.BasicSolid;
 import org.raja.solid.Solid;
 import org.raja.texture.DamierTexture;
+import org.raja.texture.HamierTexture;
 import org.raja.texture.LocalTexture;
+import org.raja.texture.MamierTexture;
 import org.raja.texture.PlainTexture;
 import org.raja.texture.Texture;
 import org.raja.texturedform.BasicTexturedForm;
@@ -80,6 +83,16 @@ final class StandardTypes {
                         .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getDirection())
                                 .number("focal", c.getFocal()).number("screenWidth", c.getScreenWidth())
                                 .number("screenHeight", c.getScreenHeight()))
+                        .build(),
+                ObjectType.builder("raja.renderer.StereoCamera", StereoCamera.class)
+                        // pixelwidth, pixelheight (lower case here) and cross: any value, ignored, as in the original
+                        .fields("origin", "direction", "focal", "screenWidth", "screenHeight", "step", "pixelwidth",
+                                "pixelheight", "cross")
+                        .reader(r -> r.build(() -> new StereoCamera(r.point("origin"), r.vector("direction"),
+                                r.number("focal"), r.number("screenWidth"), r.number("screenHeight"), r.number("step"))))
+                        .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getDirection())
+                                .number("focal", c.getFocal()).number("screenWidth", c.getScreenWidth())
+                                .number("screenHeight", c.getScreenHeight()).number("step", c.getStep()))
                         .build(),
                 ObjectType.builder("raja.shape.Aggregate", Aggregate.class)
                         .fields("solids", "priorities")
@@ -212,6 +225,18 @@ final class StandardTypes {
                                 .integer("nt", t.getNt()).number("step", t.getStep()).number("x", t.getX())
                                 .number("y", t.getY()))
                         .build(),
+                ObjectType.builder("raja.test.HamierTexture", HamierTexture.class)
+                        .fields(CELL_TEXTURE_FIELDS)
+                        .reader(r -> cellTexture(r, HamierTexture::new))
+                        .writer((t, w) -> writeCellTexture(w, t.getKdUn(), t.getKdDeux(), t.getKr(), t.getKt(),
+                                t.getNs(), t.getNt(), t.getStep(), t.getX(), t.getY()))
+                        .build(),
+                ObjectType.builder("raja.test.MamierTexture", MamierTexture.class)
+                        .fields(CELL_TEXTURE_FIELDS)
+                        .reader(r -> cellTexture(r, MamierTexture::new))
+                        .writer((t, w) -> writeCellTexture(w, t.getKdUn(), t.getKdDeux(), t.getKr(), t.getKt(),
+                                t.getNs(), t.getNt(), t.getStep(), t.getX(), t.getY()))
+                        .build(),
                 ObjectType.builder("raja.light.PointLightSource", PointLightSource.class)
                         .fields("origin", "light")
                         .reader(r -> r.build(() -> new PointLightSource(r.point("origin"),
@@ -253,6 +278,31 @@ final class StandardTypes {
                         })
                         .writer((c, w) -> w.numbers(c.getRed(), c.getGreen(), c.getBlue()))
                         .build());
+    }
+
+    /** The fields of the original's HamierTexture and MamierTexture (those of DamierTexture). */
+    private static final String[] CELL_TEXTURE_FIELDS = {"kdUn", "kdDeux", "kr", "kt", "ns", "nt", "step", "x", "y"};
+
+    /** The constructor the original's HamierTexture and MamierTexture share. */
+    private interface CellTextureConstructor<T> {
+        T make(RGB kdUn, RGB kdDeux, RGB kr, RGB kt, int ns, int nt, double step, double x, double y);
+    }
+
+    /**
+     * HamierTexture and MamierTexture as the original builds them: every field required (the
+     * original loaded a file without a colour and failed at the first point shaded), the
+     * colours RGB objects (a plain number is not a grey here), the exponents integer parts.
+     */
+    private static <T> T cellTexture(ObjectReader r, CellTextureConstructor<T> constructor) {
+        return r.build(() -> constructor.make(r.object("kdUn", RGB.class), r.object("kdDeux", RGB.class),
+                r.object("kr", RGB.class), r.object("kt", RGB.class), r.integer("ns"), r.integer("nt"),
+                r.number("step"), r.number("x"), r.number("y")));
+    }
+
+    private static void writeCellTexture(ObjectWriter w, RGB kdUn, RGB kdDeux, RGB kr, RGB kt, int ns, int nt,
+            double step, double x, double y) {
+        w.object("kdUn", kdUn).object("kdDeux", kdDeux).object("kr", kr).object("kt", kt).integer("ns", ns)
+                .integer("nt", nt).number("step", step).number("x", x).number("y", y);
     }
 
     private static Solid worldSolid(ObjectReader r) {
