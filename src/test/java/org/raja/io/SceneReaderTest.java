@@ -47,12 +47,15 @@ import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.scene.HorizontalCamera;
 import org.raja.scene.Scene;
+import org.raja.scene.StereoCamera;
 import org.raja.scene.World;
 import org.raja.solid.Aggregate;
 import org.raja.solid.BasicSolid;
 import org.raja.solid.Solid;
 import org.raja.texture.DamierTexture;
+import org.raja.texture.HamierTexture;
 import org.raja.texture.LocalTexture;
+import org.raja.texture.MamierTexture;
 import org.raja.texture.PlainTexture;
 import org.raja.texture.Texture;
 import org.raja.texturedform.BasicTexturedForm;
@@ -1082,6 +1085,12 @@ class SceneReaderTest {
             }
         }
         b.append("|").append(w.getBackgroundLight()).append(w.getAmbiantLight()).append(w.getAmbiantVolume());
+        if (s.getCamera() instanceof StereoCamera) {
+            StereoCamera c = (StereoCamera) s.getCamera();
+            b.append("|stereo").append(c.getOrigin()).append(c.getDirection()).append(c.getFocal())
+                    .append(c.getScreenWidth()).append(c.getScreenHeight()).append(c.getStep());
+            return b.toString();
+        }
         HorizontalCamera c = (HorizontalCamera) s.getCamera();
         b.append("|cam").append(c.getOrigin()).append(c.getDirection()).append(c.getFocal())
                 .append(c.getScreenWidth()).append(c.getScreenHeight());
@@ -1124,6 +1133,16 @@ class SceneReaderTest {
     private static String texture(Texture t) {
         if (t instanceof PlainTexture) {
             return String.valueOf(((PlainTexture) t).getLocalTexture());
+        }
+        if (t instanceof HamierTexture) {
+            HamierTexture h = (HamierTexture) t;
+            return "Hamier" + h.getKdUn() + h.getKdDeux() + h.getKr() + h.getKt() + h.getNs() + h.getNt() + h.getStep()
+                    + h.getX() + h.getY();
+        }
+        if (t instanceof MamierTexture) {
+            MamierTexture m = (MamierTexture) t;
+            return "Mamier" + m.getKdUn() + m.getKdDeux() + m.getKr() + m.getKt() + m.getNs() + m.getNt() + m.getStep()
+                    + m.getX() + m.getY();
         }
         DamierTexture d = (DamierTexture) t;
         return "Damier" + d.getKdUn() + d.getKdDeux() + d.getKr() + d.getKt() + d.getNs() + d.getNt() + d.getStep()

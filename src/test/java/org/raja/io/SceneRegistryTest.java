@@ -143,7 +143,8 @@ public class SceneRegistryTest {
             "raja.shape.Sphere", "raja.shape.Plane", "raja.shape.Cylinder", "raja.shape.Cone",
             "raja.shape.IsotropicVolume", "raja.shape.PlainTexture", "raja.shape.LocalTexture",
             "raja.test.DamierTexture", "raja.light.PointLightSource", "raja.light.DirectionalLightSource",
-            "raja.Point3D", "raja.Vector3D", "raja.RGB");
+            "raja.Point3D", "raja.Vector3D", "raja.RGB", "raja.renderer.StereoCamera", "raja.test.HamierTexture",
+            "raja.test.MamierTexture");
     /** The standard registry: the original's classes and the torus (issue 8), which it did not have. */
     static final Set<String> STANDARD_CLASSES = new TreeSet<>(List.of("raja.shape.Torus"));
 
