@@ -2,7 +2,8 @@
  * The scene model: a {@link org.raja.scene.Scene} is a {@link org.raja.scene.World} (the
  * top solid, the light sources, the background and ambient lights, the ambient volume)
  * seen through a {@link org.raja.scene.Camera}, such as the original's
- * {@link org.raja.scene.HorizontalCamera}. Immutable and thread-safe; what the scene
+ * {@link org.raja.scene.HorizontalCamera} or its side-by-side stereo pair
+ * {@link org.raja.scene.StereoCamera}. Immutable and thread-safe; what the scene
  * reader builds and the renderer draws.
  */
 package org.raja.scene;
