@@ -214,7 +214,9 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      * @return whether the point is known to lie on {@code form}
      */
     public static boolean isOn(BasicForm form, FormSet on) {
-        return on == form || (on != null && on.includes(form));
+        // A single form is the set of itself: only a set of several forms is asked (an
+        // interface call on every candidate would be megamorphic across the form classes).
+        return on == form || (on != null && !(on instanceof BasicForm) && on.includes(form));
     }
 
     /**
