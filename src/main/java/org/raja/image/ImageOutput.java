@@ -33,7 +33,7 @@ import javax.imageio.stream.ImageOutputStream;
 import org.w3c.dom.Node;
 
 /**
- * Writes rendered images: 8-bit PNG (the original's quantisation, raja-model §10), 16-bit
+ * Writes rendered images: 8-bit PNG (the original's single-precision quantisation), 16-bit
  * PNG, and PFM (linear, unclamped floats); reads back and merges the tiles of a split
  * render. Every writer goes through {@link AtomicFiles#write}, so the target is never
  * half-written. Quantisation is {@link Quantization}'s.

@@ -2,7 +2,8 @@ package org.raja.image;
 
 /**
  * Turns linear channel values into the integers of image files: 8 bits by the original's
- * rule (raja-model §10), and 16 bits. Both clamp to [0, 1] and map NaN to 0.
+ * rule (in single precision, see docs/original.md), and 16 bits. Both clamp to [0, 1] and
+ * map NaN to 0.
  */
 public final class Quantization {
     private Quantization() {

@@ -184,7 +184,7 @@ final class StandardTypes {
                         .writer((c, w) -> w.object("origin", c.getOrigin()).object("direction", c.getGivenDirection())
                                 .number("angle", c.getAngle()))
                         .build(),
-                // Not in the original (issue 8): solver = 0 (fast, the default) or 1 (robust).
+                // The torus is not in the original; solver = 0 (fast, the default) or 1 (robust).
                 ObjectType.builder("raja.shape.Torus", Torus.class)
                         .fields("center", "axis", "majorRadius", "minorRadius", "solver")
                         .reader(r -> {
