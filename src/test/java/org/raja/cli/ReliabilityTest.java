@@ -21,7 +21,7 @@ import org.raja.cli.MainTest.Run;
 import org.raja.golden.Conformance;
 
 /**
- * Issue 4 at the command line: limits and validation with their messages and exit codes,
+ * Reliability at the command line: limits and validation with their messages and exit codes,
  * output that is never half-written, and pixels independent of the thread count.
  */
 @Tag("slow")

@@ -19,7 +19,7 @@ import org.raja.renderer.RenderOptions;
 import org.raja.renderer.SobolSampler;
 import org.raja.scene.Scene;
 
-/** {@code raja render --sampler ... -a ... --threshold ...} (issue 7). */
+/** {@code raja render --sampler ... -a ... --threshold ...}: the sampler options of the command line. */
 @Conformance
 class SamplerOptionsTest {
     private static final Path CSG = original("csg.raj");

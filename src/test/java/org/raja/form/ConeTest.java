@@ -42,7 +42,7 @@ class ConeTest {
         return Math.abs(dot(f, c.getDirection())) - Math.cos(c.getAngle()) * norm(f);
     }
 
-    /** The outer normal of raja-model §14: cot α û ∓ csc α a, minus where û·a ≥ 0. */
+    /** The original's outer normal of the cone: cot α û ∓ csc α a, minus where û·a ≥ 0. */
     private static Vector3D modelNormal(Cone c, Point3D p) {
         double alpha = c.getAngle();
         Vector3D a = c.getDirection();

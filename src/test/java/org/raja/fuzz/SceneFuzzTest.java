@@ -14,7 +14,7 @@ import net.jqwik.api.Tag;
 import net.jqwik.api.lifecycle.AddLifecycleHook;
 
 /**
- * The fuzz test of the reader and the renderer (issue 4): every shipped scene, mutated by 1 to 4
+ * The fuzz test of the reader and the renderer: every shipped scene, mutated by 1 to 4
  * of the operators of {@link Mutation}, must be read into a scene or rejected with a positioned
  * {@code SceneException}, and a loaded scene must render tiny or be refused with a documented
  * exception; see {@link Oracle}. 10,000 cases with a fixed seed by default; {@link FuzzConfig}

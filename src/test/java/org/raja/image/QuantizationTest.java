@@ -9,9 +9,10 @@ import org.junit.jupiter.api.Test;
 class QuantizationTest {
 
     /**
-     * raja-model §10, written step by step: clamp to 1; v rounded to a float; times 255 as a
-     * float (the product of two floats is exact in a double, so rounding it once to a float
-     * is the float product); plus 0.5 as a float (likewise exact in a double first); floor.
+     * The original's 8-bit quantisation, written step by step: clamp to 1; v rounded to a
+     * float; times 255 as a float (the product of two floats is exact in a double, so rounding
+     * it once to a float is the float product); plus 0.5 as a float (likewise exact in a double
+     * first); floor.
      */
     private static int singlePrecision(double v) {
         if (Double.isNaN(v) || v <= 0) {

@@ -145,7 +145,7 @@ public class SceneRegistryTest {
             "raja.test.DamierTexture", "raja.light.PointLightSource", "raja.light.DirectionalLightSource",
             "raja.Point3D", "raja.Vector3D", "raja.RGB", "raja.renderer.StereoCamera", "raja.test.HamierTexture",
             "raja.test.MamierTexture");
-    /** The standard registry: the original's classes and the torus (issue 8), which it did not have. */
+    /** The standard registry: the original's classes and the torus, which it did not have. */
     static final Set<String> STANDARD_CLASSES = new TreeSet<>(List.of("raja.shape.Torus"));
 
     static {

@@ -35,7 +35,7 @@ import org.raja.texturedform.Union;
 import org.raja.volume.IsotropicVolume;
 
 /**
- * Issue 5, goal 5: coincident surfaces in constructive geometry. Scenes are lit by a white
+ * Coincident surfaces in constructive geometry. Scenes are lit by a white
  * ambient light only, so that a pixel is exactly the diffuse colour of what it sees: every
  * pixel can then be classified (background, or which texture) without tolerance, and compared
  * with an analytic classification of its primary ray.

@@ -40,7 +40,7 @@ import org.raja.texturedform.Union;
 import org.raja.volume.IsotropicVolume;
 
 /**
- * Issue 5, goal 7: no NaN or infinity reaches a pixel for any valid scene. A seeded property
+ * Finite colours: no NaN or infinity reaches a pixel for any valid scene. A seeded property
  * test over random valid scenes: random spheres, planes, cylinders and cones (at random scales,
  * far from the origin or not, sometimes axis-aligned, sometimes coincident with one another or
  * reused), in random CSG trees with random plain or checkered textures, in solids of index

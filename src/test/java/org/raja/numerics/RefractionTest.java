@@ -32,7 +32,7 @@ import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
 
 /**
- * Issue 5, goal 6: refraction at the extremes. The reflectance is compared with the Fresnel
+ * Refraction at the extremes. The reflectance is compared with the Fresnel
  * amplitude formulas evaluated in 50-digit arithmetic (whose R + T = 1 is checked too);
  * traced rays check energy conservation and total internal reflection.
  */

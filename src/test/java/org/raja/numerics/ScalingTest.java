@@ -12,7 +12,7 @@ import org.junit.jupiter.params.provider.ValueSource;
 import org.raja.golden.ImageMetrics;
 
 /**
- * Issue 5, goal 3: csg.raj scaled by s about the origin (every coordinate, radius, step, focal
+ * Scale invariance: csg.raj scaled by s about the origin (every coordinate, radius, step, focal
  * and screen size), against s = 1. The original rendered its scenes identically from 1e-6 to
  * 1e9 thanks to the exact acne correction. Goal: at least 50 dB (identical ideally).
  */

@@ -19,7 +19,7 @@ import org.raja.form.Sphere;
 import org.raja.geometry.LocalGeometry;
 
 /**
- * Issue 5, goal 4 (second half): a ray leaving a hit point never finds that point again, at
+ * Leaving a surface: a ray leaving a hit point never finds that point again, at
  * every scale from 1e-6 to 1e9 and far from the origin. The hit point comes from
  * {@code form.intersection(ray)} (a {@link LocalGeometry}); the new ray is built from it, so
  * that the exact acne correction applies. For each leaving direction the exact crossings of

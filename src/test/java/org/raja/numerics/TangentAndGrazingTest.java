@@ -27,7 +27,7 @@ import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
 
 /**
- * Issue 5, goal 4 (first half): tangent and grazing rays on every form. Each computed root is
+ * Tangent and grazing rays on every form. Each computed root is
  * compared with the exact root of the very doubles the form was given (60-digit arithmetic).
  * The tolerance is what a backward-stable computation owes: the exact answer for a ray whose
  * origin is moved by {@code delta = 64 ε (|origin - form| + size)}. Near a tangent the answer

@@ -10,7 +10,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
 /**
- * Issue 5, goal 1: a unit sphere at distance D = 10^k, k = 5..12, through a matching narrow
+ * Telescope: a unit sphere at distance D = 10^k, k = 5..12, through a matching narrow
  * camera, against the render at k = 5 (filtered PSNR). The original: exact to 1e6, 36 dB at
  * 1e7, 17 dB at 1e8, 10 dB at 1e10 and beyond.
  */

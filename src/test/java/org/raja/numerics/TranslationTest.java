@@ -13,7 +13,7 @@ import org.raja.golden.Conformance;
 import org.raja.golden.ImageMetrics;
 
 /**
- * Issue 5, goal 2: the whole of csg.raj moved by (T, T, T), against T = 0. The original:
+ * Translation invariance: the whole of csg.raj moved by (T, T, T), against T = 0. The original:
  * unchanged to 1e6, 10 dB at 1e12, exceptions at 1e15. Goal: at least 30 dB at 1e12.
  */
 @Conformance

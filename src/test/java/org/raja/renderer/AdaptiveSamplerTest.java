@@ -185,7 +185,7 @@ class AdaptiveSamplerTest {
 
     @Test
     void beatsTheGridOfItsLevelWithFewerRays() {
-        // issue 7's goal at a small size: against a 16x16 grid reference of csg, adaptive -a 4
+        // The speed-accuracy goal at a small size: against a 16x16 grid reference of csg, adaptive -a 4
         // is at least as close as the 4x4 grid, with fewer rays (74% of them at 120x90, where
         // edges and the horizon cover more of the image; 35% of the time at 640x480, measured
         // by raja tradeoff in docs/tradeoff.md)

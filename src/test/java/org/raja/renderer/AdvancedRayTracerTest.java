@@ -33,7 +33,7 @@ class AdvancedRayTracerTest {
     private static final Vector3D X = new Vector3D(1, 0, 0);
 
     /**
-     * The reflectance of raja-model §9 written with inverse trigonometry, independently of
+     * The original's Fresnel reflectance written with inverse trigonometry, independently of
      * the tracer: θi = acos(cosI), θt = asin(n1/n2 sin θi); 1 beyond the critical angle.
      */
     private static double fresnel(double cosI, double n1, double n2) {

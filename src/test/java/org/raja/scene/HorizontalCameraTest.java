@@ -43,7 +43,7 @@ class HorizontalCameraTest {
             double w = 0.1 + 4 * rnd.nextDouble();
             double h = 0.1 + 4 * rnd.nextDouble();
             HorizontalCamera cam = new HorizontalCamera(origin, dir, focal, w, h);
-            // raja-model §8, computed independently
+            // the original's camera, in its order of operations, computed independently
             Vector3D d = unit(dir);
             Point3D c = move(origin, scale(focal, d));
             Vector3D u = unit(new Vector3D(-d.getY(), d.getX(), 0));

@@ -300,12 +300,13 @@ class AggregateTest {
         assertNull(s.aggregate.intersection(new Ray(new Point3D(3, 0, 5), new Vector3D(0, 0, 1))));
     }
 
-    // ------------------------------------------------------------ against the model's rule
+    // ------------------------------------------------------------ against the original's rule
 
     /**
-     * raja-model §5, written directly: every member's nearest hit, sorted by distance
-     * (member order breaks ties); H the nearest; S the members strictly containing H plus
-     * H's member if the ray leaves it there; M the member of S over all others; then the walk.
+     * The original's priority rule (docs/original.md), written directly: every member's
+     * nearest hit, sorted by distance (member order breaks ties); H the nearest; S the members
+     * strictly containing H plus H's member if the ray leaves it there; M the member of S over
+     * all others; then the walk.
      * Returns the resolved record (outer volume set as the rule says) or null.
      */
     private static Hit reference(Solid[] m, boolean[][] over, Ray ray, double tMax) {

@@ -91,7 +91,7 @@ class BasicTexturedFormTest {
 
     @Test
     void texturesAreEvaluatedAtTheHitPoint() {
-        // The checkerboard of raja-model §6, step 1 from (0, 0): squares with i - j even get kdUn.
+        // The original's checkerboard, step 1 from (0, 0): squares with i - j even get kdUn.
         DamierTexture damier = new DamierTexture(RGB.grey(0.9), RGB.grey(0.1), RGB.BLACK, RGB.BLACK, 1, 1, 1, 0, 0);
         BasicTexturedForm floor = new BasicTexturedForm(new Plane(Point3D.ORIGIN, new Vector3D(0, 0, 1)), damier);
         Random rnd = new Random(9003);
