@@ -88,7 +88,7 @@
       <version>1.5.0</version>
       <scope>test</scope>
     </dependency>
-    <!-- Property-based fuzzing of the scene reader and the renderer (issue 4). -->
+    <!-- Property-based fuzzing of the scene reader and the renderer (docs/reliability.md). -->
     <dependency>
       <groupId>net.jqwik</groupId>
       <artifactId>jqwik</artifactId>

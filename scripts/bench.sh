@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Renders the workloads of issue 6 with the Raja command line and, when POV-Ray is
+# Renders the benchmark workloads (docs/performance.md) with the Raja command line and, when POV-Ray is
 # installed, the same workloads with POV-Ray, in one run; prints medians and ratios.
 # Whole process times (JVM start included), as the original's figures were measured.
 #
@@ -78,7 +78,7 @@ for line in open(sys.argv[1]):
     rows.setdefault(label, []).append((float(secs), int(kb)))
 med = {k: statistics.median(s for s, _ in v) for k, v in rows.items()}
 peak = {k: max(m for _, m in v) for k, v in rows.items()}
-# The original Raja on this machine kind (raja-model.md §13 and issue 6).
+# The original Raja on this machine kind (docs/original.md, "Measured on the original").
 original = {"raja transparency 1920x1440 a2": 23.0, "raja transparency 1920x1440": 7.7,
             "raja transparency 1280x960": 4.3, "raja grid N=10 320x240": 1.1,
             "raja grid N=32 320x240": 2.7, "raja grid N=100 320x240": 46.0}
