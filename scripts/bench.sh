@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Renders the benchmark workloads (docs/performance.md) with the Raja command line and, when POV-Ray is
-# installed, the same workloads with POV-Ray, in one run; prints medians and ratios.
+# Renders the benchmark workloads of docs/performance.md with the Raja command line and,
+# when POV-Ray is installed, the same workloads with POV-Ray, in one run; prints medians
+# and ratios.
 # Whole process times (JVM start included), as the original's figures were measured.
 #
 # Usage: scripts/bench.sh [-n REPEATS] [--quick] [--grid-max N]
