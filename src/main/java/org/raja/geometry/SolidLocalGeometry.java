@@ -7,6 +7,10 @@ import org.raja.texture.Texture;
  * A hit point of a solid: adds the refractive indices of the inner and outer volumes.
  * Either may be undefined (reported as NaN by the getters, and false by
  * {@code has...Index}); the world replaces undefined indices by its ambient index.
+ *
+ * <p>The indices are those of the volumes at this very point: a volume is asked with this
+ * geometry (a {@link org.raja.Point3D} that knows the surface it lies on, so that a solid
+ * used as a volume decides its containment of the point exactly), as the original did.
  */
 public final class SolidLocalGeometry extends TexturedLocalGeometry {
     private final double innerIndex;
@@ -28,6 +32,43 @@ public final class SolidLocalGeometry extends TexturedLocalGeometry {
         super(x, y, z, surface, flipped, innerTexture, outerTexture);
         this.innerIndex = innerIndex;
         this.outerIndex = outerIndex;
+    }
+
+    /**
+     * The refractive indices of the two sides of a hit point, evaluated there.
+     */
+    public interface Indices {
+        /**
+         * @param at the hit point, this very geometry (its indices are not yet set)
+         * @return the refractive index of the inner side there, NaN when undefined
+         */
+        double innerIndex(SolidLocalGeometry at);
+
+        /**
+         * @param at the hit point, this very geometry (its indices are not yet set)
+         * @return the refractive index of the outer side there, NaN when undefined
+         */
+        double outerIndex(SolidLocalGeometry at);
+    }
+
+    /**
+     * A hit point whose indices are asked of {@code indices} with this geometry itself, once,
+     * here.
+     *
+     * @param x hit point x
+     * @param y hit point y
+     * @param z hit point z
+     * @param surface the surface the point lies on
+     * @param flipped whether the outer normal is the reverse of the surface's
+     * @param innerTexture the texture of the inner side
+     * @param outerTexture the texture of the outer side
+     * @param indices what gives the inner and the outer index at this point
+     */
+    public SolidLocalGeometry(double x, double y, double z, Surface surface, boolean flipped,
+            Texture innerTexture, Texture outerTexture, Indices indices) {
+        super(x, y, z, surface, flipped, innerTexture, outerTexture);
+        this.innerIndex = indices.innerIndex(this);
+        this.outerIndex = indices.outerIndex(this);
     }
 
     /** @return the refractive index of the inner volume, NaN when undefined */

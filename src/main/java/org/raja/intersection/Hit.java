@@ -2,7 +2,10 @@ package org.raja.intersection;
 
 import org.raja.Point3D;
 import org.raja.Ray;
+import org.raja.Surface;
+import org.raja.Vector3D;
 import org.raja.form.BasicForm;
+import org.raja.geometry.LocalGeometry;
 import org.raja.geometry.SolidLocalGeometry;
 import org.raja.geometry.TexturedLocalGeometry;
 import org.raja.texture.Texture;
@@ -13,10 +16,15 @@ import org.raja.volume.Volume;
  * the textures of the textured leaf that supplies that piece of boundary, whether the outer normal is
  * reversed by an odd number of complements, and the volumes on each side. Owned by one
  * thread through its {@link IntersectionState}; never shared.
+ *
+ * <p>A hit on a form that is not a basic form (see {@code org.raja.form}) records, instead of
+ * the basic form, the {@link LocalGeometry} that form's {@code intersection(Ray)} returned;
+ * {@link #getForm()} is then null and {@link #getSurface()} the surface of that geometry.
  */
 public final class Hit {
     private double t;
     private BasicForm form;
+    private LocalGeometry general;
     private Texture textureIn;
     private Texture textureOut;
     private boolean flipped;
@@ -39,9 +47,28 @@ public final class Hit {
         this.t = t;
     }
 
-    /** @return the basic form the hit point lies on */
+    /**
+     * @return the basic form the hit point lies on, or null for a hit on a form that is not
+     *         a basic form
+     */
     public BasicForm getForm() {
         return form;
+    }
+
+    /**
+     * @return the surface the hit point lies on: the basic form, or the surface of the
+     *         local geometry of a form that is not a basic form
+     */
+    public Surface getSurface() {
+        return form != null ? form : general.getSurface();
+    }
+
+    /**
+     * @return the local geometry recorded for a hit on a form that is not a basic form, or
+     *         null for a hit on a basic form
+     */
+    public LocalGeometry getGeneralGeometry() {
+        return general;
     }
 
     /**
@@ -70,9 +97,27 @@ public final class Hit {
      */
     public void setSurface(BasicForm form, Texture textureIn, Texture textureOut, boolean flipped) {
         this.form = form;
+        this.general = null;
         this.textureIn = textureIn;
         this.textureOut = textureOut;
         this.flipped = flipped;
+    }
+
+    /**
+     * Records a piece of boundary of a form that is not a basic form, by the local geometry
+     * its {@code intersection(Ray)} returned.
+     *
+     * @param geometry the hit point on that form, with the surface it lies on
+     * @param textureIn the inner texture of its textured leaf
+     * @param textureOut the outer texture of its textured leaf
+     * @param flipped whether the outer normal is the reverse of the geometry's own
+     */
+    public void setSurface(LocalGeometry geometry, Texture textureIn, Texture textureOut, boolean flipped) {
+        this.form = null;
+        this.general = geometry;
+        this.textureIn = textureIn;
+        this.textureOut = textureOut;
+        this.flipped = geometry.isFlipped() != flipped;
     }
 
     /** @return whether the outer normal is the reverse of the basic form's own */
@@ -132,7 +177,13 @@ public final class Hit {
      * @return the dot product
      */
     public double normalDot(double x, double y, double z, double dx, double dy, double dz) {
-        double s = form.normalDot(x, y, z, dx, dy, dz);
+        double s;
+        if (form != null) {
+            s = form.normalDot(x, y, z, dx, dy, dz);
+        } else {
+            Vector3D n = general.getFormNormal();
+            s = n.getX() * dx + n.getY() * dy + n.getZ() * dz;
+        }
         return flipped ? -s : s;
     }
 
@@ -144,6 +195,7 @@ public final class Hit {
     public void copyFrom(Hit h) {
         t = h.t;
         form = h.form;
+        general = h.general;
         textureIn = h.textureIn;
         textureOut = h.textureOut;
         flipped = h.flipped;
@@ -160,13 +212,14 @@ public final class Hit {
      */
     public TexturedLocalGeometry toTexturedLocalGeometry(Ray ray) {
         Point3D p = ray.pointAt(t);
-        return TexturedLocalGeometry.of(p.getX(), p.getY(), p.getZ(), form, flipped, getInnerTexture(),
+        return TexturedLocalGeometry.of(p.getX(), p.getY(), p.getZ(), getSurface(), flipped, getInnerTexture(),
                 getOuterTexture());
     }
 
     /**
      * Phase two for a solid: the local geometry of this record, with the refractive
-     * indices of its volumes evaluated at the hit point.
+     * indices of its volumes evaluated at the hit point, a defined constant replacing
+     * undefined ones.
      *
      * @param ray the ray that was intersected
      * @param defaultIndex the index that replaces undefined ones (NaN to keep them undefined)
@@ -176,12 +229,56 @@ public final class Hit {
         Point3D p = ray.pointAt(t);
         double ni = index(inner, p, defaultIndex);
         double no = index(outer, p, defaultIndex);
-        return new SolidLocalGeometry(p.getX(), p.getY(), p.getZ(), form, flipped, getInnerTexture(),
+        return new SolidLocalGeometry(p.getX(), p.getY(), p.getZ(), getSurface(), flipped, getInnerTexture(),
                 getOuterTexture(), ni, no);
     }
 
     private static double index(Volume v, Point3D p, double defaultIndex) {
         double n = v == null ? Double.NaN : v.refractiveIndex(p);
         return Double.isNaN(n) ? defaultIndex : n;
+    }
+
+    /**
+     * Phase two for a solid in a world: the local geometry of this record, with the
+     * refractive indices of its volumes evaluated at the hit point, and an undefined one
+     * replaced by the ambient volume's index at the hit point (the original's
+     * {@code World.getAmbiantRefractiveIndex(point)}). Every volume is asked with the
+     * returned geometry itself.
+     *
+     * @param ray the ray that was intersected
+     * @param ambient the volume that fills what no solid defines
+     * @return the solid local geometry at distance {@link #getT()} on the ray
+     */
+    public SolidLocalGeometry toSolidLocalGeometry(Ray ray, Volume ambient) {
+        Point3D p = ray.pointAt(t);
+        phaseTwo.ambient = ambient;
+        try {
+            return new SolidLocalGeometry(p.getX(), p.getY(), p.getZ(), getSurface(), flipped, getInnerTexture(),
+                    getOuterTexture(), phaseTwo);
+        } finally {
+            phaseTwo.ambient = null;
+        }
+    }
+
+    private final PhaseTwo phaseTwo = new PhaseTwo();
+
+    /** The indices of this record's volumes at a geometry, for {@link #toSolidLocalGeometry(Ray, Volume)}. */
+    private final class PhaseTwo implements SolidLocalGeometry.Indices {
+        Volume ambient;
+
+        @Override
+        public double innerIndex(SolidLocalGeometry at) {
+            return at(inner, at);
+        }
+
+        @Override
+        public double outerIndex(SolidLocalGeometry at) {
+            return at(outer, at);
+        }
+
+        private double at(Volume v, SolidLocalGeometry g) {
+            double n = v == null ? Double.NaN : v.refractiveIndex(g);
+            return Double.isNaN(n) ? ambient.refractiveIndex(g) : n;
+        }
     }
 }

@@ -10,6 +10,7 @@ import org.raja.light.LightSource;
 import org.raja.scene.World;
 import org.raja.solid.Solid;
 import org.raja.texture.LocalTexture;
+import org.raja.volume.Volume;
 
 /**
  * The original's "AdvancedRayTracer": Whitted ray tracing with local Phong lighting,
@@ -27,6 +28,10 @@ import org.raja.texture.LocalTexture;
  * <p>Fresnel reflectance is the unpolarised average
  * {@code R = ½ sin²(θi−θt)/sin²(θi+θt) · (1 + cos²(θi+θt)/cos²(θi−θt))}; at exactly normal
  * incidence its limit {@code ((nI − nT)/(nI + nT))²} is used. No NaN reaches a pixel.
+ *
+ * <p>Where no solid defines the index of a side of a hit, it is the world's ambient
+ * volume's index at the hit point, as the original's
+ * {@code World.getAmbiantRefractiveIndex(point)} gave it.
  */
 public final class AdvancedRayTracer {
     /** The original's default maximum depth. */
@@ -40,7 +45,7 @@ public final class AdvancedRayTracer {
     private final double cutR;
     private final double cutG;
     private final double cutB;
-    private final double ambientIndex;
+    private final Volume ambientVolume;
     private final RGB ambient;
     private final RGB background;
 
@@ -71,8 +76,7 @@ public final class AdvancedRayTracer {
         this.cutR = cut(accuracy, max.getRed());
         this.cutG = cut(accuracy, max.getGreen());
         this.cutB = cut(accuracy, max.getBlue());
-        double n = world.getAmbiantVolume().refractiveIndex(org.raja.Point3D.ORIGIN);
-        this.ambientIndex = n;
+        this.ambientVolume = world.getAmbiantVolume();
     }
 
     private static double cut(double accuracy, double maxLight) {
@@ -144,7 +148,7 @@ public final class AdvancedRayTracer {
         if (depth == maxDepth) {
             ctx.countPrimaryHit(); // only primary rays start at the maximum depth
         }
-        SolidLocalGeometry g = hit.toSolidLocalGeometry(ray, ambientIndex);
+        SolidLocalGeometry g = hit.toSolidLocalGeometry(ray, ambientVolume);
         Vector3D n = g.getNormal();
         Vector3D dir = ray.getDirection();
         double s = n.dot(dir);
