@@ -60,6 +60,41 @@
  * {@code contains} is true and {@code strictlyContains} false for a
  * {@link org.raja.geometry.LocalGeometry} that lies on this form.
  *
+ * <h2>Contract of a general form</h2>
+ * A {@link org.raja.form.Form} need not be a basic form (a gaseous, fractal or mesh form, say).
+ * {@code BasicTexturedForm(Form, Texture[, Texture])} takes any form, on these terms:
+ * <ol>
+ * <li>{@link org.raja.form.Form#intersection intersection(ray)} returns the nearest point
+ *     of the boundary with t &gt; 0, as a {@link org.raja.geometry.LocalGeometry} naming the
+ *     {@link org.raja.Surface} it lies on (whose {@code normal} is the outer unit normal
+ *     there, reversed when the geometry is flipped), or null;</li>
+ * <li>the acne rule: when {@link org.raja.Ray#getOriginSurface()} is that surface, the ray
+ *     starts on a hit point of this form, and {@code intersection} must not return that
+ *     starting point again (for a form a line crosses at most twice, the orientation rule
+ *     above does it: reject a candidate whose normal dotted with the direction has the sign
+ *     of {@link org.raja.Ray#getOriginDot()}). Reflected, refracted and shadow rays from the
+ *     form's hits carry its surface, made by {@code LocalGeometry.spawnRay};</li>
+ * <li>{@code contains} and {@code strictlyContains} are membership of the closed set and of
+ *     its interior, consistent with the boundary; for a {@code LocalGeometry} on the form
+ *     they should be true and false by identity (they are given the point itself when
+ *     asked through {@code BasicTexturedForm.contains(Point3D)}; the tests on coordinates
+ *     used inside an aggregate give them a plain point with the same coordinates);</li>
+ * <li>{@code intersects(lightRay)}: whether a boundary point lies on the ray strictly before
+ *     the light (the tracer's shadows do not call it: they use {@code intersection});</li>
+ * <li>it is immutable and thread-safe, like every form.</li>
+ * </ol>
+ * Such a form takes part in shading (its textures, normal and volumes), in shadows and
+ * reflections (through the acne rule), in a {@code BasicSolid}, under a
+ * {@code Complement}, and in an {@code Aggregate} with its priorities. Its bounds are
+ * unknown, so it is visited by every ray (it counts as unbounded). It cannot be a member
+ * of a {@code Union} or an {@code Intersection}: those need every crossing of each leaf
+ * along the ray, with primitive-coordinate roots and containment of the candidate points
+ * by identity ({@link org.raja.form.FormSet}), which only a basic form gives; they refuse
+ * it with an {@link IllegalArgumentException} when built. A form that should take part in
+ * constructive geometry extends {@link org.raja.form.BasicForm}. Phase one asks a general
+ * form's {@code intersection}, which may allocate; basic forms keep their allocation-free
+ * path.
+ *
  * <p>All forms are immutable and thread-safe.
  */
 package org.raja.form;

@@ -4,9 +4,9 @@ import java.util.List;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Vector3D;
-import org.raja.form.BasicForm;
 import org.raja.form.Cone;
 import org.raja.form.Cylinder;
+import org.raja.form.Form;
 import org.raja.form.Plane;
 import org.raja.form.Sphere;
 import org.raja.form.Torus;
@@ -125,7 +125,7 @@ final class StandardTypes {
                 ObjectType.builder("raja.shape.BasicTexturedForm", BasicTexturedForm.class)
                         .fields("form", "texture", "textureIn", "textureOut")
                         .reader(r -> {
-                            BasicForm form = r.object("form", BasicForm.class);
+                            Form form = r.object("form", Form.class);
                             if (r.has("texture")) {
                                 return new BasicTexturedForm(form, r.object("texture", Texture.class));
                             }

@@ -25,12 +25,13 @@ public abstract class CompositeForm implements TexturedForm {
     private Bounds bounds;
 
     /**
-     * @param members the members, at least one
-     * @throws IllegalArgumentException when the list is empty or holds null
+     * @param members the members, possibly none
+     * @throws IllegalArgumentException when the list is null or holds null, or when a member
+     *         is built on a form that is not a basic form (see {@link BasicTexturedForm})
      */
     protected CompositeForm(List<? extends TexturedForm> members) {
-        if (members == null || members.isEmpty()) {
-            throw new IllegalArgumentException(getClass().getSimpleName() + " needs at least one member");
+        if (members == null) {
+            throw new IllegalArgumentException(getClass().getSimpleName() + " needs a list of members");
         }
         this.members = members.toArray(new TexturedForm[0]);
         long l = 0;
@@ -38,10 +39,28 @@ public abstract class CompositeForm implements TexturedForm {
             if (m == null) {
                 throw new IllegalArgumentException(getClass().getSimpleName() + " members must not be null");
             }
+            TexturedForm leaf = generalLeaf(m);
+            if (leaf != null) {
+                throw new IllegalArgumentException(getClass().getSimpleName() + " cannot hold " + leaf
+                        + ": its form is not a basic form, and constructive geometry needs every crossing"
+                        + " of a leaf along the ray");
+            }
             long k = m.leafCount();
             l = l > Long.MAX_VALUE - k ? Long.MAX_VALUE : l + k;
         }
         this.leaves = l;
+    }
+
+    /**
+     * @param f a textured form
+     * @return a leaf of {@code f} built on a form that is not a basic form, or null (members
+     *         of a composite have none, since the composite refused them)
+     */
+    private static TexturedForm generalLeaf(TexturedForm f) {
+        while (f instanceof Complement) {
+            f = ((Complement) f).getTexturedForm();
+        }
+        return f instanceof BasicTexturedForm && !((BasicTexturedForm) f).isBasic() ? f : null;
     }
 
     /**

@@ -12,7 +12,7 @@ import org.raja.shape.Bounds;
  */
 public final class Intersection extends CompositeForm {
 
-    /** @param texturedForms the members, at least one */
+    /** @param texturedForms the members; none makes all of space */
     public Intersection(List<? extends TexturedForm> texturedForms) {
         super(texturedForms);
     }

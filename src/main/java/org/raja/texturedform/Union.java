@@ -12,7 +12,7 @@ import org.raja.shape.Bounds;
  */
 public final class Union extends CompositeForm {
 
-    /** @param texturedForms the members, at least one */
+    /** @param texturedForms the members; none makes the empty set */
     public Union(List<? extends TexturedForm> texturedForms) {
         super(texturedForms);
         if (size() >= INDEX_THRESHOLD) {

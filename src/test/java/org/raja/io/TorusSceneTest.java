@@ -109,7 +109,7 @@ class TorusSceneTest {
             } else if (o instanceof org.raja.texturedform.Complement c) {
                 todo.add(c.getTexturedForm());
             } else if (o instanceof BasicTexturedForm f) {
-                BasicForm form = f.getForm();
+                org.raja.form.Form form = f.getForm();
                 if (form instanceof Torus t && !out.contains(t)) {
                     out.add(t);
                 }
