@@ -254,7 +254,9 @@ public final class Aggregate implements Solid {
      *
      * @param inMemberOrder whether the error message names S in the order of the members
      *        rather than that of the point query
-     * @throws UnknownPriorityException when no member of S has priority over the others
+     * @throws UnknownPriorityException when no member of S has priority over the others: an
+     *         {@link AmbiguousPriorityException} when a priority is stated for every pair
+     *         of S (they form a cycle)
      */
     private int mainOf(int s, double x, double y, double z, FormSet on, int except, boolean withExcept,
             boolean inMemberOrder) {
@@ -304,8 +306,17 @@ public final class Aggregate implements Solid {
         }
         StringBuilder names = new StringBuilder();
         int s = in.size();
+        boolean everyPairRanked = true;
         for (int a = 0; a < s; a++) {
             names.append(a == 0 ? "" : a == s - 1 ? " and " : ", ").append(describe(in.get(a)));
+            for (int b = a + 1; b < s; b++) {
+                everyPairRanked &= over(in.get(a), in.get(b)) || over(in.get(b), in.get(a));
+            }
+        }
+        if (everyPairRanked) {
+            return new AmbiguousPriorityException("ambiguous priorities: " + names + " overlap at "
+                    + new Point3D(x, y, z) + " and their priorities form a cycle, so none has priority over all"
+                    + " the others");
         }
         return new UnknownPriorityException("no priority between " + names + ", which overlap at "
                 + new Point3D(x, y, z));

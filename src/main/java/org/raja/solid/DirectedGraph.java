@@ -1,7 +1,6 @@
 package org.raja.solid;
 
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
@@ -11,7 +10,10 @@ import java.util.function.Function;
 /**
  * An immutable directed graph of priorities between objects (compared by identity):
  * an edge {@code major >> minor} says that where both overlap the region belongs to
- * {@code major}. Self-edges, opposite edges and cycles are rejected.
+ * {@code major}. Self-edges and opposite edges are rejected. Cycles are accepted, as the
+ * original accepted them: priority is pairwise, and a cycle is ambiguous only at a point
+ * that all its solids contain, which the aggregate reports when a ray meets one
+ * ({@link AmbiguousPriorityException}).
  *
  * @param <T> the type of the nodes
  */
@@ -51,7 +53,7 @@ public final class DirectedGraph<T> {
     /**
      * @param edges the edges
      * @param name how to name a node in error messages
-     * @throws IllegalArgumentException on a self-edge, opposite edges or a cycle
+     * @throws IllegalArgumentException on a self-edge or opposite edges
      */
     public DirectedGraph(List<Edge<T>> edges, Function<? super T, String> name) {
         this.edges = List.copyOf(edges);
@@ -67,20 +69,11 @@ public final class DirectedGraph<T> {
                 successors.computeIfAbsent(e.major, k -> new ArrayList<>()).add(e.minor);
             }
         }
-        List<T> cycle = findCycle();
-        if (cycle != null) {
-            StringBuilder b = new StringBuilder("cycle of priorities ");
-            for (T t : cycle) {
-                b.append(name.apply(t)).append(" >> ");
-            }
-            b.append(name.apply(cycle.get(0)));
-            throw new IllegalArgumentException(b.toString());
-        }
     }
 
     /**
      * @param edges the edges
-     * @throws IllegalArgumentException on a self-edge, opposite edges or a cycle
+     * @throws IllegalArgumentException on a self-edge or opposite edges
      */
     public DirectedGraph(List<Edge<T>> edges) {
         this(edges, String::valueOf);
@@ -115,43 +108,5 @@ public final class DirectedGraph<T> {
             }
         }
         return false;
-    }
-
-    private List<T> findCycle() {
-        Map<T, Integer> state = new IdentityHashMap<>(); // 1 = on the path, 2 = done
-        for (T start : successors.keySet()) {
-            if (state.containsKey(start)) {
-                continue;
-            }
-            // Iterative depth-first search, so that long chains cannot overflow the stack.
-            List<T> path = new ArrayList<>();
-            List<Integer> next = new ArrayList<>();
-            path.add(start);
-            next.add(0);
-            state.put(start, 1);
-            while (!path.isEmpty()) {
-                int top = path.size() - 1;
-                T node = path.get(top);
-                List<T> succ = successors.getOrDefault(node, Collections.emptyList());
-                int i = next.get(top);
-                if (i == succ.size()) {
-                    state.put(node, 2);
-                    path.remove(top);
-                    next.remove(top);
-                    continue;
-                }
-                next.set(top, i + 1);
-                T s = succ.get(i);
-                Integer st = state.get(s);
-                if (st == null) {
-                    state.put(s, 1);
-                    path.add(s);
-                    next.add(0);
-                } else if (st == 1) {
-                    return new ArrayList<>(path.subList(path.indexOf(s), path.size()));
-                }
-            }
-        }
-        return null;
     }
 }

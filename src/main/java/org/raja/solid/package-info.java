@@ -15,15 +15,19 @@
  * <li>S is the set of members that strictly contain H, plus the member hit at H if the ray
  *     leaves it there.</li>
  * <li>If S is empty, H is the answer (outer volume undefined).</li>
- * <li>Otherwise M is the member of S with priority over all others in S, and the hits are
+ * <li>Otherwise M is the member of S with priority over all others in S (when there is
+ *     none, an {@link org.raja.solid.AmbiguousPriorityException} if a priority is stated
+ *     for every pair of S, which happens exactly where all the solids of a cycle of
+ *     priorities overlap, else an {@link org.raja.solid.UnknownPriorityException}), and the hits are
  *     walked in order: a hit on M is the answer (leaving M, its outer volume is the main
  *     member still strictly containing the point, undefined if none); a hit on a member
  *     with priority over M is the answer with outer volume M; a hit on a member M has
  *     priority over is hidden inside M and skipped; any other hit is an
  *     {@link org.raja.solid.UnknownPriorityException}.</li>
  * </ol>
- * The graph is checked when built: self-edges, opposite edges and cycles are rejected with
- * a message naming the solids. Shadows use the resolved hit, so a boundary hidden inside a
+ * The graph is checked when built: self-edges and opposite edges are rejected with a
+ * message naming the solids. Cycles are accepted, as in the original: priority is pairwise,
+ * so a cycle {@code a >> b >> c >> a} decides every point that not all three contain. Shadows use the resolved hit, so a boundary hidden inside a
  * solid of higher priority casts no shadow.
  */
 package org.raja.solid;

@@ -124,9 +124,23 @@ class ReliabilityTest {
         assertUsage(MainTest.run("check", write(dir, "opp.raj",
                 String.format(SPHERE_SCENE, three, "@a >> @b, @b >> @a")).toString()),
                 "opposite priorities @b >> @a and @a >> @b");
-        assertUsage(MainTest.run("check", write(dir, "cyc.raj",
-                String.format(SPHERE_SCENE, three, "@a >> @b, @b >> @c, @c >> @a")).toString()),
-                "cycle of priorities");
+        // A cycle is accepted when read: it is ambiguous only where all its solids overlap.
+        assertEquals(Main.OK, MainTest.run("check", write(dir, "cyc.raj",
+                String.format(SPHERE_SCENE, three, "@a >> @b, @b >> @c, @c >> @a")).toString()).code());
+    }
+
+    @Test
+    void aCycleOfPrioritiesWhereAllItsSolidsOverlapFailsTheRenderNamingThem(@TempDir Path dir) throws IOException {
+        String three = glass("a", 0, 1.5) + ", " + glass("b", 0.5, 1.3) + ", " + glass("c", 1, 1.2);
+        Path f = write(dir, "cyc.raj", String.format(SPHERE_SCENE, three, "@a >> @b, @b >> @c, @c >> @a"));
+        Path out = dir.resolve("cyc.png");
+        Run r = MainTest.run("render", f.toString(), "-r", "40x30", "-o", out.toString(), "-q");
+        assertEquals(Main.FAILURE, r.code(), r::toString);
+        assertTrue(r.err().contains("ambiguous priorities") && r.err().contains("@a") && r.err().contains("@b")
+                && r.err().contains("@c"), r::toString);
+        assertEquals(1, r.err().strip().lines().count(), r::toString);
+        r.assertNoStackTrace();
+        assertFalse(Files.exists(out), "no image is written");
     }
 
     @Test

@@ -780,13 +780,11 @@ class SceneReaderTest {
     }
 
     @Test
-    void priorityCycleIsRejected() {
+    void priorityCycleIsAcceptedAsTheOriginalAcceptedIt() {
         String text = "raja.shape.Aggregate { solids = [\n" + solid("a", sphere(1)) + ",\n" + solid("b", sphere(2))
                 + ",\n" + solid("c", sphere(3)) + "\n]\npriorities = [[ @a >> @b, @b >> @c, @c >> @a ]] }";
-        SceneException e = assertThrows(SceneException.class, () -> read(text, Object.class));
-        assertTrue(e.getMessage().contains("cycle"), e.getMessage());
-        assertTrue(e.getMessage().contains("@a") && e.getMessage().contains("@b") && e.getMessage().contains("@c"),
-                e.getMessage());
+        Aggregate a = assertInstanceOf(Aggregate.class, read(text, Object.class));
+        assertEquals(3, a.getPriorities().getEdges().size());
     }
 
     @Test

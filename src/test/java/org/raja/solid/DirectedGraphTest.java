@@ -80,24 +80,18 @@ class DirectedGraphTest {
     }
 
     @Test
-    void cyclesAreRejectedNamingEverySolidOnThem() {
+    void cyclesAreAcceptedAsTheOriginalAcceptedThem() {
         BasicSolid a = solid("a");
         BasicSolid b = solid("b");
         BasicSolid c = solid("c");
         BasicSolid d = solid("d");
-        IllegalArgumentException ex = assertThrows(IllegalArgumentException.class,
-                () -> new DirectedGraph<Solid>(List.of(e(d, a), e(a, b), e(b, c), e(c, a))));
-        String m = ex.getMessage();
-        assertTrue(m.contains("@a") && m.contains("@b") && m.contains("@c"), m);
-        assertFalse(m.contains("@d"), "d is not on the cycle: " + m);
-        // the naming function is used
-        IllegalArgumentException ex2 = assertThrows(IllegalArgumentException.class,
-                () -> new DirectedGraph<Solid>(List.of(e(a, b), e(b, c), e(c, a)), s -> "<" + s.getLabel() + ">"));
-        assertTrue(ex2.getMessage().contains("<a>") && ex2.getMessage().contains("<c>"), ex2.getMessage());
+        DirectedGraph<Solid> g = new DirectedGraph<Solid>(List.of(e(d, a), e(a, b), e(b, c), e(c, a)));
+        assertTrue(g.hasEdge(a, b) && g.hasEdge(b, c) && g.hasEdge(c, a) && g.hasEdge(d, a));
+        assertFalse(g.hasEdge(a, c));
     }
 
     @Test
-    void randomAcyclicGraphsAreAcceptedAndAnyBackEdgeIsRejected() {
+    void randomAcyclicGraphsAreAcceptedAndSoIsABackEdgeClosingACycle() {
         Random rnd = new Random(10001);
         for (int trial = 0; trial < 300; trial++) {
             int n = 2 + rnd.nextInt(12);
@@ -121,7 +115,7 @@ class DirectedGraphTest {
                 assertTrue(g.hasEdge(edge.getMajor(), edge.getMinor()));
                 assertFalse(g.hasEdge(edge.getMinor(), edge.getMajor()));
             }
-            // a path of length >= 2 closed by a back edge is a cycle
+            // a path of length >= 2 closed by a back edge is a cycle, accepted
             if (n >= 3) {
                 List<DirectedGraph.Edge<Integer>> path = new ArrayList<>(edges);
                 int i = rnd.nextInt(n - 2);
@@ -131,7 +125,13 @@ class DirectedGraphTest {
                 path.add(e(rank.get(j), rank.get(k)));
                 path.add(e(rank.get(k), rank.get(i)));
                 Collections.shuffle(path, rnd);
-                assertThrows(IllegalArgumentException.class, () -> new DirectedGraph<>(path));
+                boolean opposite = edges.stream()
+                        .anyMatch(x -> x.getMajor() == rank.get(i) && x.getMinor() == rank.get(k));
+                if (opposite) {
+                    assertThrows(IllegalArgumentException.class, () -> new DirectedGraph<>(path));
+                } else {
+                    assertTrue(new DirectedGraph<>(path).hasEdge(rank.get(k), rank.get(i)));
+                }
             }
         }
     }
