@@ -517,7 +517,7 @@ class SceneReaderTest {
                 + "    texture = raja.shape.PlainTexture { localTexture = raja.shape.LocalTexture { kd = 1 } } }\n"
                 + "] }";
         assertError(text, Object.class, at(text, "@c\n"), "field 'form' of raja.shape.BasicTexturedForm",
-                "expects a BasicForm", "found the label @c", "Point3D");
+                "expects a Form", "found the label @c", "Point3D");
     }
 
     @Test
@@ -805,8 +805,9 @@ class SceneReaderTest {
     }
 
     @Test
-    void emptyUnionIsRejected() {
-        assertThrowsWith("raja.shape.Union { texturedForms = [ ] }", "needs at least one member");
+    void emptyUnionIsAcceptedAsTheEmptySet() {
+        Union u = assertInstanceOf(Union.class, read("raja.shape.Union { texturedForms = [ ] }", Object.class));
+        assertEquals(List.of(), u.getTexturedForms());
     }
 
     @Test

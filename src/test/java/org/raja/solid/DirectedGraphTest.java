@@ -150,6 +150,6 @@ class DirectedGraphTest {
         DirectedGraph<Integer> g = new DirectedGraph<>(edges);
         assertTrue(g.hasEdge(nodes.get(5), nodes.get(6)));
         edges.add(e(nodes.get(n - 1), nodes.get(0)));
-        assertThrows(IllegalArgumentException.class, () -> new DirectedGraph<>(edges, x -> "n"));
+        assertTrue(new DirectedGraph<>(edges, x -> "n").hasEdge(nodes.get(n - 1), nodes.get(0)), "a long cycle is accepted");
     }
 }

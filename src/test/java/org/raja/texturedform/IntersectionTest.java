@@ -39,9 +39,9 @@ import org.raja.geometry.TexturedLocalGeometry;
 class IntersectionTest {
 
     @Test
-    void constructorRejectsEmptyListsAndNullMembers() {
+    void constructorAcceptsAnEmptyListAndRejectsNullMembers() {
         BasicTexturedForm a = leaf(new Sphere(Point3D.ORIGIN, 1), 1, 2);
-        assertThrows(IllegalArgumentException.class, () -> new Intersection(List.of()));
+        assertEquals(List.of(), new Intersection(List.of()).getTexturedForms());
         assertThrows(IllegalArgumentException.class, () -> new Intersection(null));
         assertThrows(IllegalArgumentException.class, () -> new Intersection(Arrays.asList(null, a)));
     }

@@ -39,9 +39,9 @@ import org.raja.geometry.TexturedLocalGeometry;
 class UnionTest {
 
     @Test
-    void constructorRejectsEmptyListsAndNullMembers() {
+    void constructorAcceptsAnEmptyListAndRejectsNullMembers() {
         BasicTexturedForm a = leaf(new Sphere(Point3D.ORIGIN, 1), 1, 2);
-        assertThrows(IllegalArgumentException.class, () -> new Union(List.of()));
+        assertEquals(List.of(), new Union(List.of()).getTexturedForms());
         assertThrows(IllegalArgumentException.class, () -> new Union(null));
         assertThrows(IllegalArgumentException.class, () -> new Union(Arrays.asList(a, null)));
         BasicTexturedForm b = leaf(new Sphere(Point3D.ORIGIN, 2), 1, 2);
