@@ -517,7 +517,7 @@ class SceneReaderTest {
                 + "    texture = raja.shape.PlainTexture { localTexture = raja.shape.LocalTexture { kd = 1 } } }\n"
                 + "] }";
         assertError(text, Object.class, at(text, "@c\n"), "field 'form' of raja.shape.BasicTexturedForm",
-                "expects a BasicForm", "found the label @c", "Point3D");
+                "expects a Form", "found the label @c", "Point3D");
     }
 
     @Test
@@ -780,13 +780,11 @@ class SceneReaderTest {
     }
 
     @Test
-    void priorityCycleIsRejected() {
+    void priorityCycleIsAcceptedAsTheOriginalAcceptedIt() {
         String text = "raja.shape.Aggregate { solids = [\n" + solid("a", sphere(1)) + ",\n" + solid("b", sphere(2))
                 + ",\n" + solid("c", sphere(3)) + "\n]\npriorities = [[ @a >> @b, @b >> @c, @c >> @a ]] }";
-        SceneException e = assertThrows(SceneException.class, () -> read(text, Object.class));
-        assertTrue(e.getMessage().contains("cycle"), e.getMessage());
-        assertTrue(e.getMessage().contains("@a") && e.getMessage().contains("@b") && e.getMessage().contains("@c"),
-                e.getMessage());
+        Aggregate a = assertInstanceOf(Aggregate.class, read(text, Object.class));
+        assertEquals(3, a.getPriorities().getEdges().size());
     }
 
     @Test
@@ -807,8 +805,9 @@ class SceneReaderTest {
     }
 
     @Test
-    void emptyUnionIsRejected() {
-        assertThrowsWith("raja.shape.Union { texturedForms = [ ] }", "needs at least one member");
+    void emptyUnionIsAcceptedAsTheEmptySet() {
+        Union u = assertInstanceOf(Union.class, read("raja.shape.Union { texturedForms = [ ] }", Object.class));
+        assertEquals(List.of(), u.getTexturedForms());
     }
 
     @Test
