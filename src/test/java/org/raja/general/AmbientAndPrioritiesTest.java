@@ -9,6 +9,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.junit.jupiter.api.Test;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Ray;
@@ -37,7 +38,6 @@ import org.raja.texturedform.Intersection;
 import org.raja.texturedform.Union;
 import org.raja.volume.IsotropicVolume;
 import org.raja.volume.Volume;
-import org.junit.jupiter.api.Test;
 
 /** The ambient index at the hit point, cycles of priorities, and empty composites. */
 class AmbientAndPrioritiesTest {

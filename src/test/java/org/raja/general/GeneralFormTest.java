@@ -9,6 +9,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import java.util.List;
+import org.junit.jupiter.api.Test;
 import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.RGB;
@@ -38,7 +39,6 @@ import org.raja.texturedform.Complement;
 import org.raja.texturedform.Intersection;
 import org.raja.texturedform.Union;
 import org.raja.volume.IsotropicVolume;
-import org.junit.jupiter.api.Test;
 
 /** A form that is not a basic form, in a textured form, a solid, an aggregate and a render. */
 class GeneralFormTest {

@@ -16,7 +16,6 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.raja.Point3D;
 import org.raja.Vector3D;
-import org.raja.form.BasicForm;
 import org.raja.form.Torus;
 import org.raja.golden.GoldenAssert;
 import org.raja.math.QuarticSolver;
