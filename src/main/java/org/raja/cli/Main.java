@@ -11,7 +11,42 @@ public final class Main {
     /** A usage error or a bad scene. */
     public static final int USAGE = 2;
 
+    /** When {@code main} (or the first {@link #run}) was entered, epoch milliseconds; 0 before. */
+    private static volatile long entryMillis;
+    /** The classes loaded by then (taken only for {@code --stats}), or -1. */
+    private static volatile long classesAtEntry = -1;
+
     private Main() {
+    }
+
+    /** Records the entry of main, once per JVM, for {@code render --stats}. */
+    private static void stampEntry(String[] args) {
+        if (entryMillis != 0) {
+            return;
+        }
+        entryMillis = System.currentTimeMillis();
+        if (java.util.Arrays.asList(args).contains("--stats")) {
+            classesAtEntry = java.lang.management.ManagementFactory.getClassLoadingMXBean().getTotalLoadedClassCount();
+        }
+    }
+
+    /**
+     * @return the milliseconds from the start of the process (as the OS saw it; the JVM's
+     *     start when the OS does not say) to the entry of main, or -1 when unknown
+     */
+    static long startToMainMillis() {
+        return entryMillis == 0 ? -1 : entryMillis - processStartMillis();
+    }
+
+    /** @return the classes loaded when main was entered, or -1 when not taken */
+    static long classesAtEntry() {
+        return classesAtEntry;
+    }
+
+    /** @return the start of the process, epoch milliseconds */
+    static long processStartMillis() {
+        return ProcessHandle.current().info().startInstant().map(java.time.Instant::toEpochMilli)
+                .orElseGet(() -> java.lang.management.ManagementFactory.getRuntimeMXBean().getStartTime());
     }
 
     /**
@@ -20,6 +55,7 @@ public final class Main {
      * @param args the arguments
      */
     public static void main(String[] args) {
+        stampEntry(args);
         System.exit(run(args));
     }
 
@@ -30,6 +66,7 @@ public final class Main {
      * @return the exit code
      */
     public static int run(String... args) {
+        stampEntry(args);
         try {
             return commandLine().execute(args);
         } catch (OutOfMemoryError e) {

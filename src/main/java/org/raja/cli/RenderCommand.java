@@ -227,8 +227,12 @@ final class RenderCommand implements Callable<Integer> {
         if (f == org.raja.image.ImageOutput.Format.PNG && !alpha && g == org.raja.image.ImageOutput.Gamma.LINEAR) {
             // the original's 8-bit output, with no float raster in memory
             java.awt.image.BufferedImage image = renderer.render(s, rs, progress);
-            org.raja.image.ImageOutput.writePng(image, out,
+            long e0 = System.nanoTime();
+            byte[] png = org.raja.image.ImageOutput.encodePng(image,
                     org.raja.image.ImageOutput.tileText(o.getWindow(), o.getWidth(), o.getHeight()));
+            long e1 = System.nanoTime();
+            org.raja.image.ImageOutput.writePngBytes(png, out);
+            rs.setOutputNanos(e1 - e0, System.nanoTime() - e1);
         } else {
             try {
                 Renderer.checkMemory(o, 24);
@@ -236,7 +240,9 @@ final class RenderCommand implements Callable<Integer> {
                 throw new UsageException(e.getMessage());
             }
             org.raja.image.FloatRaster raster = renderer.renderRaster(s, rs, progress);
+            long e0 = System.nanoTime();
             org.raja.image.ImageOutput.write(raster, out, f, alpha, g);
+            rs.setOutputNanos(System.nanoTime() - e0, 0); // encoded while written
         }
     }
 
@@ -256,9 +262,9 @@ final class RenderCommand implements Callable<Integer> {
             throw new UsageException("refusing to write the image over the scene file " + scene);
         }
         long t0 = System.nanoTime();
-        Scene s = readScene();
-        long t1 = System.nanoTime();
         RenderStatistics renderStats = new RenderStatistics();
+        Scene s = readScene(renderStats);
+        long t1 = System.nanoTime();
         renderStats.setParseNanos(t1 - t0);
         // on Ctrl-C during the write, the target is either the old file or the complete new one
         Thread cleanup = new Thread(() -> AtomicFiles.deleteTemporaries(out), "raja-cleanup");
@@ -275,6 +281,13 @@ final class RenderCommand implements Callable<Integer> {
         }
         long t2 = System.nanoTime();
         if (printStats) {
+            long start = Main.processStartMillis();
+            long main = Main.startToMainMillis();
+            if (main >= 0) {
+                renderStats.setStartToMain(main * 1_000_000L, Main.classesAtEntry());
+            }
+            renderStats.setProcess((System.currentTimeMillis() - start) * 1_000_000L,
+                    java.lang.management.ManagementFactory.getClassLoadingMXBean().getTotalLoadedClassCount());
             System.err.println(renderStats);
         }
         if (!quiet) {
@@ -308,7 +321,7 @@ final class RenderCommand implements Callable<Integer> {
         }
     }
 
-    private Scene readScene() {
+    private Scene readScene(RenderStatistics stats) {
         SceneReader reader = new SceneReader(SceneRegistry.withInstalledExtensions(RenderCommand.class.getClassLoader()));
         if (solver != null) {
             QuarticSolver s;
@@ -320,10 +333,13 @@ final class RenderCommand implements Callable<Integer> {
             return scene != null ? TorusSolverOverride.read(reader, scene, s)
                     : TorusSolverOverride.read(reader, defaultSceneText(), DEFAULT_SCENE, s);
         }
-        if (scene != null) {
-            return reader.read(scene);
-        }
-        return reader.read(defaultSceneText(), DEFAULT_SCENE);
+        // parsed, then bound, as SceneReader.read does, to time the two apart
+        org.raja.io.SceneNode tree = scene != null ? org.raja.io.SceneParser.parse(scene)
+                : org.raja.io.SceneParser.parse(defaultSceneText(), DEFAULT_SCENE);
+        long b0 = System.nanoTime();
+        Scene bound = reader.bind(tree, Scene.class);
+        stats.setBindNanos(System.nanoTime() - b0);
+        return bound;
     }
 
     static String defaultSceneText() {

@@ -310,13 +310,27 @@ public final class ImageOutput {
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePng(BufferedImage image, Path file, Map<String, String> text) {
-        AtomicFiles.write(file, tmp -> {
+        writePngBytes(encodePng(image, text), file);
+    }
+
+    /**
+     * Encodes a PNG in memory: the bytes {@link #writePng(BufferedImage, Path, Map)} writes.
+     *
+     * @param image the image
+     * @param text {@code tEXt} entries (keyword to value), possibly none
+     * @return the PNG file's bytes
+     * @throws UncheckedIOException when the image cannot be encoded
+     */
+    public static byte[] encodePng(BufferedImage image, Map<String, String> text) {
+        try {
             Iterator<ImageWriter> it = ImageIO.getImageWritersByFormatName("png");
             if (!it.hasNext()) {
                 throw new IOException("no PNG writer available");
             }
             ImageWriter writer = it.next();
-            try (ImageOutputStream out = ImageIO.createImageOutputStream(tmp.toFile())) {
+            java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream(
+                    Math.max(1024, image.getWidth() * image.getHeight()));
+            try (ImageOutputStream out = new javax.imageio.stream.MemoryCacheImageOutputStream(bytes)) {
                 IIOMetadata meta = null;
                 if (!text.isEmpty()) {
                     meta = writer.getDefaultImageMetadata(ImageTypeSpecifier.createFromRenderedImage(image), null);
@@ -336,7 +350,21 @@ public final class ImageOutput {
             } finally {
                 writer.dispose();
             }
-        });
+            return bytes.toByteArray();
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /**
+     * Writes encoded bytes (of {@link #encodePng}) through a temporary file ({@link AtomicFiles#write}).
+     *
+     * @param png the bytes
+     * @param file the target
+     * @throws UncheckedIOException when the file cannot be written
+     */
+    public static void writePngBytes(byte[] png, Path file) {
+        AtomicFiles.write(file, tmp -> java.nio.file.Files.write(tmp, png));
     }
 
     /**

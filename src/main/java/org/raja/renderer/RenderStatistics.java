@@ -27,6 +27,21 @@ public final class RenderStatistics {
     private long shadow;
     private long reflected;
     private long refracted;
+    // the process's phases outside the renderer, set by the caller (-1: not measured)
+    private long startToMainNanos = -1;
+    private long classesAtMain = -1;
+    private long bindNanos = -1;
+    private long encodeNanos = -1;
+    private long writeNanos = -1;
+    private long processNanos = -1;
+    private long classesAtEnd = -1;
+    // the JIT's warm-up: the first tile of each render thread against the later tiles
+    private long firstTileNanos;
+    private long firstTileRays;
+    private long firstTilePixels;
+    private long laterTileNanos;
+    private long laterTileRays;
+    private long laterTilePixels;
 
     /** Creates empty figures. */
     public RenderStatistics() {
@@ -41,6 +56,113 @@ public final class RenderStatistics {
     /** @return the time spent parsing the scene (0 unless the caller set it) */
     public long getParseNanos() {
         return parseNanos;
+    }
+
+    /**
+     * @param nanos the part of {@link #getParseNanos()} spent binding the parsed tree to
+     *     objects, measured by the caller
+     */
+    public void setBindNanos(long nanos) {
+        this.bindNanos = nanos;
+    }
+
+    /** @return the part of the parse time spent binding, or -1 when not measured */
+    public long getBindNanos() {
+        return bindNanos;
+    }
+
+    /**
+     * @param nanos the time from the start of the process to the entry of {@code main}
+     *     (the JVM's own start, class loading of the launcher), measured by the caller
+     * @param classes the classes loaded by then, or -1 when unknown
+     */
+    public void setStartToMain(long nanos, long classes) {
+        this.startToMainNanos = nanos;
+        this.classesAtMain = classes;
+    }
+
+    /** @return the time from the start of the process to {@code main}, or -1 when not measured */
+    public long getStartToMainNanos() {
+        return startToMainNanos;
+    }
+
+    /**
+     * @param encode the time spent encoding the image (PNG: filtering and deflating)
+     * @param write the time spent writing the encoded bytes to the file (temporary file and move)
+     */
+    public void setOutputNanos(long encode, long write) {
+        this.encodeNanos = encode;
+        this.writeNanos = write;
+    }
+
+    /** @return the time spent encoding the image, or -1 when not measured */
+    public long getEncodeNanos() {
+        return encodeNanos;
+    }
+
+    /** @return the time spent writing the encoded image, or -1 when not measured */
+    public long getWriteNanos() {
+        return writeNanos;
+    }
+
+    /**
+     * @param nanos the time from the start of the process to the end of the output
+     * @param classes the classes loaded by then, or -1 when unknown
+     */
+    public void setProcess(long nanos, long classes) {
+        this.processNanos = nanos;
+        this.classesAtEnd = classes;
+    }
+
+    /** @return the time from the start of the process to the end of the output, or -1 */
+    public long getProcessNanos() {
+        return processNanos;
+    }
+
+    /**
+     * @return rays per second of one render thread over the first tile each thread
+     *     rendered (while the JIT compiles the tracer), 0 when there was none
+     */
+    public double getFirstTileRaysPerSecond() {
+        return firstTileNanos == 0 ? 0 : firstTileRays / (firstTileNanos / 1e9);
+    }
+
+    /** @return rays per second of one render thread over the later tiles, 0 when there were none */
+    public double getLaterTileRaysPerSecond() {
+        return laterTileNanos == 0 ? 0 : laterTileRays / (laterTileNanos / 1e9);
+    }
+
+    /** @return pixels per second of one render thread over the first tile of each thread */
+    public double getFirstTilePixelsPerSecond() {
+        return firstTileNanos == 0 ? 0 : firstTilePixels / (firstTileNanos / 1e9);
+    }
+
+    /** @return pixels per second of one render thread over the later tiles */
+    public double getLaterTilePixelsPerSecond() {
+        return laterTileNanos == 0 ? 0 : laterTilePixels / (laterTileNanos / 1e9);
+    }
+
+    /** Adds a tile's figures to the warm-up figures (called once per tile, by the renderer). */
+    synchronized void addTile(boolean firstOfThread, long nanos, long rays, long tilePixels) {
+        if (firstOfThread) {
+            firstTileNanos += nanos;
+            firstTileRays += rays;
+            firstTilePixels += tilePixels;
+        } else {
+            laterTileNanos += nanos;
+            laterTileRays += rays;
+            laterTilePixels += tilePixels;
+        }
+    }
+
+    /** Replaces the warm-up figures by those of another (the renderer's, at the end of a render). */
+    void setWarmUp(RenderStatistics w) {
+        firstTileNanos = w.firstTileNanos;
+        firstTileRays = w.firstTileRays;
+        firstTilePixels = w.firstTilePixels;
+        laterTileNanos = w.laterTileNanos;
+        laterTileRays = w.laterTileRays;
+        laterTilePixels = w.laterTilePixels;
     }
 
     /** @return the time spent building the tracer (lights, cut level, threads) */
@@ -172,15 +294,41 @@ public final class RenderStatistics {
      */
     @Override
     public String toString() {
+        java.util.Locale r = java.util.Locale.ROOT;
         StringBuilder b = new StringBuilder();
-        b.append(String.format(java.util.Locale.ROOT, "parse      %10.3f s%n", parseNanos / 1e9));
-        b.append(String.format(java.util.Locale.ROOT, "build      %10.3f s%n", buildNanos / 1e9));
-        b.append(String.format(java.util.Locale.ROOT, "render     %10.3f s  (%d pixels, %d threads)%n", renderNanos / 1e9, pixels, threads));
-        b.append(String.format(java.util.Locale.ROOT, "rays       %,12d  primary %,d, shadow %,d, reflected %,d, refracted %,d%n",
+        if (startToMainNanos >= 0) {
+            b.append(String.format(r, "jvm start  %10.3f s  (process start to main%s)%n", startToMainNanos / 1e9,
+                    classesAtMain < 0 ? "" : String.format(r, ", %,d classes loaded", classesAtMain)));
+        }
+        if (bindNanos >= 0) {
+            // the parse time split: reading the text into the tree, then binding it
+            b.append(String.format(r, "parse      %10.3f s  (the text to a tree)%n", (parseNanos - bindNanos) / 1e9));
+            b.append(String.format(r, "bind       %10.3f s  (the tree to objects)%n", bindNanos / 1e9));
+        } else {
+            b.append(String.format(r, "parse      %10.3f s%n", parseNanos / 1e9));
+        }
+        b.append(String.format(r, "build      %10.3f s%n", buildNanos / 1e9));
+        b.append(String.format(r, "render     %10.3f s  (%d pixels, %d threads)%n", renderNanos / 1e9, pixels, threads));
+        if (firstTileNanos > 0) {
+            b.append(String.format(r, "warm-up    %,12.0f rays/s per thread in the first tiles, %,.0f later"
+                    + " (%,.0f and %,.0f pixels/s)%n", getFirstTileRaysPerSecond(), getLaterTileRaysPerSecond(),
+                    getFirstTilePixelsPerSecond(), getLaterTilePixelsPerSecond()));
+        }
+        if (encodeNanos >= 0) {
+            b.append(String.format(r, "encode     %10.3f s%n", encodeNanos / 1e9));
+        }
+        if (writeNanos >= 0) {
+            b.append(String.format(r, "write      %10.3f s%n", writeNanos / 1e9));
+        }
+        if (processNanos >= 0) {
+            b.append(String.format(r, "total      %10.3f s  (process start to the file written%s)%n", processNanos / 1e9,
+                    classesAtEnd < 0 ? "" : String.format(r, "; %,d classes loaded", classesAtEnd)));
+        }
+        b.append(String.format(r, "rays       %,12d  primary %,d, shadow %,d, reflected %,d, refracted %,d%n",
                 getTotal(), primary, shadow, reflected, refracted));
-        b.append(String.format(java.util.Locale.ROOT, "rays/s     %,12.0f%n", getRaysPerSecond()));
-        b.append(String.format(java.util.Locale.ROOT, "peak heap  %10.1f MB%n", peakHeapBytes / 1048576.0));
-        b.append(peakRssBytes < 0 ? "peak RSS   unknown" : String.format(java.util.Locale.ROOT, "peak RSS   %10.1f MB", peakRssBytes / 1048576.0));
+        b.append(String.format(r, "rays/s     %,12.0f%n", getRaysPerSecond()));
+        b.append(String.format(r, "peak heap  %10.1f MB%n", peakHeapBytes / 1048576.0));
+        b.append(peakRssBytes < 0 ? "peak RSS   unknown" : String.format(r, "peak RSS   %10.1f MB", peakRssBytes / 1048576.0));
         return b.toString();
     }
 

@@ -298,6 +298,9 @@ public final class Renderer {
         AtomicInteger tilesDone = new AtomicInteger();
         AtomicLong heapPeak = new AtomicLong();
         java.lang.management.MemoryMXBean memory = java.lang.management.ManagementFactory.getMemoryMXBean();
+        // the JIT's warm-up: each thread's first tile against its later ones
+        RenderStatistics warm = new RenderStatistics();
+        java.util.Set<TraceContext> warmed = java.util.concurrent.ConcurrentHashMap.newKeySet();
         long t1 = System.nanoTime();
         listener.progress(new RenderProgress(0, tileCount, 0, all, 0));
         for (int step = top; step >= 1; step /= 2) {
@@ -310,6 +313,8 @@ public final class Renderer {
             int tilesX = (gw + TILE - 1) / TILE;
             int tilesY = (gh + TILE - 1) / TILE;
             runTiles(contexts, tilesX * tilesY, cancel, (ctx, tile) -> {
+                long tileStart = System.nanoTime();
+                long tileRays = ctx.getStatistics().getTotal();
                 int gx0 = (tile % tilesX) * TILE;
                 int gy0 = (tile / tilesX) * TILE;
                 int gx1 = Math.min(gw, gx0 + TILE);
@@ -354,6 +359,8 @@ public final class Renderer {
                 if (tiles != null) {
                     tiles.done(gx0 * pass, gy0 * pass, Math.min(w, gx1 * pass), Math.min(h, gy1 * pass));
                 }
+                warm.addTile(warmed.add(ctx), System.nanoTime() - tileStart, ctx.getStatistics().getTotal() - tileRays,
+                        count);
                 long d = done.addAndGet(count);
                 int td = tilesDone.incrementAndGet();
                 heapPeak.accumulateAndGet(memory.getHeapMemoryUsage().getUsed(), Math::max);
@@ -368,6 +375,7 @@ public final class Renderer {
             }
         }
         rs.record(t1 - t0, t2 - t1, (long) w * h, threads, traced, heapPeak.get());
+        rs.setWarmUp(warm);
     }
 
     /** The side of a tile, in points of a pass's grid. */
