@@ -47,6 +47,13 @@ time_cmd "raja transparency 1280x960" "${raja[@]}" "$tr" -r 1280x960 -a 1 -o "$w
 time_cmd "raja transparency 1920x1440 threads1" "${raja[@]}" "$tr" -r 1920x1440 -a 1 --threads 1 -o "$work/a.png"
 time_cmd "raja transparency 1920x1440 threads2" "${raja[@]}" "$tr" -r 1920x1440 -a 1 --threads 2 -o "$work/a.png"
 
+# The README's first render, through the launcher (its AOT cache or AppCDS archive, the
+# defaults), and the adaptive sampler against the grid at the same level (ratio below).
+time_cmd "readme first render (launcher, defaults)" "$here/raja" render "$here/scenes/nested-glass.raj" -q -o "$work/n.png"
+csg="$shared/scenes/original/csg.raj"
+time_cmd "csg 640x480 adaptive -a 4" "${raja[@]}" "$csg" -r 640x480 --sampler adaptive -a 4 -o "$work/c.png"
+time_cmd "csg 640x480 grid -a 4" "${raja[@]}" "$csg" -r 640x480 --sampler grid -a 4 -o "$work/c.png"
+
 sizes="10 32 100 300 1000"
 [ "$quick" = 1 ] && sizes="10 100"
 for n in $sizes; do
@@ -96,5 +103,8 @@ if t1 and t2:
 g10 = med.get("raja grid N=10 320x240"); g100 = med.get("raja grid N=100 320x240")
 if g10 and g100:
     print(f"grid N=100 / N=10 time ratio: {g100 / g10:.2f}")
+ad = med.get("csg 640x480 adaptive -a 4"); gr = med.get("csg 640x480 grid -a 4")
+if ad and gr:
+    print(f"csg 640x480, adaptive -a 4 / grid -a 4 time ratio (whole processes): {ad / gr:.2f}")
 print(f"({sys.argv[2]} runs each; ratios are median against median)")
 PY
