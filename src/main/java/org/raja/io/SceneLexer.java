@@ -51,8 +51,20 @@ final class SceneLexer {
      * @param kind     its kind
      * @param text     its source text ({@code ""} for the end of file)
      * @param position where it starts
+     * @param value    the value of a NUMBER token (NaN for other kinds)
      */
-    record Token(Kind kind, String text, Position position) {
+    record Token(Kind kind, String text, Position position, double value) {
+
+        /**
+         * A token other than a number.
+         *
+         * @param kind     its kind
+         * @param text     its source text
+         * @param position where it starts
+         */
+        Token(Kind kind, String text, Position position) {
+            this(kind, text, position, Double.NaN);
+        }
 
         /** Describes the token for "found ..." in messages. */
         String describe() {
@@ -65,26 +77,55 @@ final class SceneLexer {
         }
     }
 
-    private final String text;
+    /** Characters kept in memory when reading from a stream; the buffer grows only for longer tokens. */
+    static final int BUFFER = 1 << 16;
+
     private final String file;
     private final int maxNameLength;
+    /** The source when streaming, or null when the whole text is in {@link #buf}. */
+    private final Decoder source;
+    /** The characters from {@link #offset} (and the token being read) on; indices are relative to it. */
+    private char[] buf;
+    /** The end of the characters held in {@link #buf}. */
+    private int limit;
     private int offset;
     private int line = 1;
     private int column = 1;
     private Token peeked;
 
     /**
-     * Creates a lexer.
+     * Creates a lexer of a text held in memory.
      *
      * @param text          the text
      * @param file          the file name for positions
      * @param maxNameLength the longest name, label or number accepted
      */
     SceneLexer(String text, String file, int maxNameLength) {
-        this.text = text;
         this.file = file;
         this.maxNameLength = maxNameLength;
-        if (!text.isEmpty() && text.charAt(0) == '\uFEFF') {
+        this.source = null;
+        this.buf = text.toCharArray();
+        this.limit = buf.length;
+        if (limit > 0 && buf[0] == '\uFEFF') {
+            offset = 1;
+        }
+    }
+
+    /**
+     * Creates a lexer of a stream of UTF-8 bytes, holding only a window of the text in memory.
+     * An invalid byte sequence is reported where the lexer reaches it, at the line and column just
+     * after the last valid character.
+     *
+     * @param in            the bytes (not closed by the lexer)
+     * @param file          the file name for positions
+     * @param maxNameLength the longest name, label or number accepted
+     */
+    SceneLexer(java.io.InputStream in, String file, int maxNameLength) {
+        this.file = file;
+        this.maxNameLength = maxNameLength;
+        this.source = new Decoder(in, file);
+        this.buf = new char[BUFFER];
+        if (has(0) && buf[0] == '\uFEFF') {
             offset = 1;
         }
     }
@@ -124,10 +165,49 @@ final class SceneLexer {
         return new SceneException(file, line, column, detail);
     }
 
+    /** Whether there is a character at index {@code i} of the buffer, reading more if needed. */
+    private boolean has(int i) {
+        return i < limit || fill(i);
+    }
+
+    /**
+     * Reads more characters until index {@code i} is held, first dropping those before
+     * {@link #offset} (so indices from {@code offset} on keep their distance to it). The caller's
+     * own indices must be {@code offset + k}, recomputed after the call.
+     */
+    private boolean fill(int i) {
+        if (source == null) {
+            return false;
+        }
+        int k = i - offset;
+        while (k >= limit - offset) {
+            if (offset > 0) {
+                System.arraycopy(buf, offset, buf, 0, limit - offset);
+                limit -= offset;
+                offset = 0;
+            }
+            if (limit == buf.length) {
+                buf = java.util.Arrays.copyOf(buf, buf.length * 2);
+            }
+            int n;
+            try {
+                n = source.read(buf, limit, buf.length - limit);
+            } catch (Decoder.Malformed e) {
+                // The lexer reads ahead only within a line: the bad bytes follow the last
+                // character held, on the current line.
+                throw error(line, column + (limit - offset), "invalid UTF-8 byte sequence " + e.getMessage());
+            }
+            if (n < 0) {
+                return false;
+            }
+            limit += n;
+        }
+        return true;
+    }
+
     private void skipBlanks() {
-        int n = text.length();
-        while (offset < n) {
-            char c = text.charAt(offset);
+        while (has(offset)) {
+            char c = buf[offset];
             if (c == ' ' || c == '\t' || c == '\f') {
                 offset++;
                 column++;
@@ -137,18 +217,18 @@ final class SceneLexer {
                 column = 1;
             } else if (c == '\r') {
                 offset++;
-                if (offset < n && text.charAt(offset) == '\n') {
-                    offset++;
-                }
                 line++;
                 column = 1;
-            } else if (c == '/' && offset + 1 < n && text.charAt(offset + 1) == '/') {
-                int end = offset + 2;
-                while (end < n && text.charAt(end) != '\n' && text.charAt(end) != '\r') {
-                    end++;
+                if (has(offset) && buf[offset] == '\n') {
+                    offset++;
                 }
-                column += end - offset;
-                offset = end;
+            } else if (c == '/' && has(offset + 1) && buf[offset + 1] == '/') {
+                offset += 2;
+                column += 2;
+                while (has(offset) && buf[offset] != '\n' && buf[offset] != '\r') {
+                    offset++;
+                    column++;
+                }
             } else {
                 return;
             }
@@ -158,34 +238,33 @@ final class SceneLexer {
     private Token lex() {
         skipBlanks();
         Position start = new Position(file, line, column);
-        int n = text.length();
-        if (offset >= n) {
+        if (!has(offset)) {
             return new Token(Kind.EOF, "", start);
         }
-        char c = text.charAt(offset);
-        char d = offset + 1 < n ? text.charAt(offset + 1) : '\0';
+        char c = buf[offset];
+        char d = has(offset + 1) ? buf[offset + 1] : '\0';
         switch (c) {
             case '{':
-                return simple(Kind.LBRACE, 1, start);
+                return simple(Kind.LBRACE, "{", start);
             case '}':
-                return simple(Kind.RBRACE, 1, start);
+                return simple(Kind.RBRACE, "}", start);
             case '(':
-                return simple(Kind.LPAREN, 1, start);
+                return simple(Kind.LPAREN, "(", start);
             case ')':
-                return simple(Kind.RPAREN, 1, start);
+                return simple(Kind.RPAREN, ")", start);
             case ',':
-                return simple(Kind.COMMA, 1, start);
+                return simple(Kind.COMMA, ",", start);
             case ';':
-                return simple(Kind.SEMICOLON, 1, start);
+                return simple(Kind.SEMICOLON, ";", start);
             case '=':
-                return simple(Kind.EQUALS, 1, start);
+                return simple(Kind.EQUALS, "=", start);
             case '[':
-                return d == '[' ? simple(Kind.LBRACKET2, 2, start) : simple(Kind.LBRACKET, 1, start);
+                return d == '[' ? simple(Kind.LBRACKET2, "[[", start) : simple(Kind.LBRACKET, "[", start);
             case ']':
-                return d == ']' ? simple(Kind.RBRACKET2, 2, start) : simple(Kind.RBRACKET, 1, start);
+                return d == ']' ? simple(Kind.RBRACKET2, "]]", start) : simple(Kind.RBRACKET, "]", start);
             case '>':
                 if (d == '>') {
-                    return simple(Kind.ARROW, 2, start);
+                    return simple(Kind.ARROW, ">>", start);
                 }
                 throw error(line, column, "unexpected character '>' (expected '>>')");
             case '@':
@@ -194,48 +273,80 @@ final class SceneLexer {
                 break;
         }
         if (Syntax.isNameStart(c)) {
-            int end = offset + 1;
-            while (end < n && Syntax.isWordChar(text.charAt(end))) {
-                end++;
-                if (end - offset > maxNameLength) {
+            int k = 1;
+            while (has(offset + k) && Syntax.isWordChar(buf[offset + k])) {
+                k++;
+                if (k > maxNameLength) {
                     throw error(line, column, "name too long (more than " + maxNameLength + " characters)");
                 }
             }
-            return word(Kind.NAME, end, start);
+            return word(Kind.NAME, name(k), start);
         }
         if (Syntax.isDigit(c) || c == '-' || c == '.') {
             return number(start);
         }
-        throw error(line, column, "unexpected character " + Syntax.describeChar(text, offset));
+        throw error(line, column, "unexpected character " + describeChar());
     }
 
-    private Token simple(Kind kind, int length, Position start) {
-        String s = text.substring(offset, offset + length);
-        offset += length;
-        column += length;
+    /** Describes the character at {@link #offset} as {@link Syntax#describeChar} does. */
+    private String describeChar() {
+        has(offset + 1);
+        return Syntax.describeChar(java.nio.CharBuffer.wrap(buf, 0, limit), offset);
+    }
+
+    /** Recent names by hash of their characters: a file names few classes and fields, many times. */
+    private final String[] names = new String[256];
+
+    /** The name of {@code length} characters at {@link #offset}, the same String for the same name. */
+    private String name(int length) {
+        int h = 0;
+        for (int i = 0; i < length; i++) {
+            h = 31 * h + buf[offset + i];
+        }
+        int slot = (h ^ (h >>> 8)) & (names.length - 1);
+        String known = names[slot];
+        if (known != null && known.length() == length) {
+            int i = 0;
+            while (i < length && known.charAt(i) == buf[offset + i]) {
+                i++;
+            }
+            if (i == length) {
+                return known;
+            }
+        }
+        String s = new String(buf, offset, length);
+        names[slot] = s;
+        return s;
+    }
+
+    private Token simple(Kind kind, String s, Position start) {
+        offset += s.length();
+        column += s.length();
         return new Token(kind, s, start);
     }
 
-    private Token word(Kind kind, int end, Position start) {
-        String s = text.substring(offset, end);
-        column += end - offset;
-        offset = end;
+    private Token word(Kind kind, String s, Position start) {
+        column += s.length();
+        offset += s.length();
         return new Token(kind, s, start);
     }
 
     private Token label(Position start) {
-        int n = text.length();
-        int end = offset + 1;
-        while (end < n && Syntax.isWordChar(text.charAt(end))) {
-            end++;
-            if (end - offset - 1 > maxNameLength) {
+        int k = 1;
+        while (has(offset + k) && Syntax.isWordChar(buf[offset + k])) {
+            k++;
+            if (k - 1 > maxNameLength) {
                 throw error(line, column, "label too long (more than " + maxNameLength + " characters)");
             }
         }
-        if (end == offset + 1) {
-            throw error(line, column, "expected a label after '@', found " + Syntax.describeChar(text, end));
+        if (k == 1) {
+            int saved = offset;
+            offset += 1;
+            String found = describeChar();
+            offset = saved;
+            throw error(line, column, "expected a label after '@', found " + found);
         }
-        return word(Kind.LABEL, end, start);
+        return word(Kind.LABEL, new String(buf, offset, k), start);
     }
 
     /**
@@ -243,28 +354,30 @@ final class SceneLexer {
      * right after an exponent letter) so that {@code 1.2.3} or {@code 4abc} is one bad number.
      */
     private Token number(Position start) {
-        int n = text.length();
-        int end = offset;
-        if (text.charAt(end) == '-') {
-            end++;
+        int k = 0;
+        if (buf[offset] == '-') {
+            k++;
         }
-        while (end < n) {
-            char c = text.charAt(end);
-            boolean sign = (c == '+' || c == '-') && end > offset
-                    && (text.charAt(end - 1) == 'e' || text.charAt(end - 1) == 'E');
+        while (has(offset + k)) {
+            char c = buf[offset + k];
+            boolean sign = (c == '+' || c == '-') && k > 0
+                    && (buf[offset + k - 1] == 'e' || buf[offset + k - 1] == 'E');
             if (!Syntax.isWordChar(c) && !sign) {
                 break;
             }
-            end++;
-            if (end - offset > maxNameLength) {
+            k++;
+            if (k > maxNameLength) {
                 throw error(line, column, "number too long (more than " + maxNameLength + " characters)");
             }
         }
-        String s = text.substring(offset, end);
-        if (Double.isNaN(Syntax.parseNumber(s))) {
+        String s = new String(buf, offset, k);
+        double value = Syntax.parseNumber(s);
+        if (Double.isNaN(value)) {
             throw error(line, column, "bad number " + Syntax.quote(s));
         }
-        return word(Kind.NUMBER, end, start);
+        column += k;
+        offset += k;
+        return new Token(Kind.NUMBER, s, start, value);
     }
 
     /**
@@ -291,5 +404,88 @@ final class SceneLexer {
             }
         }
         return new Position(file, line, column);
+    }
+
+    /** Strict UTF-8 decoding of a byte stream, in chunks. */
+    static final class Decoder {
+
+        /** An invalid byte sequence; the message gives its bytes in hex ({@code 0xC3 0x28}). */
+        static final class Malformed extends Exception {
+            private static final long serialVersionUID = 1L;
+
+            Malformed(String hex) {
+                super(hex, null, false, false);
+            }
+        }
+
+        private final java.io.InputStream in;
+        private final java.nio.charset.CharsetDecoder decoder = java.nio.charset.StandardCharsets.UTF_8.newDecoder()
+                .onMalformedInput(java.nio.charset.CodingErrorAction.REPORT)
+                .onUnmappableCharacter(java.nio.charset.CodingErrorAction.REPORT);
+        private final java.nio.ByteBuffer bytes = java.nio.ByteBuffer.allocate(BUFFER);
+        private boolean endOfInput;
+        private boolean flushed;
+        private String malformed;
+
+        Decoder(java.io.InputStream in, String file) {
+            this.in = in;
+            bytes.flip();
+        }
+
+        /**
+         * Decodes up to {@code length} characters into {@code out} from {@code from}.
+         *
+         * @return the count decoded (at least 1), or -1 at the end of the stream
+         * @throws Malformed at an invalid byte sequence, once every character before it is returned
+         */
+        int read(char[] out, int from, int length) throws Malformed {
+            if (malformed != null) {
+                throw new Malformed(malformed);
+            }
+            java.nio.CharBuffer chars = java.nio.CharBuffer.wrap(out, from, length);
+            while (chars.position() == from) {
+                if (flushed) {
+                    return -1;
+                }
+                java.nio.charset.CoderResult r = decoder.decode(bytes, chars, endOfInput);
+                if (r.isError()) {
+                    StringBuilder hex = new StringBuilder();
+                    for (int i = 0; i < r.length() && bytes.position() + i < bytes.limit(); i++) {
+                        hex.append(i == 0 ? "" : " ")
+                                .append(String.format("0x%02X", bytes.get(bytes.position() + i) & 0xff));
+                    }
+                    malformed = hex.toString();
+                    if (chars.position() == from) {
+                        throw new Malformed(malformed);
+                    }
+                    break;
+                }
+                if (r.isOverflow()) {
+                    break;
+                }
+                if (endOfInput) {
+                    r = decoder.flush(chars);
+                    if (r.isError()) {
+                        throw new Malformed("");
+                    }
+                    flushed = true;
+                    continue;
+                }
+                bytes.compact();
+                try {
+                    int n = in.read(bytes.array(), bytes.position(), bytes.remaining());
+                    if (n < 0) {
+                        endOfInput = true;
+                    } else {
+                        bytes.position(bytes.position() + n);
+                    }
+                } catch (java.io.IOException e) {
+                    throw new java.io.UncheckedIOException(e);
+                } finally {
+                    bytes.flip();
+                }
+            }
+            return chars.position() - from;
+        }
     }
 }

@@ -164,8 +164,27 @@ public final class SceneParser {
         }
     }
 
+    /**
+     * What a streaming reader does with each object as soon as it is complete: it may return a
+     * smaller node standing for the same value, which the tree then holds in its place.
+     */
+    interface Completion {
+        /**
+         * @param object an object just closed, its fields and numbers complete
+         * @return the node to keep in its place
+         */
+        ObjectNode completed(ObjectNode object);
+
+        /**
+         * Called when a field given twice drops its earlier value.
+         *
+         * @param dropped the value no longer in the tree
+         */
+        void dropped(SceneNode dropped);
+    }
+
     /** An open object or list on the explicit parse stack. */
-    private abstract static class Frame {
+    private abstract class Frame {
         final Open open;
 
         Frame(Open open) {
@@ -177,7 +196,7 @@ public final class SceneParser {
         abstract SceneNode build();
     }
 
-    private static final class ObjectFrame extends Frame {
+    private final class ObjectFrame extends Frame {
         final String className;
         final String label;
         final Position position;
@@ -198,17 +217,20 @@ public final class SceneParser {
 
         @Override
         void accept(SceneNode value) {
-            fields.remove(pendingName);
+            Field before = fields.remove(pendingName);
+            if (before != null && completion != null) {
+                completion.dropped(before.value());
+            }
             fields.put(pendingName, new Field(pendingName, pendingPosition, value));
         }
 
         @Override
         SceneNode build() {
-            return new ObjectNode(className, label, fields, List.of(), position, labelPosition, bodyPosition);
+            return complete(new ObjectNode(className, label, fields, List.of(), position, labelPosition, bodyPosition));
         }
     }
 
-    private static final class ListFrame extends Frame {
+    private final class ListFrame extends Frame {
         final List<SceneNode> items = new ArrayList<>();
         boolean started;
 
@@ -229,13 +251,40 @@ public final class SceneParser {
 
     private final SceneLexer lexer;
     private final Options options;
+    /** Told of each complete object, or null to build the whole tree. */
+    private final Completion completion;
     private final Deque<Frame> stack = new ArrayDeque<>();
     /** A container read without a frame (a positional body or a graph), or null. */
     private Open inline;
 
     private SceneParser(String text, String file, Options options) {
+        this(new SceneLexer(text, file, options.maxNameLength()), options, null);
+    }
+
+    private SceneParser(SceneLexer lexer, Options options, Completion completion) {
         this.options = options;
-        this.lexer = new SceneLexer(text, file, options.maxNameLength());
+        this.lexer = lexer;
+        this.completion = completion;
+    }
+
+    /**
+     * Parses a stream of UTF-8 bytes, handing each object to {@code completion} as soon as its
+     * closing brace is read; the tree returned holds what {@code completion} returned in place of
+     * each object. The same errors as {@link #parse(String, String, Options)} are reported for the
+     * same text, except that an invalid byte sequence is reported only when the parser reaches it.
+     *
+     * @param in         the bytes
+     * @param file       the file name for positions
+     * @param options    the options
+     * @param completion told of each object
+     * @return the top-level value
+     */
+    static SceneNode parse(java.io.InputStream in, String file, Options options, Completion completion) {
+        return new SceneParser(new SceneLexer(in, file, options.maxNameLength()), options, completion).run();
+    }
+
+    private ObjectNode complete(ObjectNode object) {
+        return completion == null ? object : completion.completed(object);
     }
 
     /**
@@ -317,6 +366,10 @@ public final class SceneParser {
         return e.getMessage() != null ? e.getMessage() : e.getClass().getSimpleName();
     }
 
+    static String reasonOf(IOException e) {
+        return reason(e);
+    }
+
     /** Decodes strict UTF-8, reporting the first malformed sequence at its line and column. */
     private static String decode(byte[] bytes, String file) {
         CharsetDecoder decoder = StandardCharsets.UTF_8.newDecoder()
@@ -393,7 +446,7 @@ public final class SceneParser {
     }
 
     private static NumberNode number(SceneLexer.Token t) {
-        return new NumberNode(Syntax.parseNumber(t.text()), t.text(), t.position());
+        return new NumberNode(t.value(), t.text(), t.position());
     }
 
     private void checkDepth(SceneLexer.Token opening) {
@@ -446,13 +499,13 @@ public final class SceneParser {
             case RBRACE:
                 lexer.next();
                 inline = null;
-                return new ObjectNode(className, label, Map.of(), List.of(), name.position(), labelPosition,
-                        brace.position());
+                return complete(new ObjectNode(className, label, Map.of(), List.of(), name.position(), labelPosition,
+                        brace.position()));
             case NUMBER:
                 List<NumberNode> numbers = positional(open);
                 inline = null;
-                return new ObjectNode(className, label, Map.of(), numbers, name.position(), labelPosition,
-                        brace.position());
+                return complete(new ObjectNode(className, label, Map.of(), numbers, name.position(), labelPosition,
+                        brace.position()));
             case NAME:
                 if (Syntax.isFieldName(first.text())) {
                     inline = null;
