@@ -1,8 +1,12 @@
 package org.raja.io;
 
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.HashMap;
 import java.util.IdentityHashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.concurrent.atomic.AtomicReference;
@@ -55,8 +59,158 @@ public final class SceneReader {
      * @throws SceneException on any error in the file (or when it cannot be read)
      */
     public Scene read(Path file) {
-        return bind(SceneParser.parse(file, options), Scene.class);
+        return read(file, Scene.class);
     }
+
+    /**
+     * Reads any registered object from a file, in one streaming pass: the text is decoded and
+     * parsed in a window of a few tens of kilobytes, and each object is bound as soon as its
+     * closing brace is read, so that memory holds the bound values rather than the text or its
+     * tree. The result, and any error, are those of {@link #bind(SceneNode, Class) binding} the
+     * tree of {@link SceneParser#parse(Path, SceneParser.Options)}: an object whose binding cannot
+     * be done yet (it refers to a label defined later, or it has an error) is kept as a node and
+     * bound on first use, as in the tree; and a file with an error, a label defined twice or a
+     * field holding an object given twice is read again as a tree, for the same message, unless
+     * it is too large for that (then a syntax error is the first one in the text).
+     *
+     * @param <T> the expected type
+     * @param file a scene file
+     * @param expected the expected Java type of the top-level value
+     * @return the object
+     * @throws SceneException on any error in the file (or when it cannot be read)
+     */
+    public <T> T read(Path file, Class<T> expected) {
+        Objects.requireNonNull(expected, "expected");
+        String name = file.toString();
+        return expected.cast(onBindingThread(() -> stream(file, name, expected), new Position(name, 1, 1)));
+    }
+
+    /** Files larger than this fraction of the heap are not read again as a tree to report an error. */
+    private static final int TREE_BYTES_PER_FILE_BYTE = 32;
+
+    /** When true, an error is always the streaming pass's own (for tests of that pass). */
+    private boolean neverReread;
+
+    /**
+     * Returns a reader that reports the errors of the streaming pass itself, never reading a file
+     * again as a tree; for tests.
+     */
+    SceneReader streamingErrorsOnly() {
+        SceneReader r = new SceneReader(registry, options);
+        r.neverReread = true;
+        return r;
+    }
+
+    /** Whether a file is small enough to be read again as a tree. */
+    private boolean treeFits(Path file) {
+        if (neverReread) {
+            return false;
+        }
+        try {
+            return Files.size(file) <= Runtime.getRuntime().maxMemory() / TREE_BYTES_PER_FILE_BYTE;
+        } catch (IOException e) {
+            return true;
+        }
+    }
+
+    private <T> Object stream(Path file, String name, Class<T> expected) {
+        Streaming streaming = new Streaming(new Context(registry));
+        SceneException error;
+        try (InputStream in = Files.newInputStream(file)) {
+            SceneNode root = SceneParser.parse(in, name, options, streaming);
+            if (!streaming.regular()) {
+                return readAsTree(file, expected, streaming.duplicate);
+            }
+            return streaming.context.resolve(root, expected, "the top-level value");
+        } catch (IOException | java.io.UncheckedIOException e) {
+            return readAsTree(file, expected, null);
+        } catch (SceneException e) {
+            error = e;
+        } catch (StackOverflowError e) {
+            error = new SceneException(new Position(name, 1, 1), "scene nested too deeply to bind");
+        }
+        return readAsTree(file, expected, error);
+    }
+
+    /**
+     * Reads a file as a tree, then binds it, to report an error as the tree reports it; if the
+     * file is too large for its tree, throws {@code error} instead (when there is one).
+     */
+    private Object readAsTree(Path file, Class<?> expected, SceneException error) {
+        if (error != null && !treeFits(file)) {
+            throw error;
+        }
+        SceneNode root = SceneParser.parse(file, options);
+        Context c = new Context(registry);
+        c.collectLabels(root);
+        return c.resolve(root, expected, "the top-level value");
+    }
+
+    /**
+     * Binds each object as soon as it is complete, replacing it in the tree by a node without
+     * fields that stands for its value; an object that cannot be bound yet stays as it is.
+     */
+    private static final class Streaming implements SceneParser.Completion {
+        final Context context;
+        /** The first label defined twice, in the order of the text, or null. */
+        SceneException duplicate;
+        private boolean droppedObject;
+
+        Streaming(Context context) {
+            this.context = context;
+        }
+
+        boolean regular() {
+            return duplicate == null && !droppedObject;
+        }
+
+        @Override
+        public ObjectNode completed(ObjectNode o) {
+            String label = o.label();
+            if (label != null) {
+                Position first = context.definedAt(label);
+                if (first != null) {
+                    if (duplicate == null) {
+                        duplicate = new SceneException(o.labelPosition(), "duplicate label @" + label
+                                + " (first defined at " + first.lineColumn() + ")");
+                    }
+                    return o;
+                }
+            }
+            Object value = context.tryBind(o);
+            if (value == null) {
+                if (label != null) {
+                    context.labelled.put(label, o);
+                }
+                return o;
+            }
+            context.forgetParts(o);
+            if (label != null) {
+                context.boundLabels.put(label, new BoundLabel(value, o.labelPosition()));
+                context.names.putIfAbsent(value, label);
+            }
+            ObjectNode stub = new ObjectNode(o.className(), null, Map.of(), List.of(), o.position(), null,
+                    o.bodyPosition());
+            context.bound.put(stub, value);
+            return stub;
+        }
+
+        @Override
+        public void dropped(SceneNode value) {
+            if (value instanceof ObjectNode || value instanceof ListNode) {
+                droppedObject = true;
+            }
+        }
+    }
+
+    /** A labelled object already bound, and where its label is defined. */
+    private record BoundLabel(Object value, Position at) {
+    }
+
+    /** Thrown while binding an object ahead of time when a part of it is not bound yet. */
+    private static final RuntimeException NOT_YET = new RuntimeException("not bound yet", null, false, false) {
+        private static final long serialVersionUID = 1L;
+    };
 
     /**
      * @param text the text of a scene file
@@ -92,15 +246,23 @@ public final class SceneReader {
      * @throws SceneException on any error
      */
     public <T> T bind(SceneNode root, Class<T> expected) {
-        // Binding recurses along the nesting of the file (bounded by the parser's limit):
-        // run it on a thread with a stack deep enough for that limit.
+        return expected.cast(onBindingThread(() -> {
+            Context c = new Context(registry);
+            c.collectLabels(root);
+            return c.resolve(root, expected, "the top-level value");
+        }, root.position()));
+    }
+
+    /**
+     * Runs a binding on a thread with a stack deep enough for the nesting limit (binding
+     * recurses along the nesting of the file); a stack overflow is reported at {@code at}.
+     */
+    private static Object onBindingThread(java.util.function.Supplier<Object> binding, Position at) {
         AtomicReference<Object> result = new AtomicReference<>();
         AtomicReference<Throwable> failure = new AtomicReference<>();
         Thread t = new Thread(null, () -> {
             try {
-                Context c = new Context(registry);
-                c.collectLabels(root);
-                result.set(c.resolve(root, expected, "the top-level value"));
+                result.set(binding.get());
             } catch (Throwable e) {
                 failure.set(e);
             }
@@ -116,11 +278,11 @@ public final class SceneReader {
         if (f instanceof RuntimeException) {
             throw (RuntimeException) f;
         } else if (f instanceof StackOverflowError) {
-            throw new SceneException(root.position(), "scene nested too deeply to bind");
+            throw new SceneException(at, "scene nested too deeply to bind");
         } else if (f instanceof Error) {
             throw (Error) f;
         }
-        return expected.cast(result.get());
+        return result.get();
     }
 
     static String describe(SceneNode n) {
@@ -150,9 +312,13 @@ public final class SceneReader {
     static final class Context {
         private final SceneRegistry registry;
         private final Map<String, ObjectNode> labelled = new HashMap<>();
+        /** Labelled objects bound while streaming, by label. */
+        private final Map<String, BoundLabel> boundLabels = new HashMap<>();
         private final Map<ObjectNode, Object> bound = new IdentityHashMap<>();
         private final Map<ObjectNode, Boolean> binding = new IdentityHashMap<>();
         private final Map<Object, String> names = new IdentityHashMap<>();
+        /** While binding ahead of time: resolving anything not bound yet throws {@link #NOT_YET}. */
+        private boolean ahead;
 
         Context(SceneRegistry registry) {
             this.registry = registry;
@@ -195,6 +361,53 @@ public final class SceneReader {
             return aFirst ? new ObjectNode[] {a, b} : new ObjectNode[] {b, a};
         }
 
+        /** Where a label is defined, or null if it is not (yet). */
+        Position definedAt(String label) {
+            BoundLabel b = boundLabels.get(label);
+            if (b != null) {
+                return b.at();
+            }
+            ObjectNode o = labelled.get(label);
+            return o == null ? null : labelPosition(o);
+        }
+
+        /**
+         * Binds an object whose parts are all bound, without recording it; returns null if a part
+         * is not bound yet or the binding fails (the error is reported when it is bound on use).
+         */
+        Object tryBind(ObjectNode node) {
+            ahead = true;
+            try {
+                ObjectType<?> type = registry.find(node.className());
+                if (type == null) {
+                    return null;
+                }
+                checkShape(node, type);
+                return type.read(new ObjectReader(node, type, this));
+            } catch (RuntimeException e) {
+                return null;
+            } finally {
+                ahead = false;
+            }
+        }
+
+        /** Forgets the values of the nodes standing for bound parts of a bound object: only it held them. */
+        void forgetParts(ObjectNode node) {
+            for (Field f : node.fields().values()) {
+                forget(f.value());
+            }
+        }
+
+        private void forget(SceneNode v) {
+            if (v instanceof ObjectNode o) {
+                bound.remove(o);
+            } else if (v instanceof ListNode l) {
+                for (SceneNode item : l.items()) {
+                    forget(item);
+                }
+            }
+        }
+
         String name(Object o) {
             String n = names.get(o);
             return n != null ? "@" + n : String.valueOf(o);
@@ -202,8 +415,17 @@ public final class SceneReader {
 
         <U> U resolve(SceneNode v, Class<U> expected, String what) {
             Object o;
-            if (v instanceof ObjectNode) {
+            if (ahead) {
+                o = v instanceof ObjectNode n ? bound.get(n)
+                        : v instanceof ReferenceNode r && boundLabels.get(r.label()) != null
+                        ? boundLabels.get(r.label()).value() : null;
+                if (o == null) {
+                    throw NOT_YET;
+                }
+            } else if (v instanceof ObjectNode) {
                 o = read((ObjectNode) v);
+            } else if (v instanceof ReferenceNode && boundLabels.containsKey(((ReferenceNode) v).label())) {
+                o = boundLabels.get(((ReferenceNode) v).label()).value();
             } else if (v instanceof ReferenceNode) {
                 ReferenceNode r = (ReferenceNode) v;
                 ObjectNode target = labelled.get(r.label());

@@ -40,6 +40,24 @@
  * {@link org.raja.io.SceneNodeWriter} prints a tree back, so that parsing what it writes gives an
  * equal tree.
  *
+ * <h2>Reading a file in one streaming pass</h2>
+ * {@link org.raja.io.SceneReader#read(java.nio.file.Path)} does not hold the text or its tree:
+ * the lexer decodes the file's UTF-8 into a window of {@code 64 Ki} characters (growing only for a
+ * longer token), the parser hands each object to the reader as soon as its closing brace is read,
+ * and the reader binds it there and then if every part of it is already bound, keeping in its
+ * place a node without fields that stands for the value. What stays in memory is the bound
+ * values, one such node per value still to be used by an enclosing object, and the labels with
+ * their values. An object that cannot be bound yet (it uses a label defined later, or binding it
+ * fails) stays a node and is bound on first use by the final pass, exactly as a tree is bound:
+ * so the values, the sharing of labelled objects and the messages are those of
+ * {@link org.raja.io.SceneReader#bind(org.raja.io.SceneNode, Class) binding the tree} of
+ * {@link org.raja.io.SceneParser#parse(java.nio.file.Path)}. A file with an error, a label
+ * defined twice, or a field whose earlier value (an object or list) is dropped, is read again as
+ * a tree to report exactly the tree's message, unless the file is too large for a tree in the
+ * heap (more than 1/32 of the maximum heap): then the streaming pass's own error is reported,
+ * the same one for a file with a single error. Binding ahead of time requires the
+ * {@link org.raja.io.ObjectType}s' read functions to have no effect other than making their value.
+ *
  * <h2>Errors</h2>
  * Every error in a scene file is a {@link org.raja.io.SceneException} whose message is
  * {@code FILE:LINE:COLUMN: message}, lines and columns counting from 1 at the start of the
