@@ -68,7 +68,7 @@ public record ObjectNode(String className, String label, Map<String, Field> fiel
             }
             copy.put(e.getKey(), f);
         }
-        fields = Collections.unmodifiableMap(copy);
+        fields = copy.isEmpty() ? Collections.emptyMap() : Collections.unmodifiableMap(copy);
         numbers = List.copyOf(numbers);
         if (!fields.isEmpty() && !numbers.isEmpty()) {
             throw new IllegalArgumentException("object " + className

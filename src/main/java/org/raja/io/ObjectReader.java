@@ -80,7 +80,7 @@ public final class ObjectReader {
         if (!(v instanceof NumberNode)) {
             throw wrongType(field, "a number", v);
         }
-        return checkMagnitude((NumberNode) v, "field '" + field + "' of " + type.getName());
+        return checkMagnitude((NumberNode) v, () -> "field '" + field + "' of " + type.getName());
     }
 
     /**
@@ -89,10 +89,10 @@ public final class ObjectReader {
      */
     public static final double MAX_MAGNITUDE = 1e100;
 
-    private static double checkMagnitude(NumberNode n, String what) {
+    private static double checkMagnitude(NumberNode n, java.util.function.Supplier<String> what) {
         double v = n.value();
         if (!(Math.abs(v) <= MAX_MAGNITUDE)) {
-            throw new SceneException(n.position(), what + ": " + n.text() + " is out of range (numbers in a scene "
+            throw new SceneException(n.position(), what.get() + ": " + n.text() + " is out of range (numbers in a scene "
                     + "must lie within ±1e100)");
         }
         return v;
@@ -133,7 +133,7 @@ public final class ObjectReader {
      * @return the object
      */
     public <U> U object(String field, Class<U> expected) {
-        return context.resolve(required(field), expected, "field '" + field + "' of " + type.getName());
+        return context.resolve(required(field), expected, () -> "field '" + field + "' of " + type.getName());
     }
 
     /**
@@ -176,7 +176,7 @@ public final class ObjectReader {
         }
         SceneNode v = required(field);
         if (v instanceof NumberNode) {
-            double n = checkMagnitude((NumberNode) v, "field '" + field + "' of " + type.getName());
+            double n = checkMagnitude((NumberNode) v, () -> "field '" + field + "' of " + type.getName());
             if (!(n >= 0)) {
                 throw new SceneException(v.position(), "field '" + field + "' of " + type.getName()
                         + " must be a non-negative grey level, found " + ((NumberNode) v).text());
@@ -201,7 +201,9 @@ public final class ObjectReader {
         int i = 0;
         for (SceneNode item : ((ListNode) v).items()) {
             i++;
-            out.add(context.resolve(item, expected, "element " + i + " of field '" + field + "' of " + type.getName()));
+            int index = i;
+            out.add(context.resolve(item, expected,
+                    () -> "element " + index + " of field '" + field + "' of " + type.getName()));
         }
         return out;
     }
@@ -263,7 +265,8 @@ public final class ObjectReader {
         List<NumberNode> ns = node.numbers();
         double[] out = new double[ns.size()];
         for (int i = 0; i < out.length; i++) {
-            out[i] = checkMagnitude(ns.get(i), type.getName() + " number " + (i + 1));
+            int index = i + 1;
+            out[i] = checkMagnitude(ns.get(i), () -> type.getName() + " number " + index);
         }
         return out;
     }

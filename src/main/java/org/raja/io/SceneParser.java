@@ -158,9 +158,9 @@ public final class SceneParser {
     }
 
     /** A container being read, for "unterminated ..." and "... opened at L:C" in messages. */
-    private record Open(String what, Position at) {
+    private record Open(String what, String className, Position at) {
         String describe() {
-            return what + " opened at " + at.lineColumn();
+            return what + (className == null ? "" : " " + className) + " opened at " + at.lineColumn();
         }
     }
 
@@ -207,7 +207,7 @@ public final class SceneParser {
         Position pendingPosition;
 
         ObjectFrame(String className, String label, Position position, Position labelPosition, Position bodyPosition) {
-            super(new Open("object " + className, position));
+            super(new Open("object", className, position));
             this.className = className;
             this.label = label;
             this.position = position;
@@ -235,7 +235,7 @@ public final class SceneParser {
         boolean started;
 
         ListFrame(Position position) {
-            super(new Open("list", position));
+            super(new Open("list", null, position));
         }
 
         @Override
@@ -492,7 +492,7 @@ public final class SceneParser {
             }
         }
         SceneLexer.Token brace = lexer.next();
-        Open open = new Open("object " + className, name.position());
+        Open open = new Open("object", className, name.position());
         inline = open;
         SceneLexer.Token first = lexer.peek();
         switch (first.kind()) {
@@ -604,7 +604,7 @@ public final class SceneParser {
         SceneLexer.Token opening = lexer.peek();
         checkDepth(opening);
         lexer.next();
-        Open open = new Open("graph", opening.position());
+        Open open = new Open("graph", null, opening.position());
         inline = open;
         List<Edge> edges = new ArrayList<>();
         SceneLexer.Token t = lexer.peek();

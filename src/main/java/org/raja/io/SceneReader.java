@@ -414,6 +414,11 @@ public final class SceneReader {
         }
 
         <U> U resolve(SceneNode v, Class<U> expected, String what) {
+            return resolve(v, expected, () -> what);
+        }
+
+        /** As {@link #resolve(SceneNode, Class, String)}, building the description only for an error. */
+        <U> U resolve(SceneNode v, Class<U> expected, java.util.function.Supplier<String> what) {
             Object o;
             if (ahead) {
                 o = v instanceof ObjectNode n ? bound.get(n)
@@ -439,10 +444,10 @@ public final class SceneReader {
                 }
                 o = read(target);
             } else {
-                throw new SceneException(v.position(), what + " expects " + describe(expected) + ", found " + describe(v));
+                throw new SceneException(v.position(), what.get() + " expects " + describe(expected) + ", found " + describe(v));
             }
             if (!expected.isInstance(o)) {
-                throw new SceneException(v.position(), what + " expects " + describe(expected) + ", found "
+                throw new SceneException(v.position(), what.get() + " expects " + describe(expected) + ", found "
                         + describe(v) + " (" + describe(o.getClass()) + ")");
             }
             return expected.cast(o);

@@ -43,18 +43,21 @@ final class Syntax {
         if (s == null || s.isEmpty()) {
             return false;
         }
-        int start = 0;
-        while (true) {
-            int dot = s.indexOf('.', start);
-            String segment = dot < 0 ? s.substring(start) : s.substring(start, dot);
-            if (!isFieldName(segment)) {
+        boolean segmentStart = true;
+        for (int i = 0; i < s.length(); i++) {
+            char c = s.charAt(i);
+            if (segmentStart) {
+                if (!isNameStart(c)) {
+                    return false;
+                }
+                segmentStart = false;
+            } else if (c == '.') {
+                segmentStart = true;
+            } else if (!isNameStart(c) && !isDigit(c)) {
                 return false;
             }
-            if (dot < 0) {
-                return true;
-            }
-            start = dot + 1;
         }
+        return !segmentStart;
     }
 
     /** A label (without its '@'): one or more letters, digits, underscores and dots. */
