@@ -82,7 +82,7 @@ public final class Cone extends BasicForm {
         double a = da * da - cos2;
         double b = fa * da - cos2 * (fx * dx + fy * dy + fz * dz);
         double c = fa * fa - cos2 * (fx * fx + fy * fy + fz * fz);
-        int n = Quadratic.general(a, b, c, out);
+        int n = Quadratic.halfB(a, b, c, out);
         for (int i = 0; i < n; i++) {
             out[i] += t0;
         }

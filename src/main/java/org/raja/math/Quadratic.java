@@ -5,7 +5,11 @@ import org.raja.form.BasicForm;
 /**
  * Stable real roots of quadratics, shared by the quadric forms and offered to extensions: a
  * {@link BasicForm} subclass whose surface is a quadric gets its {@code roots} from
- * {@link #general} without writing the cancellation-free formula again. No epsilon: a double
+ * {@link #halfB} (coefficients {@code a t² + 2 b t + c}, as the quadrics write them) or
+ * {@link #roots} (coefficients {@code a t² + b t + c}, as the original's
+ * {@code solve2ndOrder} took them) without writing the cancellation-free formula again. The
+ * two names say which linear coefficient they take, so that one cannot be passed for the
+ * other silently. No epsilon: a double
  * root at {@code t = 0} is reported as two roots 0, which the acne rule of
  * {@link BasicForm} then recognises as the ray's own surface.
  */
@@ -48,10 +52,10 @@ public final class Quadratic {
      * @param a the quadratic coefficient
      * @param b half the linear coefficient
      * @param c the constant coefficient
-     * @param out where to write the roots
+     * @param out where to write the roots, of length at least 2
      * @return the number of roots written
      */
-    public static int general(double a, double b, double c, double[] out) {
+    public static int halfB(double a, double b, double c, double[] out) {
         if (a == 0) {
             if (b == 0) {
                 return 0;
@@ -70,5 +74,21 @@ public final class Quadratic {
             return 2;
         }
         return ordered(q / a, c / q, out);
+    }
+
+    /**
+     * Roots of {@code a t² + b t + c = 0} (the full linear coefficient, as the original's
+     * {@code solve2ndOrder(a, b, c, ray)} took it), in ascending order; the single root
+     * {@code -c / b} when {@code a = 0}. The same stable formula as {@link #halfB}, which it
+     * calls with {@code b / 2} (exact unless {@code b} is subnormal).
+     *
+     * @param a the quadratic coefficient
+     * @param b the linear coefficient
+     * @param c the constant coefficient
+     * @param out where to write the roots, of length at least 2
+     * @return the number of roots written
+     */
+    public static int roots(double a, double b, double c, double[] out) {
+        return halfB(a, 0.5 * b, c, out);
     }
 }

@@ -85,7 +85,7 @@ public final class Paraboloid extends BasicForm {
         double b = wx * ux + wy * uy + wz * uz - 2 * focal * da;
         double c = wx * wx + wy * wy + wz * wz - 4 * focal * h0;
         // Parallel to the axis (a = 0): a single crossing; else the stable two-root form.
-        return Quadratic.general(a, b, c, out);
+        return Quadratic.halfB(a, b, c, out);
     }
 
     @Override
