@@ -23,6 +23,21 @@ public final class LightRay extends Ray {
     }
 
     /**
+     * The light ray from {@code origin} to a light at {@code lightPosition}, starting on no
+     * surface, the original's two-point constructor: the direction is towards the light and
+     * the distance is the distance between the two points (as a point light source computes
+     * them).
+     *
+     * @param origin the lit point
+     * @param lightPosition the position of the light, other than {@code origin}
+     * @param light the colour of the light
+     * @throws IllegalArgumentException when a point is not finite or the points coincide
+     */
+    public LightRay(Point3D origin, Point3D lightPosition, RGB light) {
+        this(origin, lightPosition.subtract(origin), light, lightPosition.subtract(origin).norm());
+    }
+
+    /**
      * Creates a light ray that starts on a surface, for the acne correction of that surface
      * (see {@link Ray#Ray(Point3D, Vector3D, Surface, Vector3D)}).
      *

@@ -25,6 +25,52 @@ public class Point3D {
         this.z = z;
     }
 
+    /**
+     * A copy of a point, the original's copy constructor. Points are immutable, so a copy is
+     * only needed where a plain point is wanted in place of a local geometry.
+     *
+     * @param p the point to copy
+     */
+    public Point3D(Point3D p) {
+        this(p.x, p.y, p.z);
+    }
+
+    /**
+     * The point {@code p} moved by {@code v}, the original's translated-point constructor
+     * (the same as {@code p.add(v)}).
+     *
+     * @param p a point
+     * @param v a displacement
+     */
+    public Point3D(Point3D p, Vector3D v) {
+        this(p.x + v.getX(), p.y + v.getY(), p.z + v.getZ());
+    }
+
+    /**
+     * The original's name for {@link #distance(Point3D)}.
+     *
+     * @param p a point
+     * @param q another point
+     * @return the Euclidean distance between them
+     */
+    public static double distance(Point3D p, Point3D q) {
+        return p.distance(q);
+    }
+
+    /**
+     * The original's square of the distance.
+     *
+     * @param p a point
+     * @param q another point
+     * @return the square of the Euclidean distance between them
+     */
+    public static double distanceSq(Point3D p, Point3D q) {
+        double dx = p.x - q.x;
+        double dy = p.y - q.y;
+        double dz = p.z - q.z;
+        return dx * dx + dy * dy + dz * dz;
+    }
+
     /** @return the x coordinate */
     public final double getX() {
         return x;

@@ -10,9 +10,26 @@ public final class RGB {
     /** White (1, 1, 1). */
     public static final RGB WHITE = new RGB(1, 1, 1);
 
-    private final double red;
-    private final double green;
-    private final double blue;
+    /** Black (0, 0, 0), under the original's name ({@link #BLACK}). */
+    public static final RGB black = BLACK;
+    /** Blue (0, 0, 1), under the original's name. */
+    public static final RGB blue = new RGB(0, 0, 1);
+    /** Cyan (0, 1, 1), under the original's name. */
+    public static final RGB cyan = new RGB(0, 1, 1);
+    /** Green (0, 1, 0), under the original's name. */
+    public static final RGB green = new RGB(0, 1, 0);
+    /** Magenta (1, 0, 1), under the original's name. */
+    public static final RGB magenta = new RGB(1, 0, 1);
+    /** Red (1, 0, 0), under the original's name. */
+    public static final RGB red = new RGB(1, 0, 0);
+    /** Yellow (1, 1, 0), under the original's name. */
+    public static final RGB yellow = new RGB(1, 1, 0);
+    /** White (1, 1, 1), under the original's name ({@link #WHITE}). */
+    public static final RGB white = WHITE;
+
+    private final double r;
+    private final double g;
+    private final double b;
 
     /**
      * Creates a colour.
@@ -22,9 +39,29 @@ public final class RGB {
      * @param blue blue component
      */
     public RGB(double red, double green, double blue) {
-        this.red = red;
-        this.green = green;
-        this.blue = blue;
+        this.r = red;
+        this.g = green;
+        this.b = blue;
+    }
+
+    /**
+     * The grey (grey, grey, grey), the original's one-number constructor (the same as
+     * {@link #grey(double)}).
+     *
+     * @param grey a level
+     */
+    public RGB(double grey) {
+        this(grey, grey, grey);
+    }
+
+    /**
+     * The colour of an AWT colour, the original's constructor: each 8-bit component
+     * divided by 255 (alpha is ignored).
+     *
+     * @param color an AWT colour
+     */
+    public RGB(java.awt.Color color) {
+        this(color.getRed() / 255.0, color.getGreen() / 255.0, color.getBlue() / 255.0);
     }
 
     /**
@@ -37,17 +74,17 @@ public final class RGB {
 
     /** @return the red component */
     public double getRed() {
-        return red;
+        return r;
     }
 
     /** @return the green component */
     public double getGreen() {
-        return green;
+        return g;
     }
 
     /** @return the blue component */
     public double getBlue() {
-        return blue;
+        return b;
     }
 
     /**
@@ -55,7 +92,7 @@ public final class RGB {
      * @return the componentwise sum
      */
     public RGB add(RGB c) {
-        return new RGB(red + c.red, green + c.green, blue + c.blue);
+        return new RGB(r + c.r, g + c.g, b + c.b);
     }
 
     /**
@@ -63,7 +100,7 @@ public final class RGB {
      * @return the componentwise product
      */
     public RGB multiply(RGB c) {
-        return new RGB(red * c.red, green * c.green, blue * c.blue);
+        return new RGB(r * c.r, g * c.g, b * c.b);
     }
 
     /**
@@ -71,7 +108,7 @@ public final class RGB {
      * @return every component times {@code t}
      */
     public RGB scale(double t) {
-        return new RGB(red * t, green * t, blue * t);
+        return new RGB(r * t, g * t, b * t);
     }
 
     /**
@@ -79,19 +116,90 @@ public final class RGB {
      * @return the componentwise maximum
      */
     public RGB max(RGB c) {
-        return new RGB(Math.max(red, c.red), Math.max(green, c.green), Math.max(blue, c.blue));
+        return new RGB(Math.max(r, c.r), Math.max(g, c.g), Math.max(b, c.b));
     }
 
     /** @return true when every component is zero */
     public boolean isBlack() {
-        return red == 0 && green == 0 && blue == 0;
+        return r == 0 && g == 0 && b == 0;
     }
 
     /** @return true when every component is finite and non-negative */
     public boolean isValid() {
-        return red >= 0 && green >= 0 && blue >= 0
-                && red < Double.POSITIVE_INFINITY && green < Double.POSITIVE_INFINITY
-                && blue < Double.POSITIVE_INFINITY;
+        return r >= 0 && g >= 0 && b >= 0
+                && r < Double.POSITIVE_INFINITY && g < Double.POSITIVE_INFINITY
+                && b < Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * Whether this colour is at or below {@code c} in every channel, the original's
+     * {@code isSmaller}: the comparison of a ray's weight with the tracer's cut level
+     * (raja-model §9: "coeff ≤ cut level componentwise").
+     *
+     * @param c another colour
+     * @return true when each component of this colour is {@code <=} that of {@code c}
+     */
+    public boolean isSmaller(RGB c) {
+        return r <= c.r && g <= c.g && b <= c.b;
+    }
+
+    /**
+     * The AWT colour of this colour, the original's {@code getColor}: each component clamped
+     * to [0, 1] (NaN to 0) and rounded to 8 bits as the image files round it
+     * ({@code floor(v·255 + 0.5)} in single precision).
+     *
+     * @return the AWT colour
+     */
+    public java.awt.Color getColor() {
+        return new java.awt.Color(unit(r), unit(g), unit(b));
+    }
+
+    private static float unit(double v) {
+        return v > 0 ? (float) Math.min(v, 1.0) : 0f;
+    }
+
+    /**
+     * The original's name for {@link #add(RGB)}.
+     *
+     * @param c a colour
+     * @param d another colour
+     * @return the componentwise sum
+     */
+    public static RGB sum(RGB c, RGB d) {
+        return c.add(d);
+    }
+
+    /**
+     * The original's name for {@link #multiply(RGB)}.
+     *
+     * @param c a colour
+     * @param d another colour
+     * @return the componentwise product
+     */
+    public static RGB product(RGB c, RGB d) {
+        return c.multiply(d);
+    }
+
+    /**
+     * The original's name for {@link #scale(double)}.
+     *
+     * @param c a colour
+     * @param t a scale
+     * @return every component times {@code t}
+     */
+    public static RGB product(RGB c, double t) {
+        return c.scale(t);
+    }
+
+    /**
+     * The original's name for {@link #max(RGB)}.
+     *
+     * @param c a colour
+     * @param d another colour
+     * @return the componentwise maximum
+     */
+    public static RGB max(RGB c, RGB d) {
+        return c.max(d);
     }
 
     @Override
@@ -103,17 +211,17 @@ public final class RGB {
             return false;
         }
         RGB c = (RGB) o;
-        return Double.compare(red, c.red) == 0 && Double.compare(green, c.green) == 0
-                && Double.compare(blue, c.blue) == 0;
+        return Double.compare(r, c.r) == 0 && Double.compare(g, c.g) == 0
+                && Double.compare(b, c.b) == 0;
     }
 
     @Override
     public int hashCode() {
-        return Double.hashCode(red) * 31 * 31 + Double.hashCode(green) * 31 + Double.hashCode(blue);
+        return Double.hashCode(r) * 31 * 31 + Double.hashCode(g) * 31 + Double.hashCode(b);
     }
 
     @Override
     public String toString() {
-        return "RGB(" + red + ", " + green + ", " + blue + ")";
+        return "RGB(" + r + ", " + g + ", " + b + ")";
     }
 }

@@ -31,6 +31,18 @@ public class Ray {
     }
 
     /**
+     * The ray from {@code origin} towards {@code target}, starting on no surface, the
+     * original's two-point constructor.
+     *
+     * @param origin where the ray starts
+     * @param target a point the ray passes through, other than {@code origin}
+     * @throws IllegalArgumentException when a point is not finite or the points coincide
+     */
+    public Ray(Point3D origin, Point3D target) {
+        this(origin, target.subtract(origin));
+    }
+
+    /**
      * Creates a ray that starts on a surface, for the acne correction of that surface.
      *
      * @param origin where the ray starts, a point of {@code surface}

@@ -22,6 +22,27 @@ public final class Vector3D {
         this.z = z;
     }
 
+    /**
+     * A copy of a vector, the original's copy constructor. Vectors are immutable, so a copy
+     * is never needed; it is kept for ported code.
+     *
+     * @param v the vector to copy
+     */
+    public Vector3D(Vector3D v) {
+        this(v.x, v.y, v.z);
+    }
+
+    /**
+     * The vector from {@code from} to {@code to}, the original's two-point constructor (the
+     * same as {@code to.subtract(from)}).
+     *
+     * @param from the start point
+     * @param to the end point
+     */
+    public Vector3D(Point3D from, Point3D to) {
+        this(to.getX() - from.getX(), to.getY() - from.getY(), to.getZ() - from.getZ());
+    }
+
     /** @return the x component */
     public double getX() {
         return x;
@@ -104,6 +125,15 @@ public final class Vector3D {
     }
 
     /**
+     * The square of the norm, the original's {@code normSq}.
+     *
+     * @return {@code x² + y² + z²}
+     */
+    public double normSq() {
+        return x * x + y * y + z * z;
+    }
+
+    /**
      * @return the unit vector of the same direction
      * @throws IllegalArgumentException when the vector is zero or not finite
      */
@@ -153,5 +183,70 @@ public final class Vector3D {
     @Override
     public String toString() {
         return "[" + x + ", " + y + ", " + z + "]";
+    }
+
+    /**
+     * The original's name for {@link #normalize()}.
+     *
+     * @param v a vector
+     * @return the unit vector of the same direction
+     * @throws IllegalArgumentException when the vector is zero or not finite
+     */
+    public static Vector3D normalization(Vector3D v) {
+        return v.normalize();
+    }
+
+    /**
+     * The original's name for {@link #dot(Vector3D)}.
+     *
+     * @param u a vector
+     * @param v another vector
+     * @return the dot product
+     */
+    public static double dotProduct(Vector3D u, Vector3D v) {
+        return u.dot(v);
+    }
+
+    /**
+     * The original's name for {@link #scale(double)}.
+     *
+     * @param v a vector
+     * @param t a scale
+     * @return {@code t v}
+     */
+    public static Vector3D product(Vector3D v, double t) {
+        return v.scale(t);
+    }
+
+    /**
+     * The original's name for {@link #cross(Vector3D)}.
+     *
+     * @param u a vector
+     * @param v another vector
+     * @return the cross product {@code u × v}
+     */
+    public static Vector3D crossProduct(Vector3D u, Vector3D v) {
+        return u.cross(v);
+    }
+
+    /**
+     * The original's name for {@link #add(Vector3D)}.
+     *
+     * @param u a vector
+     * @param v another vector
+     * @return the sum
+     */
+    public static Vector3D sum(Vector3D u, Vector3D v) {
+        return u.add(v);
+    }
+
+    /**
+     * The original's name for {@link #negate()}.
+     *
+     * @param v a vector
+     * @return the opposite vector
+     */
+    public static Vector3D opposite(Vector3D v) {
+        return v.negate();
     }
 }

@@ -5,8 +5,9 @@ import org.raja.texture.Texture;
 
 /**
  * A hit point of a solid: adds the refractive indices of the inner and outer volumes.
- * Either may be undefined (reported as NaN by the getters, and false by
- * {@code has...Index}); the world replaces undefined indices by its ambient index.
+ * Either may be undefined (reported as NaN by the getters, and true by
+ * {@link #inVolumeUndefined()} / {@link #outVolumeUndefined()}); the world replaces
+ * undefined indices by its ambient index.
  */
 public final class SolidLocalGeometry extends TexturedLocalGeometry {
     private final double innerIndex;
@@ -30,23 +31,41 @@ public final class SolidLocalGeometry extends TexturedLocalGeometry {
         this.outerIndex = outerIndex;
     }
 
-    /** @return the refractive index of the inner volume, NaN when undefined */
-    public double getInnerIndex() {
+    /** @return the refractive index of the inner volume, NaN when undefined (the original's name) */
+    public double getInRefractiveIndex() {
         return innerIndex;
     }
 
-    /** @return the refractive index of the outer volume, NaN when undefined */
-    public double getOuterIndex() {
+    /** @return the refractive index of the outer volume, NaN when undefined (the original's name) */
+    public double getOutRefractiveIndex() {
         return outerIndex;
     }
 
-    /** @return whether the inner index is defined */
-    public boolean hasInnerIndex() {
-        return !Double.isNaN(innerIndex);
+    /** @return whether the inner index is undefined (the original's name) */
+    public boolean inVolumeUndefined() {
+        return Double.isNaN(innerIndex);
     }
 
-    /** @return whether the outer index is defined */
-    public boolean hasOuterIndex() {
-        return !Double.isNaN(outerIndex);
+    /** @return whether the outer index is undefined (the original's name) */
+    public boolean outVolumeUndefined() {
+        return Double.isNaN(outerIndex);
+    }
+
+    /**
+     * @return the refractive index of the inner volume, NaN when undefined
+     * @deprecated the original's name is {@link #getInRefractiveIndex()}
+     */
+    @Deprecated
+    public double getInnerIndex() {
+        return getInRefractiveIndex();
+    }
+
+    /**
+     * @return the refractive index of the outer volume, NaN when undefined
+     * @deprecated the original's name is {@link #getOutRefractiveIndex()}
+     */
+    @Deprecated
+    public double getOuterIndex() {
+        return getOutRefractiveIndex();
     }
 }

@@ -48,8 +48,8 @@ public abstract class TexturedLocalGeometry extends LocalGeometry {
         };
     }
 
-    /** @return the local texture of the inner side */
-    public final LocalTexture getInnerTexture() {
+    /** @return the local texture of the inner side (the original's name) */
+    public final LocalTexture getInLocalTexture() {
         LocalTexture t = inner;
         if (t == null) {
             t = innerTexture.getLocalTexture(this);
@@ -58,13 +58,31 @@ public abstract class TexturedLocalGeometry extends LocalGeometry {
         return t;
     }
 
-    /** @return the local texture of the outer side */
-    public final LocalTexture getOuterTexture() {
+    /** @return the local texture of the outer side (the original's name) */
+    public final LocalTexture getOutLocalTexture() {
         LocalTexture t = outer;
         if (t == null) {
             t = outerTexture.getLocalTexture(this);
             outer = t;
         }
         return t;
+    }
+
+    /**
+     * @return the local texture of the inner side
+     * @deprecated the original's name is {@link #getInLocalTexture()}
+     */
+    @Deprecated
+    public final LocalTexture getInnerTexture() {
+        return getInLocalTexture();
+    }
+
+    /**
+     * @return the local texture of the outer side
+     * @deprecated the original's name is {@link #getOutLocalTexture()}
+     */
+    @Deprecated
+    public final LocalTexture getOuterTexture() {
+        return getOutLocalTexture();
     }
 }

@@ -42,7 +42,7 @@ public final class DirectionalLightSource implements LightSource {
     }
 
     @Override
-    public LightRay lightRay(Point3D p) {
+    public LightRay getLightRay(Point3D p) {
         return new LightRay(p, towards, light, Double.POSITIVE_INFINITY);
     }
 

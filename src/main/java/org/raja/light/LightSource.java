@@ -12,7 +12,7 @@ public interface LightSource {
      * @return the ray from {@code p} towards the light, starting on no surface, or null when
      *         {@code p} is the light's own position
      */
-    LightRay lightRay(Point3D p);
+    LightRay getLightRay(Point3D p);
 
     /**
      * The shadow ray of a hit point: the ray towards the light, made by
@@ -22,11 +22,11 @@ public interface LightSource {
      * @param from a lit hit point
      * @return the ray from {@code from} towards the light, or null when {@code from} is the
      *         light's own position
-     * @implSpec the default takes the direction and distance of {@link #lightRay(Point3D)};
+     * @implSpec the default takes the direction and distance of {@link #getLightRay(Point3D)};
      *           the built-in sources compute them directly.
      */
     default LightRay lightRayFrom(LocalGeometry from) {
-        LightRay r = lightRay(from);
+        LightRay r = getLightRay(from);
         return r == null ? null : from.spawnLightRay(r.getDirection(), r.getLight(), r.getDistance());
     }
 

@@ -34,7 +34,7 @@ public final class PointLightSource implements LightSource {
     }
 
     @Override
-    public LightRay lightRay(Point3D p) {
+    public LightRay getLightRay(Point3D p) {
         return towards(p, null);
     }
 

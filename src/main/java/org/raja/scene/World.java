@@ -2,6 +2,7 @@ package org.raja.scene;
 
 import java.util.List;
 import java.util.Objects;
+import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.light.LightSource;
 import org.raja.solid.Solid;
@@ -47,6 +48,18 @@ public final class World {
         this(solid, lights, RGB.BLACK, RGB.BLACK, IsotropicVolume.VACUUM);
     }
 
+    /**
+     * A world of one solid without lights, with the original's defaults (black background
+     * and ambient light, vacuum): the original's one-argument constructor. The original
+     * then added lights and set the colours and the volume; here the five-argument
+     * constructor takes them all.
+     *
+     * @param solid the top solid
+     */
+    public World(Solid solid) {
+        this(solid, List.of());
+    }
+
     private static RGB checked(RGB c, String name) {
         if (c == null || !c.isValid()) {
             throw new IllegalArgumentException(name + " must be finite and non-negative, was " + c);
@@ -77,5 +90,16 @@ public final class World {
     /** @return the volume around every solid */
     public Volume getAmbiantVolume() {
         return ambiantVolume;
+    }
+
+    /**
+     * The refractive index of the ambient volume at a point, which replaces every undefined
+     * index of a hit: the original's name.
+     *
+     * @param p a point
+     * @return the ambient volume's index at {@code p}
+     */
+    public double getAmbiantRefractiveIndex(Point3D p) {
+        return ambiantVolume.refractiveIndex(p);
     }
 }

@@ -1,8 +1,10 @@
 package org.raja.solid;
 
 import java.util.ArrayList;
+import java.util.Collection;
 import java.util.Collections;
 import java.util.IdentityHashMap;
+import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
@@ -115,6 +117,80 @@ public final class DirectedGraph<T> {
             }
         }
         return false;
+    }
+
+    /**
+     * Whether {@code major} has priority over every node of {@code minors}, the original's
+     * {@code hasEdges}: the question the Aggregate asks of the main solid at a point. True
+     * for an empty collection; false when {@code minors} holds {@code major} itself, since
+     * self-edges are rejected.
+     *
+     * @param major a node
+     * @param minors other nodes
+     * @return whether {@code major >> m} is an edge for every {@code m} of {@code minors}
+     */
+    public boolean hasEdges(T major, Collection<? extends T> minors) {
+        for (T m : minors) {
+            if (!hasEdge(major, m)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * The edges, in the order given, the original's {@code edges()}; the same as
+     * {@code getEdges().iterator()}, which does not support removal.
+     *
+     * @return an iterator over the edges
+     */
+    public Iterator<Edge<T>> edges() {
+        return edges.iterator();
+    }
+
+    /**
+     * A builder that collects edges and makes the graph, in place of the original's
+     * {@code new DirectedGraph()} followed by {@code addEdge(major, minor)} calls (the graph
+     * is immutable).
+     *
+     * @param <T> the type of the nodes
+     * @return an empty builder
+     */
+    public static <T> Builder<T> builder() {
+        return new Builder<>();
+    }
+
+    /**
+     * Collects edges for a {@link DirectedGraph}: {@code DirectedGraph.<Solid>builder()
+     * .addEdge(glass, water).build()}.
+     *
+     * @param <T> the type of the nodes
+     */
+    public static final class Builder<T> {
+        private final List<Edge<T>> edges = new ArrayList<>();
+
+        private Builder() {
+        }
+
+        /**
+         * Adds the edge {@code major >> minor}, the original's {@code addEdge}.
+         *
+         * @param major the node with priority
+         * @param minor the node it has priority over
+         * @return this builder
+         */
+        public Builder<T> addEdge(T major, T minor) {
+            edges.add(new Edge<>(major, minor));
+            return this;
+        }
+
+        /**
+         * @return the graph of the edges added so far
+         * @throws IllegalArgumentException on a self-edge, opposite edges or a cycle
+         */
+        public DirectedGraph<T> build() {
+            return new DirectedGraph<>(edges);
+        }
     }
 
     private List<T> findCycle() {

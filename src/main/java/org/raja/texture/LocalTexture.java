@@ -47,6 +47,24 @@ public final class LocalTexture {
     }
 
     /**
+     * The original's five-argument constructor: one reflection coefficient {@code kr} for
+     * both the local ({@code krl}) and the global ({@code krg}) reflection, one transmission
+     * coefficient {@code kt} for both {@code ktl} and {@code ktg}, as the original's
+     * checkerboard textures build their local textures (raja-model §6, §16).
+     *
+     * @param kd diffuse colour
+     * @param kr reflection, local and global
+     * @param kt transmission, local and global
+     * @param ns highlight exponent, non-negative
+     * @param nt transmission exponent, non-negative
+     * @throws IllegalArgumentException when a colour has a negative or non-finite
+     *         component or an exponent is negative
+     */
+    public LocalTexture(RGB kd, RGB kr, RGB kt, int ns, int nt) {
+        this(kd, kr, kr, kt, kt, ns, nt);
+    }
+
+    /**
      * A matt texture of one colour.
      *
      * @param kd the diffuse colour

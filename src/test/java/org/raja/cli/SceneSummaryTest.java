@@ -117,7 +117,7 @@ class SceneSummaryTest {
     /** A light source the summary does not know. */
     static final class Lamp implements LightSource {
         @Override
-        public LightRay lightRay(Point3D p) {
+        public LightRay getLightRay(Point3D p) {
             return null;
         }
 

@@ -86,8 +86,8 @@ class AggregateTest {
                 return hits;
             }
             hits.add(g);
-            double in = g.hasInnerIndex() ? g.getInnerIndex() : 1.0;
-            double out = g.hasOuterIndex() ? g.getOuterIndex() : 1.0;
+            double in = !g.inVolumeUndefined() ? g.getInRefractiveIndex() : 1.0;
+            double out = !g.outVolumeUndefined() ? g.getOutRefractiveIndex() : 1.0;
             boolean fromInside = g.getNormal().dot(r.getDirection()) > 0;
             pairs.add(fromInside ? new double[] {in, out} : new double[] {out, in});
             r = g.spawnRay(ray.getDirection());
@@ -162,15 +162,15 @@ class AggregateTest {
         NestedScene s = new NestedScene();
         SolidLocalGeometry g = s.glass.intersection(new Ray(new Point3D(-6, 0, 0), X));
         assertEquals(-1.5, g.getX(), 1e-15);
-        assertEquals(1.5, g.getInnerIndex(), 0);
-        assertTrue(Double.isNaN(g.getOuterIndex()));
-        assertFalse(g.hasOuterIndex());
-        assertTrue(g.hasInnerIndex());
+        assertEquals(1.5, g.getInRefractiveIndex(), 0);
+        assertTrue(Double.isNaN(g.getOutRefractiveIndex()));
+        assertTrue(g.outVolumeUndefined());
+        assertFalse(g.inVolumeUndefined());
         // the first hit of the aggregate from outside keeps it undefined too
         SolidLocalGeometry h = s.aggregate.intersection(new Ray(new Point3D(-6, 0, 0), X));
         assertEquals(-1.5, h.getX(), 1e-15);
-        assertFalse(h.hasOuterIndex());
-        assertEquals(1.5, h.getInnerIndex(), 0);
+        assertTrue(h.outVolumeUndefined());
+        assertEquals(1.5, h.getInRefractiveIndex(), 0);
     }
 
     @Test
@@ -224,8 +224,8 @@ class AggregateTest {
         Aggregate ok = new Aggregate(List.of(left, right), graph(left, right));
         SolidLocalGeometry h = ok.intersection(g.spawnRay(X));
         assertEquals(1, h.getX(), 1e-12, "left's far side, where right takes over");
-        assertEquals(1.5, h.getInnerIndex(), 0);
-        assertEquals(1.3, h.getOuterIndex(), 0);
+        assertEquals(1.5, h.getInRefractiveIndex(), 0);
+        assertEquals(1.3, h.getOutRefractiveIndex(), 0);
     }
 
     @Test

@@ -66,8 +66,8 @@ class BasicTexturedFormTest {
             assertSame(form, g.getSurface());
             assertFalse(g.isFlipped());
             assertEquals(0, maxDiff(g.getNormal(), bare.getNormal()), 0);
-            assertEquals(0.25, id(g.getInnerTexture()));
-            assertEquals(0.75, id(g.getOuterTexture()));
+            assertEquals(0.25, id(g.getInLocalTexture()));
+            assertEquals(0.75, id(g.getOutLocalTexture()));
         }
     }
 
@@ -105,7 +105,7 @@ class BasicTexturedFormTest {
             long i = (long) Math.floor(x);
             long j = (long) Math.floor(y);
             double expected = Math.floorMod(i - j, 2) == 0 ? 0.9 : 0.1;
-            assertEquals(expected, id(g.getOuterTexture()), "at " + x + ", " + y);
+            assertEquals(expected, id(g.getOutLocalTexture()), "at " + x + ", " + y);
         }
     }
 

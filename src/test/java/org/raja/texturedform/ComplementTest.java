@@ -95,8 +95,8 @@ class ComplementTest {
             assertTrue(g.sameLocation(h));
             assertSame(g.getSurface(), h.getSurface());
             assertEquals(g.getNormal(), h.getNormal());
-            assertEquals(id(g.getInnerTexture()), id(h.getInnerTexture()));
-            assertEquals(id(g.getOuterTexture()), id(h.getOuterTexture()));
+            assertEquals(id(g.getInLocalTexture()), id(h.getInLocalTexture()));
+            assertEquals(id(g.getOutLocalTexture()), id(h.getOutLocalTexture()));
             assertEquals(g.isFlipped(), h.isFlipped());
         }
     }
@@ -121,10 +121,10 @@ class ComplementTest {
             assertEquals(0, maxDiff(h.getNormal(), g.getNormal().negate()), 0);
             assertEquals(0, maxDiff(h.getFormNormal(), f.normal(h)), 0);
             assertTrue(h.isFlipped());
-            assertEquals(1, id(g.getInnerTexture()));
-            assertEquals(2, id(g.getOuterTexture()));
-            assertEquals(2, id(h.getInnerTexture()), "the complement's inside is the form's outside");
-            assertEquals(1, id(h.getOuterTexture()));
+            assertEquals(1, id(g.getInLocalTexture()));
+            assertEquals(2, id(g.getOutLocalTexture()));
+            assertEquals(2, id(h.getInLocalTexture()), "the complement's inside is the form's outside");
+            assertEquals(1, id(h.getOutLocalTexture()));
         }
     }
 

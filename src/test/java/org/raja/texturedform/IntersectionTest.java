@@ -115,8 +115,8 @@ class IntersectionTest {
                 assertTrue(gl.sameLocation(gr));
                 assertSame(gl.getSurface(), gr.getSurface());
                 assertEquals(gl.getNormal(), gr.getNormal());
-                assertEquals(id(gl.getInnerTexture()), id(gr.getInnerTexture()));
-                assertEquals(id(gl.getOuterTexture()), id(gr.getOuterTexture()));
+                assertEquals(id(gl.getInLocalTexture()), id(gr.getInLocalTexture()));
+                assertEquals(id(gl.getOutLocalTexture()), id(gr.getOutLocalTexture()));
             }
         }
         assertTrue(hits > 100, "" + hits);
@@ -133,11 +133,11 @@ class IntersectionTest {
         assertEquals(0, in.getX(), 1e-15);
         assertSame(sb, in.getSurface());
         assertEquals(0, maxDiff(in.getNormal(), new Vector3D(-1, 0, 0)), 1e-15);
-        assertEquals(4, id(in.getOuterTexture()));
+        assertEquals(4, id(in.getOutLocalTexture()));
         TexturedLocalGeometry out = lens.intersection(in.spawnRay(x));
         assertEquals(1, out.getX(), 1e-15);
         assertSame(sa, out.getSurface());
-        assertEquals(1, id(out.getInnerTexture()));
+        assertEquals(1, id(out.getInLocalTexture()));
         assertNull(lens.intersection(out.spawnRay(x)));
         // along y at x = 0.25: B's surface at y = -sqrt(1 - 0.75²) is inside A
         TexturedLocalGeometry side = lens.intersection(new Ray(new Point3D(0.25, -5, 0), new Vector3D(0, 1, 0)));

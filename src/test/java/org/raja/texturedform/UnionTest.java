@@ -119,8 +119,8 @@ class UnionTest {
                 assertTrue(gl.sameLocation(gr));
                 assertSame(gl.getSurface(), gr.getSurface());
                 assertEquals(gl.getNormal(), gr.getNormal());
-                assertEquals(id(gl.getInnerTexture()), id(gr.getInnerTexture()));
-                assertEquals(id(gl.getOuterTexture()), id(gr.getOuterTexture()));
+                assertEquals(id(gl.getInLocalTexture()), id(gr.getInLocalTexture()));
+                assertEquals(id(gl.getOutLocalTexture()), id(gr.getOutLocalTexture()));
             }
         }
         assertTrue(hits > 300);
@@ -138,12 +138,12 @@ class UnionTest {
         TexturedLocalGeometry in = u.intersection(new Ray(new Point3D(-5, 0, 0), x));
         assertEquals(-1, in.getX(), 1e-15);
         assertSame(sa, in.getSurface());
-        assertEquals(2, id(in.getOuterTexture()));
+        assertEquals(2, id(in.getOutLocalTexture()));
         TexturedLocalGeometry out = u.intersection(in.spawnRay(x));
         assertEquals(2, out.getX(), 1e-15);
         assertSame(sb, out.getSurface());
         assertEquals(0, maxDiff(out.getNormal(), x), 1e-15);
-        assertEquals(3, id(out.getInnerTexture()));
+        assertEquals(3, id(out.getInLocalTexture()));
         assertNull(u.intersection(out.spawnRay(x)));
         // along y at x = 0.25: A's surface at y = -sqrt(1 - 0.0625) is outside B
         TexturedLocalGeometry side = u.intersection(new Ray(new Point3D(0.25, -5, 0), new Vector3D(0, 1, 0)));
@@ -188,8 +188,8 @@ class UnionTest {
         Sphere hit = s[e.sphere];
         assertSame(hit, g.getSurface());
         assertEquals(0, maxDiff(g.getNormal(), scale(1 / hit.getRadius(), diff(g, hit.getCenter()))), 1e-12);
-        assertEquals(id(leaves[e.sphere].getTextureIn().getLocalTexture(g)), id(g.getInnerTexture()));
-        assertEquals(id(leaves[e.sphere].getTextureOut().getLocalTexture(g)), id(g.getOuterTexture()));
+        assertEquals(id(leaves[e.sphere].getTextureIn().getLocalTexture(g)), id(g.getInLocalTexture()));
+        assertEquals(id(leaves[e.sphere].getTextureOut().getLocalTexture(g)), id(g.getOutLocalTexture()));
     }
 
     @Test
