@@ -155,6 +155,16 @@
             </manifestEntries>
           </archive>
         </configuration>
+        <!-- The test jar (classifier "tests"): org.raja.form.BasicFormContract, the contract
+             check a project defining its own form runs from its tests (examples/custom-form
+             does). -DskipTests still compiles the tests, so install -DskipTests ships it. -->
+        <executions>
+          <execution>
+            <goals>
+              <goal>test-jar</goal>
+            </goals>
+          </execution>
+        </executions>
       </plugin>
       <!-- The second artifact: an executable jar with the command line's dependencies. -->
       <plugin>

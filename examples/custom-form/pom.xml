@@ -28,6 +28,14 @@
       <artifactId>raja</artifactId>
       <version>0.5.0-SNAPSHOT</version>
     </dependency>
+    <!-- The library's test jar, for org.raja.form.BasicFormContract. -->
+    <dependency>
+      <groupId>org.raja</groupId>
+      <artifactId>raja</artifactId>
+      <version>0.5.0-SNAPSHOT</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>

@@ -344,4 +344,10 @@ class ConeTest {
             }
         }
     }
+
+    @Test
+    void keepsTheBasicFormContract() {
+        BasicFormContract.verify(new Cone(new Point3D(0, 0, 0), new Vector3D(0, 1, 1), 0.4), new Point3D(0, 0, 0), 1);
+        BasicFormContract.verify(new Cone(new Point3D(2, 0, 0), new Vector3D(0, 0, 1), 1.2), new Point3D(2, 0, 1), 2);
+    }
 }

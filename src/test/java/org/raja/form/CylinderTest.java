@@ -241,4 +241,9 @@ class CylinderTest {
         assertEquals(4, z.getMaxY(), 0);
         assertEquals(Double.POSITIVE_INFINITY, z.getMaxZ());
     }
+
+    @Test
+    void keepsTheBasicFormContract() {
+        BasicFormContract.verify(new Cylinder(new Point3D(0, 1, 0), new Vector3D(1, 1, 3), 0.75), new Point3D(0, 1, 0), 1);
+    }
 }

@@ -194,4 +194,10 @@ class PlaneTest {
         assertFalse(up.contains(0, 0, 2.5));
         assertTrue(up.contains(0, 0, -1e300));
     }
+
+    @Test
+    void keepsTheBasicFormContract() {
+        BasicFormContract.verify(new Plane(new Point3D(0.5, -1, 2), new Vector3D(1, 2, -2)), new Point3D(0.5, -1, 2), 1);
+        BasicFormContract.verify(new Plane(new Point3D(1e6, 0, 0), new Vector3D(0, 0, 1)), new Point3D(1e6, 0, 0), 1e3);
+    }
 }

@@ -265,4 +265,10 @@ class SphereTest {
             assertEquals(s.getCenter().getZ() - s.getRadius(), b.getMinZ(), 1e-14 * 20);
         }
     }
+
+    @Test
+    void keepsTheBasicFormContract() {
+        BasicFormContract.verify(new Sphere(new Point3D(1, -2, 0.5), 1.5), new Point3D(1, -2, 0.5), 1.5);
+        BasicFormContract.verify(new Sphere(new Point3D(0, 0, 1e7), 1e-3), new Point3D(0, 0, 1e7), 1e-3);
+    }
 }

@@ -534,4 +534,11 @@ class TorusTest {
         }
         assertNull(t.intersection(new Ray(new Point3D(0, 0, 50), new Vector3D(0.1, 0.2, 1))), "along the axis, away");
     }
+
+    @ParameterizedTest
+    @EnumSource(QuarticSolver.class)
+    void keepsTheBasicFormContract(QuarticSolver solver) {
+        BasicFormContract.verify(new Torus(new Point3D(1, 0, -1), new Vector3D(0, 1, 1), 1, 0.3, solver),
+                new Point3D(1, 0, -1), 1.3);
+    }
 }

@@ -17,6 +17,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
+import org.raja.form.BasicFormContract;
 import org.raja.geometry.LocalGeometry;
 import org.raja.io.SceneException;
 import org.raja.io.SceneReader;
@@ -54,6 +55,13 @@ class ParaboloidTest {
         assertTrue(BOWL.contains(new Point3D(1, 0, 1)), "closed");
         assertFalse(BOWL.strictlyContains(new Point3D(1, 0, 1)), "open");
         assertSame(org.raja.shape.Bounds.INFINITE, BOWL.bounds(), "unbounded: no finite box");
+    }
+
+    @Test
+    void keepsTheBasicFormContract() {
+        // the library's contract check (its test jar): roots, containment, normals, acne, bounds
+        BasicFormContract.verify(BOWL, new Point3D(0, 0, 1), 1.5);
+        BasicFormContract.verify(new Paraboloid(new Point3D(3, -2, 1), new Vector3D(1, 1, 0), 2), new Point3D(4, -1, 1), 3);
     }
 
     @Test
