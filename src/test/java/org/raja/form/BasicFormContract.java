@@ -41,7 +41,8 @@ import org.raja.shape.Bounds;
  * returns the point of the first root {@code t > 0} (or null), a local geometry on this
  * form, which the form contains but not strictly.</li>
  * <li><b>The acne rule.</b> A ray spawned from a hit ({@link LocalGeometry#spawnRay},
- * {@link LocalGeometry#spawnLightRay}) never finds its start again, in any direction, and,
+ * {@link LocalGeometry#spawnLightRay}) never finds its start again, in any direction not
+ * nearly tangent to the surface (where a genuine chord may be shorter than the resolution), and,
  * going on along the original ray, finds exactly the crossings that lie beyond the hit.</li>
  * <li><b>Bounds.</b> When {@link BasicForm#bounds} is finite, it holds every crossing and
  * every inside point sampled.</li>
@@ -226,6 +227,9 @@ public final class BasicFormContract {
         Vector3D mirror = d.add(-2 * d.dot(normal), normal);
         Vector3D[] directions = {d, d.negate(), mirror, normal, normal.negate(), unit(rnd), unit(rnd)};
         for (Vector3D dir : directions) {
+            if (Math.abs(dir.dot(normal)) < 1e-3) {
+                continue; // nearly tangent: a genuine chord may be shorter than the resolution
+            }
             LocalGeometry again = form.intersection(hit.spawnRay(dir));
             if (again != null) {
                 assertTrue(again.distance(hit) > tol, where + ": a ray spawned from the hit " + hit
