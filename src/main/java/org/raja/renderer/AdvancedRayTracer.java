@@ -154,7 +154,7 @@ public final class AdvancedRayTracer {
         double s = n.dot(dir);
         boolean inside = s > 0;
         Vector3D m = dir.add(-2 * s, n);
-        LocalTexture tex = inside ? g.getInnerTexture() : g.getOuterTexture();
+        LocalTexture tex = inside ? g.getInLocalTexture() : g.getOutLocalTexture();
         RGB kd = tex.getKd();
         RGB krl = tex.getKrl();
         double lr = ambient.getRed() * kd.getRed();
@@ -198,8 +198,8 @@ public final class AdvancedRayTracer {
         double tg = ktg.getGreen();
         double tb = ktg.getBlue();
         if (!belowCut(tr * wr, tg * wg, tb * wb)) {
-            double ni = inside ? g.getInnerIndex() : g.getOuterIndex();
-            double nt = inside ? g.getOuterIndex() : g.getInnerIndex();
+            double ni = inside ? g.getInRefractiveIndex() : g.getOutRefractiveIndex();
+            double nt = inside ? g.getOutRefractiveIndex() : g.getInRefractiveIndex();
             double k = ni / nt;
             double cosI = Math.min(1, Math.abs(s));
             // cos²θt = 1 - k² sin²θi, written so that it keeps its digits at grazing incidence.

@@ -96,8 +96,8 @@ class AmbientAndPrioritiesTest {
         SolidLocalGeometry g = hit.toSolidLocalGeometry(r, v);
         assertEquals(2, asked.size(), "the inner volume, and the ambient for the undefined outer side");
         assertTrue(asked.get(0) == g && asked.get(1) == g, "asked with the geometry itself");
-        assertEquals(1.3, g.getInnerIndex());
-        assertEquals(1.3, g.getOuterIndex());
+        assertEquals(1.3, g.getInRefractiveIndex());
+        assertEquals(1.3, g.getOutRefractiveIndex());
     }
 
     private static BasicSolid glass(String label, double x, double y) {
