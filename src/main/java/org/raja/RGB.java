@@ -133,8 +133,7 @@ public final class RGB {
 
     /**
      * Whether this colour is at or below {@code c} in every channel, the original's
-     * {@code isSmaller}: the comparison of a ray's weight with the tracer's cut level
-     * (raja-model §9: "coeff ≤ cut level componentwise").
+     * {@code isSmaller}: the comparison of a ray's weight with the tracer's cut level.
      *
      * @param c another colour
      * @return true when each component of this colour is {@code <=} that of {@code c}

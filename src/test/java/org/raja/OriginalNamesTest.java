@@ -24,7 +24,7 @@ import org.raja.texture.PlainTexture;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
 
-/** The original's names (raja-model §17) mean what they meant there, and what ours mean. */
+/** The original's names (its public API, as docs/porting.md lists it) mean what they meant there, and what ours mean. */
 class OriginalNamesTest {
 
     @Test

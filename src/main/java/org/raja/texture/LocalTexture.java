@@ -50,7 +50,7 @@ public final class LocalTexture {
      * The original's five-argument constructor: one reflection coefficient {@code kr} for
      * both the local ({@code krl}) and the global ({@code krg}) reflection, one transmission
      * coefficient {@code kt} for both {@code ktl} and {@code ktg}, as the original's
-     * checkerboard textures build their local textures (raja-model §6, §16).
+     * checkerboard textures build their local textures.
      *
      * @param kd diffuse colour
      * @param kr reflection, local and global
