@@ -6,7 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 
-class QuantizationTest {
+public class QuantizationTest {
 
     /**
      * The original's 8-bit quantisation, written step by step: clamp to 1; v rounded to a
@@ -14,7 +14,7 @@ class QuantizationTest {
      * it once to a float is the float product); plus 0.5 as a float (likewise exact in a double
      * first); floor.
      */
-    private static int singlePrecision(double v) {
+    public static int singlePrecision(double v) {
         if (Double.isNaN(v) || v <= 0) {
             return 0;
         }

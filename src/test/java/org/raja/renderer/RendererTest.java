@@ -7,24 +7,9 @@ import java.awt.image.BufferedImage;
 import org.junit.jupiter.api.Test;
 import org.raja.NestedScene;
 import org.raja.golden.CsgScene;
+import org.raja.image.QuantizationTest;
 
 class RendererTest {
-
-    /**
-     * The original's 8-bit quantisation, written step by step: clamp to 1; v rounded to a
-     * float; times 255 as a float (the product of two floats is exact in a double, so rounding
-     * it once to a float is the float product); plus 0.5 as a float (likewise exact in a double
-     * first); floor.
-     */
-    private static int singlePrecision(double v) {
-        if (Double.isNaN(v) || v <= 0) {
-            return 0;
-        }
-        float f = (float) Math.min(v, 1.0);
-        float p = (float) ((double) f * 255.0);
-        float s = (float) ((double) p + 0.5);
-        return (int) Math.floor(s);
-    }
 
     @Test
     void imageDoesNotDependOnTheThreadCount() {
@@ -71,8 +56,8 @@ class RendererTest {
         for (int j = 0; j < h; j++) {
             for (int i = 0; i < w; i++) {
                 org.raja.RGB c = t.trace(scene.getCamera().ray((i + 0.5) / w, (j + 0.5) / h));
-                int expected = singlePrecision(c.getRed()) << 16 | singlePrecision(c.getGreen()) << 8
-                        | singlePrecision(c.getBlue());
+                int expected = QuantizationTest.singlePrecision(c.getRed()) << 16 | QuantizationTest.singlePrecision(c.getGreen()) << 8
+                        | QuantizationTest.singlePrecision(c.getBlue());
                 assertEquals(expected, img.getRGB(i, j) & 0xFFFFFF, "at " + i + ", " + j);
             }
         }
