@@ -39,11 +39,15 @@ time_cmd() {
 }
 
 # /usr/bin/time runs programs, not shell functions: spell the command out.
-raja=(java ${RAJA_JAVA_OPTS:--Xmx4g} -jar "$jar" render -q -d 5) # the original's depth; -a 1 below: its one ray per pixel
+# As a user runs it: through the launcher (its Java 25 AOT cache, or AppCDS on Java 17).
+export RAJA_JAVA_OPTS="${RAJA_JAVA_OPTS:--Xmx4g}"
+raja=("$here/raja" render -q -d 5) # the original's depth; -a 1 below: its one ray per pixel
+plain=(java $RAJA_JAVA_OPTS -jar "$jar" render -q -d 5) # the jar alone, on the default java
 
 tr="$shared/scenes/original/transparency.raj"
 time_cmd "raja transparency 1920x1440 a2" "${raja[@]}" "$tr" -r 1920x1440 -a 2 -o "$work/a.png"
 time_cmd "raja transparency 1920x1440" "${raja[@]}" "$tr" -r 1920x1440 -a 1 -o "$work/a.png"
+time_cmd "raja transparency 1920x1440 (java -jar)" "${plain[@]}" "$tr" -r 1920x1440 -a 1 -o "$work/a.png"
 time_cmd "raja transparency 1280x960" "${raja[@]}" "$tr" -r 1280x960 -a 1 -o "$work/a.png"
 time_cmd "raja transparency 1920x1440 threads1" "${raja[@]}" "$tr" -r 1920x1440 -a 1 --threads 1 -o "$work/a.png"
 time_cmd "raja transparency 1920x1440 threads2" "${raja[@]}" "$tr" -r 1920x1440 -a 1 --threads 2 -o "$work/a.png"
