@@ -4,8 +4,10 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.DirectoryStream;
+import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.nio.file.Paths;
 import java.nio.file.StandardCopyOption;
 
 /**
@@ -57,7 +59,7 @@ public final class AtomicFiles {
             if (dir != null && !Files.isDirectory(dir)) {
                 throw new IOException("directory " + dir + " does not exist");
             }
-            tmp = Files.createTempFile(dir, temporaryPrefix(target), ".tmp");
+            tmp = createTemporary(target);
             writer.write(tmp);
             try {
                 Files.move(tmp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
@@ -77,6 +79,26 @@ public final class AtomicFiles {
             }
         }
     }
+
+    /**
+     * A new, empty temporary file beside the target. It is created as any new file is (with
+     * the permissions the process's umask gives), not owner-only as
+     * {@link Files#createTempFile} would make it, so that the file moved into place is
+     * readable as a file written directly would be.
+     */
+    private static Path createTemporary(Path target) throws IOException {
+        Path dir = target.getParent() == null ? Paths.get(".") : target.getParent();
+        String prefix = temporaryPrefix(target);
+        for (;;) {
+            try {
+                return Files.createFile(dir.resolve(prefix + Long.toUnsignedString(RANDOM.nextLong()) + ".tmp"));
+            } catch (FileAlreadyExistsException e) {
+                // another name
+            }
+        }
+    }
+
+    private static final java.security.SecureRandom RANDOM = new java.security.SecureRandom();
 
     /**
      * Removes the temporary files this process left beside a target (when it was stopped

@@ -26,6 +26,17 @@ class AtomicFilesTest {
     }
 
     @Test
+    void theFileGetsThePermissionsOfAFileWrittenDirectly() throws IOException {
+        // Not owner-only, as a temporary file from Files.createTempFile would leave it.
+        Path direct = Files.createFile(dir.resolve("direct.txt"));
+        Path out = dir.resolve("out.txt");
+        AtomicFiles.write(out, tmp -> Files.write(tmp, "x".getBytes(StandardCharsets.UTF_8)));
+        if (Files.getFileStore(dir).supportsFileAttributeView("posix")) {
+            assertEquals(Files.getPosixFilePermissions(direct), Files.getPosixFilePermissions(out));
+        }
+    }
+
+    @Test
     void writesThroughAHiddenTemporaryFileNamedAfterTheTarget() throws IOException {
         Path target = dir.resolve("a.txt");
         AtomicFiles.write(target, tmp -> {
