@@ -94,7 +94,7 @@ class ArchitectureTest {
                 .whereLayer("texture").mayOnlyAccessLayers("values")
                 .whereLayer("volume").mayOnlyAccessLayers("values")
                 .whereLayer("shape").mayOnlyAccessLayers("values")
-                .whereLayer("geometry").mayOnlyAccessLayers("values", "texture")
+                .whereLayer("geometry").mayOnlyAccessLayers("values", "texture", "volume")
                 .whereLayer("form").mayOnlyAccessLayers("values", "math", "shape", "geometry")
                 .whereLayer("intersection").mayOnlyAccessLayers("values", "texture", "volume", "shape",
                         "geometry", "form")

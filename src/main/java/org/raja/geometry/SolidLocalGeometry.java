@@ -2,6 +2,7 @@ package org.raja.geometry;
 
 import org.raja.Surface;
 import org.raja.texture.Texture;
+import org.raja.volume.Volume;
 
 /**
  * A hit point of a solid: adds the refractive indices of the inner and outer volumes.
@@ -36,25 +37,9 @@ public final class SolidLocalGeometry extends TexturedLocalGeometry {
     }
 
     /**
-     * The refractive indices of the two sides of a hit point, evaluated there.
-     */
-    public interface Indices {
-        /**
-         * @param at the hit point, this very geometry (its indices are not yet set)
-         * @return the refractive index of the inner side there, NaN when undefined
-         */
-        double innerIndex(SolidLocalGeometry at);
-
-        /**
-         * @param at the hit point, this very geometry (its indices are not yet set)
-         * @return the refractive index of the outer side there, NaN when undefined
-         */
-        double outerIndex(SolidLocalGeometry at);
-    }
-
-    /**
-     * A hit point whose indices are asked of {@code indices} with this geometry itself, once,
-     * here.
+     * A hit point whose indices are those of its volumes at this very point: each volume is
+     * asked with this geometry itself, here, and a side whose volume is undefined (null, or
+     * answering NaN) takes the ambient volume's index there.
      *
      * @param x hit point x
      * @param y hit point y
@@ -63,13 +48,20 @@ public final class SolidLocalGeometry extends TexturedLocalGeometry {
      * @param flipped whether the outer normal is the reverse of the surface's
      * @param innerTexture the texture of the inner side
      * @param outerTexture the texture of the outer side
-     * @param indices what gives the inner and the outer index at this point
+     * @param innerVolume the volume of the inner side, or null when undefined
+     * @param outerVolume the volume of the outer side, or null when undefined
+     * @param ambient the volume that fills what no solid defines
      */
     public SolidLocalGeometry(double x, double y, double z, Surface surface, boolean flipped,
-            Texture innerTexture, Texture outerTexture, Indices indices) {
+            Texture innerTexture, Texture outerTexture, Volume innerVolume, Volume outerVolume, Volume ambient) {
         super(x, y, z, surface, flipped, innerTexture, outerTexture);
-        this.innerIndex = indices.innerIndex(this);
-        this.outerIndex = indices.outerIndex(this);
+        this.innerIndex = indexHere(innerVolume, ambient);
+        this.outerIndex = indexHere(outerVolume, ambient);
+    }
+
+    private double indexHere(Volume v, Volume ambient) {
+        double n = v == null ? Double.NaN : v.refractiveIndex(this);
+        return Double.isNaN(n) ? ambient.refractiveIndex(this) : n;
     }
 
     /** @return the refractive index of the inner volume, NaN when undefined (the original's name) */

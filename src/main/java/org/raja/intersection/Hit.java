@@ -251,34 +251,7 @@ public final class Hit {
      */
     public SolidLocalGeometry toSolidLocalGeometry(Ray ray, Volume ambient) {
         Point3D p = ray.pointAt(t);
-        phaseTwo.ambient = ambient;
-        try {
-            return new SolidLocalGeometry(p.getX(), p.getY(), p.getZ(), getSurface(), flipped, getInnerTexture(),
-                    getOuterTexture(), phaseTwo);
-        } finally {
-            phaseTwo.ambient = null;
-        }
-    }
-
-    private final PhaseTwo phaseTwo = new PhaseTwo();
-
-    /** The indices of this record's volumes at a geometry, for {@link #toSolidLocalGeometry(Ray, Volume)}. */
-    private final class PhaseTwo implements SolidLocalGeometry.Indices {
-        Volume ambient;
-
-        @Override
-        public double innerIndex(SolidLocalGeometry at) {
-            return at(inner, at);
-        }
-
-        @Override
-        public double outerIndex(SolidLocalGeometry at) {
-            return at(outer, at);
-        }
-
-        private double at(Volume v, SolidLocalGeometry g) {
-            double n = v == null ? Double.NaN : v.refractiveIndex(g);
-            return Double.isNaN(n) ? ambient.refractiveIndex(g) : n;
-        }
+        return new SolidLocalGeometry(p.getX(), p.getY(), p.getZ(), getSurface(), flipped, getInnerTexture(),
+                getOuterTexture(), inner, outer, ambient);
     }
 }
