@@ -43,11 +43,33 @@ public final class Main {
         return classesAtEntry;
     }
 
-    /** @return the start of the process, epoch milliseconds */
+    /**
+     * The start of the process, epoch milliseconds. On Linux it is read from {@code /proc}: the
+     * process's start in clock ticks since boot ({@code /proc/self/stat}) against the time since
+     * boot ({@code /proc/uptime}, to 10 ms), because {@link ProcessHandle.Info#startInstant()}
+     * adds the boot time of {@code /proc/stat}, which is rounded to the second (it put up to a
+     * second before main that was not there). Elsewhere the JDK's answer, or the JVM's start.
+     *
+     * @return the start of the process, epoch milliseconds
+     */
     static long processStartMillis() {
-        return ProcessHandle.current().info().startInstant().map(java.time.Instant::toEpochMilli)
-                .orElseGet(() -> java.lang.management.ManagementFactory.getRuntimeMXBean().getStartTime());
+        try {
+            long now = System.currentTimeMillis();
+            String uptime = java.nio.file.Files.readString(java.nio.file.Path.of("/proc/uptime"));
+            String stat = java.nio.file.Files.readString(java.nio.file.Path.of("/proc/self/stat"));
+            // fields after the command name, which is in parentheses and may hold spaces
+            String[] f = stat.substring(stat.lastIndexOf(')') + 2).trim().split(" ");
+            long startTicks = Long.parseLong(f[19]); // field 22 of the line, 20th after the name
+            double sinceBoot = Double.parseDouble(uptime.substring(0, uptime.indexOf(' ')));
+            return now - Math.round(sinceBoot * 1000) + startTicks * 1000 / CLOCK_TICKS_PER_SECOND;
+        } catch (java.io.IOException | RuntimeException e) {
+            return ProcessHandle.current().info().startInstant().map(java.time.Instant::toEpochMilli)
+                    .orElseGet(() -> java.lang.management.ManagementFactory.getRuntimeMXBean().getStartTime());
+        }
     }
+
+    /** Linux's USER_HZ, the unit of {@code /proc/self/stat}'s times, on every architecture it runs on. */
+    private static final long CLOCK_TICKS_PER_SECOND = 100;
 
     /**
      * Runs the command line and exits with its code.
