@@ -263,7 +263,7 @@ final class RenderCommand implements Callable<Integer> {
         }
         long t0 = System.nanoTime();
         RenderStatistics renderStats = new RenderStatistics();
-        Scene s = readScene(renderStats);
+        Scene s = readScene();
         long t1 = System.nanoTime();
         renderStats.setParseNanos(t1 - t0);
         // on Ctrl-C during the write, the target is either the old file or the complete new one
@@ -321,7 +321,7 @@ final class RenderCommand implements Callable<Integer> {
         }
     }
 
-    private Scene readScene(RenderStatistics stats) {
+    private Scene readScene() {
         SceneReader reader = new SceneReader(SceneRegistry.withInstalledExtensions(RenderCommand.class.getClassLoader()));
         if (solver != null) {
             QuarticSolver s;
@@ -333,13 +333,8 @@ final class RenderCommand implements Callable<Integer> {
             return scene != null ? TorusSolverOverride.read(reader, scene, s)
                     : TorusSolverOverride.read(reader, defaultSceneText(), DEFAULT_SCENE, s);
         }
-        // parsed, then bound, as SceneReader.read does, to time the two apart
-        org.raja.io.SceneNode tree = scene != null ? org.raja.io.SceneParser.parse(scene)
-                : org.raja.io.SceneParser.parse(defaultSceneText(), DEFAULT_SCENE);
-        long b0 = System.nanoTime();
-        Scene bound = reader.bind(tree, Scene.class);
-        stats.setBindNanos(System.nanoTime() - b0);
-        return bound;
+        // one streaming pass: parsing and binding are not apart, and neither holds the text or a tree
+        return scene != null ? reader.read(scene) : reader.read(defaultSceneText(), DEFAULT_SCENE);
     }
 
     static String defaultSceneText() {

@@ -347,15 +347,15 @@ public final class Bvh {
             // Iterative over the right spine, recursive on the left: bounded stack use.
             int node = newNode();
             maxDepth = Math.max(maxDepth, level);
-            double[] nb = bounds(lo, hi);
-            System.arraycopy(nb, 0, box, 6 * node, 6);
+            double[] cb = this.cb;
+            bounds(lo, hi, box, 6 * node, cb);
             int n = hi - lo;
             if (n <= MAX_LEAF) {
                 first[node] = lo;
                 count[node] = n;
                 return;
             }
-            double[] cb = centroidBounds(lo, hi);
+            binAll(lo, hi, cb);
             int bestAxis = -1;
             int bestSplit = -1;
             double bestCost = Double.POSITIVE_INFINITY;
@@ -365,20 +365,11 @@ public final class Bvh {
                 if (!(extent > 0)) {
                     continue;
                 }
-                int[] binCount = new int[BINS];
-                double[] binBox = new double[6 * BINS];
-                for (int k = 0; k < BINS; k++) {
-                    reset(binBox, k);
-                }
-                for (int i = lo; i < hi; i++) {
-                    int item = order[i];
-                    int k = bin(c[3 * item + a], min, extent);
-                    binCount[k]++;
-                    grow(binBox, k, b, item);
-                }
-                double[] leftArea = new double[BINS];
-                int[] leftCount = new int[BINS];
-                double[] acc = new double[6];
+                int[] binCount = this.binCount[a];
+                double[] binBox = this.binBox[a];
+                double[] leftArea = this.leftArea;
+                int[] leftCount = this.leftCount;
+                double[] acc = this.acc;
                 reset(acc, 0);
                 int cnt = 0;
                 for (int k = 0; k < BINS - 1; k++) {
@@ -404,18 +395,19 @@ public final class Bvh {
                     }
                 }
             }
+            double splitMin = cb[bestAxis < 0 ? 0 : bestAxis];
+            double splitExtent = cb[3 + (bestAxis < 0 ? 0 : bestAxis)] - splitMin;
             int mid;
             if (bestAxis < 0) {
                 // All centroids coincide: split in the middle of the list.
                 mid = (lo + hi) >>> 1;
                 bestAxis = 0;
             } else {
-                double min = cb[bestAxis];
-                double extent = cb[3 + bestAxis] - min;
+                // cb is this builder's scratch, which the recursive calls overwrite: read before them
                 int i = lo;
                 int j = hi - 1;
                 while (i <= j) {
-                    if (bin(c[3 * order[i] + bestAxis], min, extent) < bestSplit) {
+                    if (bin(c[3 * order[i] + bestAxis], splitMin, splitExtent) < bestSplit) {
                         i++;
                     } else {
                         int t = order[i];
@@ -467,26 +459,61 @@ public final class Bvh {
             return x < 0 ? 0 : x * y + y * z + z * x;
         }
 
-        private double[] bounds(int lo, int hi) {
-            double[] r = new double[6];
-            reset(r, 0);
-            for (int i = lo; i < hi; i++) {
-                grow(r, 0, b, order[i]);
-            }
-            return r;
-        }
+        /** Scratch of {@link #build}: the centroid bounds of a node, its bins per axis, the sweeps. */
+        private final double[] cb = new double[6];
+        private final int[][] binCount = new int[3][BINS];
+        private final double[][] binBox = new double[3][6 * BINS];
+        private final double[] leftArea = new double[BINS];
+        private final int[] leftCount = new int[BINS];
+        private final double[] acc = new double[6];
 
-        private double[] centroidBounds(int lo, int hi) {
-            double[] r = new double[6];
-            reset(r, 0);
+        /** The bounds of items lo..hi into {@code out} at {@code at}, and of their centroids into {@code cb}. */
+        private void bounds(int lo, int hi, double[] out, int at, double[] cb) {
+            reset(cb, 0);
+            for (int d = 0; d < 3; d++) {
+                out[at + d] = Double.POSITIVE_INFINITY;
+                out[at + 3 + d] = Double.NEGATIVE_INFINITY;
+            }
             for (int i = lo; i < hi; i++) {
                 int item = order[i];
                 for (int d = 0; d < 3; d++) {
-                    r[d] = Math.min(r[d], c[3 * item + d]);
-                    r[3 + d] = Math.max(r[3 + d], c[3 * item + d]);
+                    out[at + d] = Math.min(out[at + d], b[6 * item + d]);
+                    out[at + 3 + d] = Math.max(out[at + 3 + d], b[6 * item + 3 + d]);
+                    cb[d] = Math.min(cb[d], c[3 * item + d]);
+                    cb[3 + d] = Math.max(cb[3 + d], c[3 * item + d]);
                 }
             }
-            return r;
+        }
+
+        /** Bins items lo..hi along every axis of positive centroid extent, in one pass over them. */
+        private void binAll(int lo, int hi, double[] cb) {
+            for (int a = 0; a < 3; a++) {
+                java.util.Arrays.fill(binCount[a], 0);
+                for (int k = 0; k < BINS; k++) {
+                    reset(binBox[a], k);
+                }
+            }
+            double ex = cb[3] - cb[0];
+            double ey = cb[4] - cb[1];
+            double ez = cb[5] - cb[2];
+            for (int i = lo; i < hi; i++) {
+                int item = order[i];
+                if (ex > 0) {
+                    int k = bin(c[3 * item], cb[0], ex);
+                    binCount[0][k]++;
+                    grow(binBox[0], k, b, item);
+                }
+                if (ey > 0) {
+                    int k = bin(c[3 * item + 1], cb[1], ey);
+                    binCount[1][k]++;
+                    grow(binBox[1], k, b, item);
+                }
+                if (ez > 0) {
+                    int k = bin(c[3 * item + 2], cb[2], ez);
+                    binCount[2][k]++;
+                    grow(binBox[2], k, b, item);
+                }
+            }
         }
     }
 }

@@ -18,19 +18,40 @@ public final class ObjectReader {
     private final ObjectType<?> type;
     private final SceneReader.Context context;
 
+    /** The fields of an object read in one pass ({@link OnePassReader}), or null when reading a node. */
+    private final OnePassReader.Body body;
+
     ObjectReader(ObjectNode node, ObjectType<?> type, SceneReader.Context context) {
         this.node = node;
         this.type = type;
         this.context = context;
+        this.body = null;
+    }
+
+    /**
+     * A reader of an object read in one pass: every question without a regular answer throws
+     * {@link OnePassReader.Bail}, and the file is then read again the general way.
+     */
+    ObjectReader(OnePassReader.Body body, ObjectType<?> type) {
+        this.node = null;
+        this.type = type;
+        this.context = null;
+        this.body = body;
     }
 
     /** @return the label of the object, without {@code @}, or null */
     public String label() {
+        if (body != null) {
+            return body.label;
+        }
         return node.label();
     }
 
     /** @return the position of the object */
     public Position position() {
+        if (body != null) {
+            return body.position();
+        }
         return node.position();
     }
 
@@ -39,6 +60,9 @@ public final class ObjectReader {
      * @return whether the file gives that field
      */
     public boolean has(String field) {
+        if (body != null) {
+            return body.has(field);
+        }
         return node.field(field) != null;
     }
 
@@ -55,6 +79,9 @@ public final class ObjectReader {
      * @return the position of its value (of the object when absent)
      */
     public Position position(String field) {
+        if (body != null) {
+            return body.position();
+        }
         Field f = node.field(field);
         return f == null ? node.position() : f.value().position();
     }
@@ -64,6 +91,9 @@ public final class ObjectReader {
      * @return its value
      */
     public double number(String field) {
+        if (body != null) {
+            return body.number(field);
+        }
         return number(field, required(field));
     }
 
@@ -105,6 +135,9 @@ public final class ObjectReader {
      * @return its value
      */
     public int integer(String field) {
+        if (body != null) {
+            return body.integer(field);
+        }
         SceneNode v = required(field);
         if (!(v instanceof NumberNode)) {
             throw wrongType(field, "an integer", v);
@@ -133,6 +166,9 @@ public final class ObjectReader {
      * @return the object
      */
     public <U> U object(String field, Class<U> expected) {
+        if (body != null) {
+            return body.object(field, expected);
+        }
         return context.resolve(required(field), expected, () -> "field '" + field + "' of " + type.getName());
     }
 
@@ -174,6 +210,16 @@ public final class ObjectReader {
         if (!has(field)) {
             return defaultValue;
         }
+        if (body != null && body.kind(field) == OnePassReader.NUMBER) {
+            double n = body.number(field);
+            if (!(n >= 0)) {
+                throw OnePassReader.BAIL;
+            }
+            return RGB.grey(n);
+        }
+        if (body != null) {
+            return body.object(field, RGB.class);
+        }
         SceneNode v = required(field);
         if (v instanceof NumberNode) {
             double n = checkMagnitude((NumberNode) v, () -> "field '" + field + "' of " + type.getName());
@@ -193,6 +239,9 @@ public final class ObjectReader {
      * @return the elements
      */
     public <U> List<U> list(String field, Class<U> expected) {
+        if (body != null) {
+            return body.list(field, expected);
+        }
         SceneNode v = required(field);
         if (!(v instanceof ListNode)) {
             throw wrongType(field, "a list [ ... ]", v);
@@ -231,6 +280,9 @@ public final class ObjectReader {
         if (!has(field)) {
             return DirectedGraph.empty();
         }
+        if (body != null) {
+            return body.graph(field, expected);
+        }
         SceneNode v = required(field);
         if (!(v instanceof GraphNode)) {
             throw wrongType(field, "a priority graph [[ @a >> @b, ... ]]", v);
@@ -262,6 +314,9 @@ public final class ObjectReader {
      * @return the positional numbers of the body (their count is checked against the type)
      */
     public double[] numbers() {
+        if (body != null) {
+            return body.numbers();
+        }
         List<NumberNode> ns = node.numbers();
         double[] out = new double[ns.size()];
         for (int i = 0; i < out.length; i++) {
@@ -281,6 +336,9 @@ public final class ObjectReader {
      * @return the object
      */
     public <U> U build(Supplier<U> constructor) {
+        if (body != null) {
+            return constructor.get(); // any failure: the file is read again, for the message
+        }
         try {
             return constructor.get();
         } catch (SceneException e) {

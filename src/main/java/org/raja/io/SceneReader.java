@@ -82,7 +82,33 @@ public final class SceneReader {
     public <T> T read(Path file, Class<T> expected) {
         Objects.requireNonNull(expected, "expected");
         String name = file.toString();
-        return expected.cast(onBindingThread(() -> stream(file, name, expected), new Position(name, 1, 1)));
+        return expected.cast(onBindingThread(() -> {
+            Object value = onePass ? onePass(file, name, expected) : null;
+            return value != null ? value : stream(file, name, expected);
+        }, new Position(name, 1, 1)));
+    }
+
+    /** Whether {@link #read(Path, Class)} tries {@link OnePassReader} first (false for tests of the general way). */
+    private boolean onePass = true;
+
+    /** Returns a reader that reads files the general way only, never by {@link OnePassReader}; for tests. */
+    SceneReader generalOnly() {
+        SceneReader r = new SceneReader(registry, options);
+        r.onePass = false;
+        r.neverReread = neverReread;
+        return r;
+    }
+
+    /**
+     * Reads a regular file in one pass over its bytes ({@link OnePassReader}); returns null for a
+     * file that is not regular (or that cannot be read), which the general way reads again.
+     */
+    private <T> T onePass(Path file, String name, Class<T> expected) {
+        try (InputStream in = Files.newInputStream(file)) {
+            return new OnePassReader(registry, options, name, in).read(expected);
+        } catch (OnePassReader.Bail | IOException | java.io.UncheckedIOException | StackOverflowError e) {
+            return null;
+        }
     }
 
     /** Files larger than this fraction of the heap are not read again as a tree to report an error. */
@@ -98,6 +124,7 @@ public final class SceneReader {
     SceneReader streamingErrorsOnly() {
         SceneReader r = new SceneReader(registry, options);
         r.neverReread = true;
+        r.onePass = onePass;
         return r;
     }
 

@@ -41,7 +41,19 @@
  * equal tree.
  *
  * <h2>Reading a file in one streaming pass</h2>
- * {@link org.raja.io.SceneReader#read(java.nio.file.Path)} does not hold the text or its tree:
+ * {@link org.raja.io.SceneReader#read(java.nio.file.Path)} first reads the file with
+ * {@code OnePassReader}: one pass over its bytes in a 64 KiB window, each object bound (its type's
+ * read function called) as its closing brace is read, with no token, node or tree in between. It
+ * knows only regular files (ASCII, every label defined once and before its use, every field given
+ * once and of the kind its reader asks for, no error of any kind); at anything else it gives up
+ * and the file is read again the general way described next, which makes the value or the message
+ * of the notation. So the one-pass reader has no messages of its own, and for a file it reads the
+ * value is the general reader's: the same read functions called in the same order on the same
+ * values ({@code OnePassReaderTest} checks both on the shipped scenes, on mutated ones and on every
+ * kind of irregular text). Numbers of at most 15 significant digits and 22 decimals are one
+ * correctly rounded division, the value {@link java.lang.Double#parseDouble} gives.
+ *
+ * <p>The general way does not hold the text or its tree either:
  * the lexer decodes the file's UTF-8 into a window of {@code 64 Ki} characters (growing only for a
  * longer token), the parser hands each object to the reader as soon as its closing brace is read,
  * and the reader binds it there and then if every part of it is already bound, keeping in its

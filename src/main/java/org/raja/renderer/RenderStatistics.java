@@ -305,7 +305,8 @@ public final class RenderStatistics {
             b.append(String.format(r, "parse      %10.3f s  (the text to a tree)%n", (parseNanos - bindNanos) / 1e9));
             b.append(String.format(r, "bind       %10.3f s  (the tree to objects)%n", bindNanos / 1e9));
         } else {
-            b.append(String.format(r, "parse      %10.3f s%n", parseNanos / 1e9));
+            b.append(String.format(r, "read       %10.3f s  (parsed and bound in one pass, indexes built)%n",
+                    parseNanos / 1e9));
         }
         b.append(String.format(r, "build      %10.3f s%n", buildNanos / 1e9));
         b.append(String.format(r, "render     %10.3f s  (%d pixels, %d threads)%n", renderNanos / 1e9, pixels, threads));

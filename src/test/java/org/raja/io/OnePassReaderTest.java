@@ -1,0 +1,269 @@
+package org.raja.io;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.ByteArrayInputStream;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.raja.Point3D;
+import org.raja.scene.Scene;
+
+/**
+ * {@link OnePassReader} reads regular files as the general reader does, and gives up (so that the
+ * general reader reads them) on everything else: the value of {@link SceneReader#read(Path)} and
+ * its messages are those of the general way in every case.
+ */
+class OnePassReaderTest {
+
+    @TempDir
+    Path dir;
+
+    private final SceneReader reader = SceneReader.standard();
+    private final SceneReader general = SceneReader.standard().generalOnly();
+
+    /** The value of the one-pass reader alone, or null when it gives up. */
+    private static <T> T onePass(String text, Class<T> expected) {
+        return onePass(text.getBytes(StandardCharsets.UTF_8), expected);
+    }
+
+    private static <T> T onePass(byte[] bytes, Class<T> expected) {
+        try {
+            return new OnePassReader(SceneRegistry.standard(), SceneParser.Options.DEFAULTS, "s.raj",
+                    new ByteArrayInputStream(bytes)).read(expected);
+        } catch (OnePassReader.Bail e) {
+            return null;
+        }
+    }
+
+    private Path file(String text) throws IOException {
+        return file(text.getBytes(StandardCharsets.UTF_8));
+    }
+
+    private Path file(byte[] bytes) throws IOException {
+        Path p = dir.resolve("s.raj");
+        Files.write(p, bytes);
+        return p;
+    }
+
+    private static List<Path> shippedScenes() throws IOException {
+        List<Path> out = new ArrayList<>();
+        for (Path root : List.of(Path.of("scenes"), TestSupport.originalScenes())) {
+            if (Files.isDirectory(root)) {
+                try (Stream<Path> s = Files.walk(root)) {
+                    s.filter(p -> p.toString().endsWith(".raj")).sorted().forEach(out::add);
+                }
+            }
+        }
+        return out;
+    }
+
+    @Test
+    void readsEveryShippedSceneItselfWithTheGeneralReadersValue() throws IOException {
+        SceneWriter writer = SceneWriter.standard();
+        List<Path> scenes = shippedScenes();
+        for (Path p : scenes) {
+            Scene fast = onePass(Files.readAllBytes(p), Scene.class);
+            assertNotNull(fast, "the one-pass reader gave up on " + p);
+            assertEquals(writer.write(general.read(p)), writer.write(fast), p.toString());
+        }
+        assertTrue(scenes.size() >= 20, "scenes found: " + scenes);
+    }
+
+    private static final String CAMERA = " camera = HorizontalCamera { origin = Point3D { -5 ; 0 ; 0 }"
+            + " direction = Vector3D { 1 ; 0 ; 0 } focal = 1 screenWidth = 1 screenHeight = 1 } }";
+
+    private static String solid(String label, String texture) {
+        return "BasicSolid" + (label == null ? "" : " (@" + label + ")") + " { texturedForm = BasicTexturedForm { form = "
+                + "Sphere { center = Point3D { 0 ; 0 ; 0 } radius = 1 } texture = " + texture + " } }";
+    }
+
+    private static String scene(String solids, String priorities) {
+        return "Scene { world = World { solid = Aggregate { solids = [ " + solids + " ] priorities = [[ "
+                + priorities + " ]] } }\n" + CAMERA;
+    }
+
+    private static final String TEXTURE = "PlainTexture (@t) { localTexture = LocalTexture { kd = 0.5 } }";
+
+    @Test
+    void sharesLabelledObjectsAndBuildsPriorityGraphs() {
+        Scene s = onePass(scene(solid("a", TEXTURE) + ", " + solid("b", "@t"), "@a >> @b"), Scene.class);
+        assertNotNull(s);
+        org.raja.solid.Aggregate agg = (org.raja.solid.Aggregate) s.getWorld().getSolid();
+        assertSame(texture(agg, 0), texture(agg, 1));
+        assertEquals(1, agg.getPriorities().getEdges().size());
+        assertSame(agg.getSolids().get(0), agg.getPriorities().getEdges().get(0).getMajor());
+    }
+
+    private static Object texture(org.raja.solid.Aggregate agg, int i) {
+        return ((org.raja.texturedform.BasicTexturedForm) ((org.raja.solid.BasicSolid) agg.getSolids().get(i))
+                .getTexturedForm()).getTextureOut();
+    }
+
+    /** Texts the one-pass reader leaves to the general reader, each for a reason of its own. */
+    private static final List<String> IRREGULAR = List.of(
+            // a label used before its definition, defined twice, used inside its own object
+            scene(solid("a", "@t") + ", " + solid("b", TEXTURE), "@a >> @b"),
+            scene(solid("a", TEXTURE) + ", " + solid("a", "@t"), ""),
+            scene(solid("a", "PlainTexture (@t) { localTexture = @t }"), ""),
+            // a field given twice, an unknown field, a missing field, a field of the wrong kind
+            scene(solid(null, "PlainTexture { localTexture = LocalTexture { kd = 0.5 kd = 0.7 } }"), ""),
+            scene(solid(null, "PlainTexture { localTexture = LocalTexture { kdd = 0.5 } }"), ""),
+            scene(solid(null, "PlainTexture { }"), ""),
+            scene(solid(null, "PlainTexture { localTexture = 3 }"), ""),
+            // priorities: of a solid over itself, opposite, to an undefined label
+            scene(solid("a", TEXTURE), "@a >> @a"),
+            scene(solid("a", TEXTURE) + ", " + solid("b", "@t"), "@a >> @b, @b >> @a"),
+            scene(solid("a", TEXTURE), "@a >> @z"),
+            // classes, numbers and their shapes
+            scene(solid(null, "NoSuchTexture { }"), ""),
+            "Scene { world = World { solid = @x } " + CAMERA,
+            "Point3D { 1 ; 2 }",
+            "Point3D { 1 ; 2 ; 3 ; 4 }",
+            "Point3D { 1 ; 2 ; 1e999 }",
+            "Point3D { 1 ; 2 ; 1e200 }",
+            "Point3D { 1 ; 2 ; 3x }",
+            "Point3D { 1 ; 2 ; 1.2.3 }",
+            "Point3D { 1 ; 2 ; - }",
+            "Point3D { 1 ; 2 ; +3 }",
+            "Point3D { x = 1 }",
+            "Sphere { center = Point3D { 0 ; 0 ; 0 } radius = -1 }",
+            // lists: a number in a list, a list in a list, a trailing comma
+            scene("1", ""),
+            scene("[ " + solid(null, TEXTURE) + " ]", ""),
+            scene(solid(null, TEXTURE) + " , ", ""),
+            // characters: non-ASCII in a name or a comment, a control character, an unterminated object
+            "Scene { // caf\u00e9\n" + scene(solid(null, TEXTURE), "").substring("Scene {".length()),
+            "Point3D { 1 ; // \u00e9t\u00e9\n 2 ; 3 }",
+            "Point3D { 1 ;\u0001 2 ; 3 }",
+            "Point3D { 1 ; 2 ; 3 ",
+            "");
+
+    @Test
+    void leavesIrregularTextsToTheGeneralReaderWhichGivesItsOwnMessage() throws IOException {
+        for (String text : IRREGULAR) {
+            Class<?> expected = text.startsWith("Point3D") ? Point3D.class
+                    : text.startsWith("Sphere") ? org.raja.form.Sphere.class : Scene.class;
+            assertEquals(null, onePass(text, expected), text);
+            Path p = file(text);
+            String viaRead = outcome(() -> reader.read(p, expected));
+            String viaGeneral = outcome(() -> general.read(p, expected));
+            assertEquals(viaGeneral, viaRead, text);
+        }
+    }
+
+    /** A value's written text, or an error's message. */
+    private static String outcome(java.util.function.Supplier<Object> read) {
+        try {
+            Object v = read.get();
+            return v instanceof Scene ? SceneWriter.standard().write(v) : String.valueOf(v);
+        } catch (SceneException e) {
+            return "error: " + e.getMessage();
+        }
+    }
+
+    @Test
+    void readsAcrossTheWindowsEdgesWithEveryLineBreakAndIgnoresTrailingText() throws IOException {
+        // blanks, comments and every line break around the 64 KiB window's edges: tokens cut in two
+        StringBuilder b = new StringBuilder("\uFEFFScene { world = World { solid = Aggregate { solids = [\r\n");
+        Random random = new Random(42);
+        for (int i = 0; i < 3000; i++) {
+            b.append(i == 0 ? "" : ",").append(i % 3 == 0 ? "\r" : i % 3 == 1 ? "\n" : "\r\n");
+            b.append(" ".repeat(random.nextInt(40))).append("// solid ").append(i).append("\n\t\f");
+            b.append(solid("s" + i, i == 0 ? TEXTURE : "@t"));
+        }
+        b.append(" ] priorities = [[ @s1 >> @s2 , @s2999 >> @s0 ]] } }").append(CAMERA).append(" trailing text ignored");
+        byte[] bytes = b.toString().getBytes(StandardCharsets.UTF_8);
+        assertTrue(bytes.length > 3 * OnePassReader.WINDOW);
+        Scene fast = onePass(bytes, Scene.class);
+        assertNotNull(fast);
+        assertEquals(SceneWriter.standard().write(general.read(file(bytes))), SceneWriter.standard().write(fast));
+    }
+
+    @Test
+    void readsEveryNumberAsDoubleParseDoubleDoes() {
+        Random random = new Random(7);
+        List<String> texts = new ArrayList<>(List.of("0", "-0", "-0.0", ".5", "5.", "-.5", "0.1", "0.3", "1e-9",
+                "2.5E12", "1e+2", "123456789012345", "1234567890123456", "0.000000000000000000000001",
+                "9007199254740993", "4.9e-324", "1.7976931348623157e308", "00000000000000000001", "1e-400"));
+        for (int i = 0; i < 20000; i++) {
+            StringBuilder s = new StringBuilder(random.nextBoolean() ? "-" : "");
+            int before = random.nextInt(12);
+            int after = random.nextInt(random.nextBoolean() ? 8 : 25);
+            for (int k = 0; k < before; k++) {
+                s.append((char) ('0' + random.nextInt(10)));
+            }
+            if (after > 0 || before == 0) {
+                s.append('.');
+                for (int k = 0; k < Math.max(after, before == 0 ? 1 : 0); k++) {
+                    s.append((char) ('0' + random.nextInt(10)));
+                }
+            }
+            if (random.nextInt(10) == 0) {
+                s.append('e').append(random.nextInt(60) - 30);
+            }
+            texts.add(s.toString());
+        }
+        for (String t : texts) {
+            Point3D p = onePass("Point3D { " + t + " ; 0 ; 0 }", Point3D.class);
+            double v = Double.parseDouble(t);
+            if (Math.abs(v) > ObjectReader.MAX_MAGNITUDE) {
+                assertEquals(null, p, t); // out of range: the general reader's message
+            } else {
+                assertNotNull(p, t);
+                assertEquals(Double.doubleToLongBits(v), Double.doubleToLongBits(p.getX()), t);
+            }
+        }
+    }
+
+    @Test
+    @org.junit.jupiter.api.Tag("slow")
+    void mutatedScenesReadAsTheGeneralReaderReadsThem() throws IOException {
+        // a small fuzz of its own: whatever the text, read(Path) and the general way agree
+        List<String> seeds = new ArrayList<>();
+        for (Path p : shippedScenes()) {
+            if (Files.size(p) < 20_000) {
+                seeds.add(Files.readString(p));
+            }
+        }
+        String[] tokens = {"{", "}", "[", "]", "[[", "]]", "(@a)", "@a", "@t", ">>", ";", ",", "=", "//", "\n", "1",
+            "-", ".", "1e", "1.2.3", "1e999", "\u00e9", "\u0000", "Sphere { }", "radius = 2", "Point3D { 1 ; 2 ; 3 }"};
+        Random random = new Random(2026);
+        int fastRead = 0;
+        for (int i = 0; i < 400; i++) {
+            String text = seeds.get(random.nextInt(seeds.size()));
+            int mutations = 1 + random.nextInt(3);
+            for (int m = 0; m < mutations; m++) {
+                int at = random.nextInt(text.length() + 1);
+                text = random.nextBoolean()
+                        ? text.substring(0, at) + tokens[random.nextInt(tokens.length)] + text.substring(at)
+                        : text.substring(0, at) + text.substring(Math.min(text.length(), at + random.nextInt(8)));
+            }
+            Path p = file(text);
+            assertEquals(outcome(() -> general.read(p)), outcome(() -> reader.read(p)), text);
+            if (onePass(text, Scene.class) != null) {
+                fastRead++;
+            }
+        }
+        assertTrue(fastRead > 0, "no mutated scene was regular");
+    }
+
+    @Test
+    void aFileThatCannotBeReadGivesTheGeneralReadersMessage() {
+        Path missing = dir.resolve("missing.raj");
+        SceneException e = assertThrows(SceneException.class, () -> reader.read(missing));
+        SceneException g = assertThrows(SceneException.class, () -> general.read(missing));
+        assertEquals(g.getMessage(), e.getMessage());
+    }
+}
