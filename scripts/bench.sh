@@ -67,6 +67,20 @@ for n in $sizes; do
   time_cmd "raja grid N=$n 320x240" "${raja[@]}" "$work/grid$n.raj" -r 320x240 -a 1 -o "$work/g.png"
 done
 
+# Reading big scene files: the "read" phase of --stats (one streaming pass: parse, bind, indexes)
+# on the 300x300 grid file, as MB/s of file; a tiny image so that the read is most of the run.
+readrates="$work/read.tsv"
+: > "$readrates"
+if [ "$gridmax" -ge 300 ]; then
+  [ -f "$work/grid300.raj" ] || python3 "$shared/bench/gen_grid.py" 300 > "$work/grid300.raj"
+  bytes="$(stat -c %s "$work/grid300.raj")"
+  for _ in $(seq "$repeats"); do
+    "${raja[@]}" "$work/grid300.raj" -r 8x6 -a 1 --stats -o "$work/g.png" 2>"$work/stats" >/dev/null
+    secs="$(awk '$1 == "read" { print $2 }' "$work/stats")"
+    printf '%s\t%s\n' "$bytes" "$secs" >> "$readrates"
+  done
+fi
+
 if command -v povray >/dev/null 2>&1; then
   pov=(povray -D +WT2 -GA +FN)
   cp "$shared/bench/transparency.pov" "$work/"
@@ -82,7 +96,7 @@ else
   echo "(POV-Ray not installed: apt-get install povray for the side-by-side figures)" >&2
 fi
 
-python3 - "$results" "$repeats" <<'PY'
+python3 - "$results" "$repeats" "$readrates" <<'PY'
 import sys, statistics, collections
 rows = collections.OrderedDict()
 for line in open(sys.argv[1]):
@@ -108,6 +122,14 @@ if t1 and t2:
 g10 = med.get("raja grid N=10 320x240"); g100 = med.get("raja grid N=100 320x240")
 if g10 and g100:
     print(f"grid N=100 / N=10 time ratio: {g100 / g10:.2f}")
+p10 = med.get("povray grid N=10 320x240"); p100 = med.get("povray grid N=100 320x240")
+if p10 and p100:
+    print(f"POV-Ray grid N=100 / N=10 time ratio: {p100 / p10:.2f}")
+reads = [line.split('\t') for line in open(sys.argv[3]) if line.strip()]
+if reads:
+    rates = [int(b) / 1e6 / float(t) for b, t in reads if float(t) > 0]
+    print(f"read of the 300x300 grid file ({int(reads[0][0]) / 1e6:.1f} MB, --stats 'read'): median "
+          f"{statistics.median(rates):.1f} MB/s (min {min(rates):.1f}, max {max(rates):.1f})")
 ad = med.get("csg 640x480 adaptive -a 4"); gr = med.get("csg 640x480 grid -a 4")
 if ad and gr:
     print(f"csg 640x480, adaptive -a 4 / grid -a 4 time ratio (whole processes): {ad / gr:.2f}")

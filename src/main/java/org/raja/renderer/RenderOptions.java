@@ -71,7 +71,7 @@ public final class RenderOptions {
     /**
      * The settings {@code raja render} uses when given no option: the original's defaults
      * (256x192, accuracy 1, every processor) with the {@linkplain Samplers#recommended()
-     * recommended sampler} (adaptive, level 4, threshold 0.1) and depth
+     * recommended sampler} (adaptive, level 2, threshold 0.1) and depth
      * {@value #RECOMMENDED_DEPTH}. Start from {@code recommended().toBuilder()} to change
      * the size or anything else.
      *

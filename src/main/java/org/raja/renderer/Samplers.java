@@ -16,11 +16,15 @@ public final class Samplers {
     public static final List<String> NAMES = List.of("basic", "grid", "diadic", "adaptive", "sobol");
 
     /**
-     * The level of the recommended sampler, adaptive: the knee of the speed-for-accuracy front
-     * measured in docs/tradeoff.md (the last setting before the decibels gained per doubling of
-     * time fall by half). Level 0 of {@link #parse} means this for {@code adaptive}.
+     * The level of the recommended sampler, adaptive: up to 4 rays per pixel. Level 4 is the
+     * knee of the speed-for-accuracy front measured in docs/tradeoff.md (the last setting before
+     * the decibels gained per doubling of time fall by half), but on the README's first render
+     * (nested-glass.raj, 256x192, depth 8) it traces 14.4 M rays for 38.2 dB where level 2
+     * traces 3.87 M (27%) for 35.5 dB: a first render of a few seconds rather than 12 or more,
+     * with more quality per ray (docs/performance.md, "A first render"). Level 0 of
+     * {@link #parse} means this for {@code adaptive}.
      */
-    public static final int DEFAULT_ADAPTIVE_LEVEL = 4;
+    public static final int DEFAULT_ADAPTIVE_LEVEL = 2;
 
     /** The level that level 0 of {@link #parse} means for {@code sobol}. */
     public static final int DEFAULT_SOBOL_LEVEL = 2;

@@ -7,12 +7,12 @@ import org.junit.jupiter.api.Test;
 
 class RenderOptionsTest {
     @Test
-    void theRecommendedOptionsAreTheOriginalsWithAdaptiveFourAndDepthEight() {
+    void theRecommendedOptionsAreTheOriginalsWithAdaptiveTwoAndDepthEight() {
         RenderOptions o = RenderOptions.recommended();
         RenderOptions d = RenderOptions.defaults();
         assertEquals(8, o.getDepth());
         assertEquals(RenderOptions.RECOMMENDED_DEPTH, o.getDepth());
-        assertEquals("adaptive 4 threshold 0.1", o.getSampler().toString());
+        assertEquals("adaptive 2 threshold 0.1", o.getSampler().toString());
         assertEquals(d.getWidth(), o.getWidth());
         assertEquals(d.getHeight(), o.getHeight());
         assertEquals(d.getAccuracy(), o.getAccuracy());

@@ -14,7 +14,8 @@ class SamplersTest {
         assertSame(BasicSampler.INSTANCE, Samplers.parse("grid", 1, 0.1));
         assertEquals("grid 3x3", Samplers.parse("GRID", 3, 0.1).toString());
         assertSame(DiadicSampler.INSTANCE, Samplers.parse("diadic", 7, 0.1));
-        assertEquals("adaptive 4 threshold 0.1", Samplers.parse("adaptive", 0, 0.1).toString());
+        assertEquals("adaptive 2 threshold 0.1", Samplers.parse("adaptive", 0, 0.1).toString());
+        assertEquals("adaptive 4 threshold 0.1", Samplers.parse("adaptive", 4, 0.1).toString());
         assertEquals("adaptive 2 threshold 0.3", Samplers.parse("adaptive", 2, 0.3).toString());
         assertEquals(new SobolSampler(Samplers.DEFAULT_SOBOL_LEVEL).toString(), Samplers.parse("sobol", 0, 0.1).toString());
         assertEquals(Samplers.recommended().toString(), Samplers.parse("adaptive", 0, AdaptiveSampler.DEFAULT_THRESHOLD)
