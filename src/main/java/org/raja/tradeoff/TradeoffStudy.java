@@ -181,7 +181,7 @@ public final class TradeoffStudy {
         for (int lv : new int[] {2, 4}) {
             l.add(new Setting("sobol", "sobol", lv, 0, 5, 1));
         }
-        // depth and cut level around the recommended sampler (adaptive 4, t 0.1)
+        // depth and cut level around the recommended sampler (adaptive 2, t 0.1)
         for (int d : new int[] {3, 8}) {
             l.add(new Setting("default", "adaptive", Samplers.DEFAULT_ADAPTIVE_LEVEL,
                     AdaptiveSampler.DEFAULT_THRESHOLD, d, 1));

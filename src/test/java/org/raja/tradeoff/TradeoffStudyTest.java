@@ -19,7 +19,7 @@ class TradeoffStudyTest {
 
     @Test
     void settingsParseWithTheRecommendedDefaults() {
-        assertEquals("adaptive 4 t0.1 d5 acc 1", TradeoffStudy.Setting.parse("adaptive").label());
+        assertEquals("adaptive 2 t0.1 d5 acc 1", TradeoffStudy.Setting.parse("adaptive").label());
         assertEquals("grid 2 d5 acc 1", TradeoffStudy.Setting.parse("grid").label());
         assertEquals("basic d3 acc 0", TradeoffStudy.Setting.parse("basic:d3:a0").label());
         assertEquals("adaptive 8 t0.05 d8 acc 4", TradeoffStudy.Setting.parse("adaptive:8:t0.05:d8:a4").label());
