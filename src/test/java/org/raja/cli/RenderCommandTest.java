@@ -118,7 +118,7 @@ class RenderCommandTest {
         assertEquals(64, image.getWidth());
         assertEquals(48, image.getHeight());
         assertArrayEquals(expected(nested, cli().size(64, 48)), pixels(image),
-                "the library's image with the command line's defaults: depth 8, accuracy 1, adaptive 4");
+                "the library's image with the command line's defaults: depth 8, accuracy 1, adaptive 2");
         assertEquals(List.of(out), filesIn(dir), "no temporary file is left behind");
     }
 
