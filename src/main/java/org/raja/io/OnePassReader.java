@@ -255,6 +255,17 @@ final class OnePassReader {
 
     // ---- numbers
 
+    /**
+     * {@code k + 1}, within the length limit of a token: the window never grows past it, whatever
+     * the file holds (a gigabyte of digits is a bail, not a gigabyte of buffer).
+     */
+    private int longer(int k) {
+        if (k >= options.maxNameLength()) {
+            throw BAIL;
+        }
+        return k + 1;
+    }
+
     private static final double[] POWERS_OF_TEN = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
@@ -281,7 +292,7 @@ final class OnePassReader {
                 significant++;
             }
             digits++;
-            k++;
+            k = longer(k);
         }
         if (c == '.') {
             k++;
@@ -292,7 +303,7 @@ final class OnePassReader {
                 }
                 digits++;
                 fraction++;
-                k++;
+                k = longer(k);
             }
         }
         if (digits == 0) {
@@ -308,7 +319,7 @@ final class OnePassReader {
             int exponentDigits = 0;
             while ((c = peek(k)) >= '0' && c <= '9') {
                 exponentDigits++;
-                k++;
+                k = longer(k);
             }
             if (exponentDigits == 0) {
                 throw BAIL;

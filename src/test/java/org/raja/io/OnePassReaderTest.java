@@ -148,6 +148,10 @@ class OnePassReaderTest {
             "Point3D { 1 ; // \u00e9t\u00e9\n 2 ; 3 }",
             "Point3D { 1 ;\u0001 2 ; 3 }",
             "Point3D { 1 ; 2 ; 3 ",
+            // tokens past the length limit: the window never grows to hold them
+            "Point3D { 1 ; 2 ; " + "9".repeat(5000) + " }",
+            "Point3D { 1 ; 2 ; 0." + "0".repeat(5000) + "1 }",
+            "Point" + "x".repeat(5000) + " { }",
             "");
 
     @Test
