@@ -1,5 +1,8 @@
 package org.raja.cli;
 
+import java.nio.file.InvalidPathException;
+import java.nio.file.Path;
+import java.nio.file.Paths;
 import picocli.CommandLine;
 
 /** The entry point of the executable jar. */
@@ -88,6 +91,31 @@ public final class Main {
         });
         cl.setExitCodeExceptionMapper(ex -> USAGE);
         return cl;
+    }
+
+    /**
+     * A file name of the command line as a path.
+     *
+     * @param name the name
+     * @return the path
+     * @throws UsageException when Java cannot represent the name: under {@code LC_ALL=C}, Java 17
+     *     decodes the arguments and encodes file names in ASCII ({@code sun.jnu.encoding}, taken
+     *     from the locale; {@code -Dsun.jnu.encoding} is ignored), so {@code scène.raj} cannot be
+     *     named at all
+     */
+    static Path path(String name) {
+        try {
+            return Paths.get(name);
+        } catch (InvalidPathException e) {
+            String encoding = System.getProperty("sun.jnu.encoding", "");
+            boolean unmappable = !name.isEmpty() && name.chars().anyMatch(c -> c == 0xFFFD || c > 0x7F)
+                    && !encoding.toUpperCase(java.util.Locale.ROOT).contains("UTF");
+            throw new UsageException("cannot use the file name '" + name + "': " + (unmappable
+                    ? "it has characters that the file name encoding of this Java, " + encoding
+                            + " (from the locale), cannot represent; run under a UTF-8 locale, e.g. LC_ALL=C.UTF-8 "
+                            + "(the ./raja launcher does so when the locale is C or POSIX)"
+                    : e.getReason()));
+        }
     }
 
     private static String subcommandName(CommandLine cl) {

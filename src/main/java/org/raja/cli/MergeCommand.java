@@ -21,14 +21,15 @@ import picocli.CommandLine.Parameters;
             "The tiles must come from the same image, share a format (png or png16, alpha or not),",
             "and cover it without overlapping; the result is bit-identical to the full render."})
 final class MergeCommand implements Callable<Integer> {
-    @Parameters(index = "0", paramLabel = "OUT", description = "the PNG to write")
-    private Path output;
+    @Parameters(index = "0", paramLabel = "OUT", description = "the PNG to write, or - for standard output")
+    private String output;
 
     @Parameters(index = "1..*", arity = "1..*", paramLabel = "TILE", description = "the tile PNGs")
     private List<Path> tiles;
 
     @Override
     public Integer call() {
+        Output out = Output.of(output, tiles, "tile");
         List<ImageOutput.Tile> read = new ArrayList<>();
         for (Path t : tiles) {
             if (!Files.isRegularFile(t)) {
@@ -43,11 +44,14 @@ final class MergeCommand implements Callable<Integer> {
                 throw new UsageException(e.getMessage());
             }
         }
+        java.awt.image.BufferedImage merged;
         try {
-            ImageOutput.writePng(ImageOutput.merge(read), output, Map.of());
+            merged = ImageOutput.merge(read);
         } catch (IllegalArgumentException e) {
             throw new UsageException(e.getMessage());
         }
+        // encoded while the temporary file exists: a Ctrl-C then removes it (OutputFile)
+        out.write(stream -> stream.write(ImageOutput.encodePng(merged, Map.of())));
         return Main.OK;
     }
 }

@@ -4,11 +4,8 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.Paths;
 import java.util.concurrent.Callable;
-import org.raja.image.AtomicFiles;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.io.TorusSolverOverride;
@@ -40,8 +37,9 @@ final class RenderCommand implements Callable<Integer> {
     private Path scene;
 
     @Option(names = {"-o", "--output"}, paramLabel = "FILE",
-            description = "the PNG to write (default: the scene's base name with .png, in the current directory)")
-    private Path output;
+            description = "the PNG to write, or - for standard output (default: the scene's base name with .png, in "
+                    + "the current directory)")
+    private String output;
 
     @Option(names = {"-r", "--resolution"}, paramLabel = "WxH", defaultValue = "256x192",
             description = "image size in pixels (default: ${DEFAULT-VALUE})")
@@ -159,7 +157,7 @@ final class RenderCommand implements Callable<Integer> {
 
     private org.raja.image.ImageOutput.Format outputFormat() {
         if (format == null) {
-            return output != null ? org.raja.image.ImageOutput.Format.ofFile(output)
+            return output != null ? org.raja.image.ImageOutput.Format.ofFile(Main.path(output))
                     : org.raja.image.ImageOutput.Format.PNG;
         }
         try {
@@ -219,8 +217,9 @@ final class RenderCommand implements Callable<Integer> {
         }
     }
 
-    /** Renders and writes the output in its format, filling the statistics. */
-    private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RenderListener progress, Path out) {
+    /** Renders and writes the output in its format, with PNG text entries, filling the statistics. */
+    private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RenderListener progress, Output out,
+            java.util.Map<String, String> text) {
         org.raja.image.ImageOutput.Format f = outputFormat();
         org.raja.image.ImageOutput.Gamma g = outputGamma();
         RenderOptions o = renderer.getOptions();
@@ -228,10 +227,9 @@ final class RenderCommand implements Callable<Integer> {
             // the original's 8-bit output, with no float raster in memory
             java.awt.image.BufferedImage image = renderer.render(s, rs, progress);
             long e0 = System.nanoTime();
-            byte[] png = org.raja.image.ImageOutput.encodePng(image,
-                    org.raja.image.ImageOutput.tileText(o.getWindow(), o.getWidth(), o.getHeight()));
+            byte[] png = org.raja.image.ImageOutput.encodePng(image, text);
             long e1 = System.nanoTime();
-            org.raja.image.ImageOutput.writePngBytes(png, out);
+            out.write(stream -> stream.write(png));
             rs.setOutputNanos(e1 - e0, System.nanoTime() - e1);
         } else {
             try {
@@ -241,7 +239,7 @@ final class RenderCommand implements Callable<Integer> {
             }
             org.raja.image.FloatRaster raster = renderer.renderRaster(s, rs, progress);
             long e0 = System.nanoTime();
-            org.raja.image.ImageOutput.write(raster, out, f, alpha, g);
+            out.write(stream -> org.raja.image.ImageOutput.write(raster, stream, f, alpha, g, text));
             rs.setOutputNanos(System.nanoTime() - e0, 0); // encoded while written
         }
     }
@@ -257,27 +255,20 @@ final class RenderCommand implements Callable<Integer> {
         int[] size = parseResolution(resolution);
         RenderOptions options = withWindow(options(size));
         String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
-        Path out = output != null ? output : Paths.get(baseName(sceneName) + outputFormat().suffix());
-        if (scene != null && Files.exists(out) && Files.exists(scene) && sameFile(scene, out)) {
-            throw new UsageException("refusing to write the image over the scene file " + scene);
-        }
+        // checked before the scene is read and rendered, so that a render does not fail at its end
+        Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(),
+                scene != null ? java.util.List.of(scene) : java.util.List.of(), "scene file");
         long t0 = System.nanoTime();
         RenderStatistics renderStats = new RenderStatistics();
         Scene s = readScene(renderStats);
         long t1 = System.nanoTime();
         renderStats.setParseNanos(t1 - t0);
-        // on Ctrl-C during the write, the target is either the old file or the complete new one
-        Thread cleanup = new Thread(() -> AtomicFiles.deleteTemporaries(out), "raja-cleanup");
-        Runtime.getRuntime().addShutdownHook(cleanup);
+        java.util.Map<String, String> text = org.raja.image.ImageOutput.tileText(options.getWindow(), options.getWidth(),
+                options.getHeight());
+        // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (OutputFile)
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
-            renderOutput(renderer, s, renderStats, progress, out);
-        } finally {
-            try {
-                Runtime.getRuntime().removeShutdownHook(cleanup);
-            } catch (IllegalStateException shuttingDown) {
-                // the hook is running or has run
-            }
+            renderOutput(renderer, s, renderStats, progress, out, text);
         }
         long t2 = System.nanoTime();
         if (printStats) {
@@ -372,13 +363,5 @@ final class RenderCommand implements Callable<Integer> {
     static String baseName(String fileName) {
         int dot = fileName.lastIndexOf('.');
         return dot > 0 ? fileName.substring(0, dot) : fileName;
-    }
-
-    private static boolean sameFile(Path a, Path b) {
-        try {
-            return Files.isSameFile(a, b);
-        } catch (IOException e) {
-            return false;
-        }
     }
 }

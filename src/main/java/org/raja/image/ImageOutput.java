@@ -6,7 +6,6 @@ import java.awt.image.BufferedImage;
 import java.awt.image.ComponentColorModel;
 import java.awt.image.DataBuffer;
 import java.awt.image.WritableRaster;
-import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
@@ -35,8 +34,9 @@ import org.w3c.dom.Node;
 /**
  * Writes rendered images: 8-bit PNG (the original's single-precision quantisation), 16-bit
  * PNG, and PFM (linear, unclamped floats); reads back and merges the tiles of a split
- * render. Every writer goes through {@link AtomicFiles#write}, so the target is never
- * half-written. Quantisation is {@link Quantization}'s.
+ * render. Every writer to a path goes through {@link OutputFile}, so the target is never
+ * half-written (and links, devices and modes are as its rules say); each has a twin writing to
+ * a stream. Quantisation is {@link Quantization}'s.
  *
  * <p>A PNG of a partial raster (a {@link Region} of the image) carries two {@code tEXt}
  * entries: {@value #WINDOW_KEY} ({@code X,Y,W,H}, its place in the full image) and
@@ -82,7 +82,8 @@ public final class ImageOutput {
          * @return PFM for a {@code .pfm} suffix, PNG otherwise
          */
         public static Format ofFile(Path file) {
-            return file.getFileName().toString().toLowerCase(Locale.ROOT).endsWith(".pfm") ? PFM : PNG;
+            Path name = file.getFileName(); // none for the root directory
+            return name != null && name.toString().toLowerCase(Locale.ROOT).endsWith(".pfm") ? PFM : PNG;
         }
 
         /** @return the usual file suffix, with its dot */
@@ -175,7 +176,8 @@ public final class ImageOutput {
     }
 
     /**
-     * Writes a raster in a format.
+     * Writes a raster in a format, with the tile text entries of a partial raster
+     * ({@link #tileText(FloatRaster)}).
      *
      * @param raster the raster
      * @param file the target
@@ -186,21 +188,61 @@ public final class ImageOutput {
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void write(FloatRaster raster, Path file, Format format, boolean alpha, Gamma gamma) {
+        write(raster, file, format, alpha, gamma, tileText(raster));
+    }
+
+    /**
+     * Writes a raster in a format, with the given PNG text entries, by the rules of
+     * {@link OutputFile}.
+     *
+     * @param raster the raster
+     * @param file the target
+     * @param format the format
+     * @param alpha whether PNGs get an alpha channel (the coverage); PFM has none
+     * @param gamma the transfer function of PNGs (PFM stays linear)
+     * @param text {@code tEXt} entries of a PNG (keyword to value), possibly none; PFM has none
+     * @throws IllegalArgumentException when alpha or sRGB is asked of PFM
+     * @throws UncheckedIOException when the file cannot be written
+     */
+    public static void write(FloatRaster raster, Path file, Format format, boolean alpha, Gamma gamma,
+            Map<String, String> text) {
+        checkFormat(format, alpha, gamma);
+        OutputFile.of(file).writeStream(out -> write(raster, out, format, alpha, gamma, text));
+    }
+
+    /**
+     * Writes a raster in a format to a stream (standard output, for one), which stays open.
+     *
+     * @param raster the raster
+     * @param out the stream
+     * @param format the format
+     * @param alpha whether PNGs get an alpha channel (the coverage); PFM has none
+     * @param gamma the transfer function of PNGs (PFM stays linear)
+     * @param text {@code tEXt} entries of a PNG (keyword to value), possibly none; PFM has none
+     * @throws IllegalArgumentException when alpha or sRGB is asked of PFM
+     * @throws IOException when the stream fails
+     */
+    public static void write(FloatRaster raster, OutputStream out, Format format, boolean alpha, Gamma gamma,
+            Map<String, String> text) throws IOException {
+        checkFormat(format, alpha, gamma);
         switch (format) {
             case PNG:
-                writePng(toImage8(raster, alpha, gamma), file, tileText(raster));
+                out.write(encodePng(toImage8(raster, alpha, gamma), text));
                 break;
             case PNG16:
-                writePng(toImage16(raster, alpha, gamma), file, tileText(raster));
+                out.write(encodePng(toImage16(raster, alpha, gamma), text));
                 break;
             case PFM:
-                if (alpha || gamma != Gamma.LINEAR) {
-                    throw new IllegalArgumentException("PFM holds linear RGB only: no alpha and no sRGB gamma");
-                }
-                writePfm(raster, file);
+                writePfm(raster, out);
                 break;
             default:
                 throw new AssertionError(format);
+        }
+    }
+
+    private static void checkFormat(Format format, boolean alpha, Gamma gamma) {
+        if (format == Format.PFM && (alpha || gamma != Gamma.LINEAR)) {
+            throw new IllegalArgumentException("PFM holds linear RGB only: no alpha and no sRGB gamma");
         }
     }
 
@@ -289,8 +331,8 @@ public final class ImageOutput {
     }
 
     /**
-     * Writes a PNG through a temporary file ({@link AtomicFiles#write}). The bytes are those
-     * of {@code ImageIO.write(image, "png", file)}.
+     * Writes a PNG by the rules of {@link OutputFile}. The bytes are those of
+     * {@code ImageIO.write(image, "png", file)}.
      *
      * @param image the image
      * @param file the target
@@ -301,7 +343,8 @@ public final class ImageOutput {
     }
 
     /**
-     * Writes a PNG with text entries, through a temporary file ({@link AtomicFiles#write});
+     * Writes a PNG with text entries by the rules of {@link OutputFile} (the image is encoded
+     * while the temporary file exists, so that a stop during the encoding removes it too);
      * with no entries, the bytes are those of {@link #writePng(BufferedImage, Path)}.
      *
      * @param image the image
@@ -310,7 +353,7 @@ public final class ImageOutput {
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePng(BufferedImage image, Path file, Map<String, String> text) {
-        writePngBytes(encodePng(image, text), file);
+        OutputFile.of(file).writeStream(out -> out.write(encodePng(image, text)));
     }
 
     /**
@@ -357,41 +400,49 @@ public final class ImageOutput {
     }
 
     /**
-     * Writes encoded bytes (of {@link #encodePng}) through a temporary file ({@link AtomicFiles#write}).
+     * Writes encoded bytes (of {@link #encodePng}) by the rules of {@link OutputFile}.
      *
      * @param png the bytes
      * @param file the target
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePngBytes(byte[] png, Path file) {
-        AtomicFiles.write(file, tmp -> java.nio.file.Files.write(tmp, png));
+        OutputFile.of(file).writeStream(out -> out.write(png));
     }
 
     /**
-     * Writes a PFM: header {@code PF}, width and height, scale {@code -1.0} (little-endian),
-     * then the linear, unclamped RGB floats of the rows from the bottom up.
+     * Writes a PFM by the rules of {@link OutputFile}: as {@link #writePfm(FloatRaster, OutputStream)}.
      *
      * @param raster the raster
      * @param file the target
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePfm(FloatRaster raster, Path file) {
-        AtomicFiles.write(file, tmp -> {
-            int w = raster.getWidth();
-            int h = raster.getHeight();
-            float[] f = raster.getRgb();
-            try (OutputStream out = new BufferedOutputStream(Files.newOutputStream(tmp), 1 << 16)) {
-                out.write(("PF\n" + w + " " + h + "\n-1.0\n").getBytes(StandardCharsets.US_ASCII));
-                ByteBuffer row = ByteBuffer.allocate(12 * w).order(ByteOrder.LITTLE_ENDIAN);
-                for (int j = h - 1; j >= 0; j--) {
-                    row.clear();
-                    for (int k = 0; k < 3 * w; k++) {
-                        row.putFloat(f[3 * j * w + k]);
-                    }
-                    out.write(row.array(), 0, row.position());
-                }
+        OutputFile.of(file).writeStream(out -> writePfm(raster, out));
+    }
+
+    /**
+     * Writes a PFM to a stream, which stays open: header {@code PF}, width and height, scale
+     * {@code -1.0} (little-endian), then the linear, unclamped RGB floats of the rows from the
+     * bottom up.
+     *
+     * @param raster the raster
+     * @param out the stream
+     * @throws IOException when the stream fails
+     */
+    public static void writePfm(FloatRaster raster, OutputStream out) throws IOException {
+        int w = raster.getWidth();
+        int h = raster.getHeight();
+        float[] f = raster.getRgb();
+        out.write(("PF\n" + w + " " + h + "\n-1.0\n").getBytes(StandardCharsets.US_ASCII));
+        ByteBuffer row = ByteBuffer.allocate(12 * w).order(ByteOrder.LITTLE_ENDIAN);
+        for (int j = h - 1; j >= 0; j--) {
+            row.clear();
+            for (int k = 0; k < 3 * w; k++) {
+                row.putFloat(f[3 * j * w + k]);
             }
-        });
+            out.write(row.array(), 0, row.position());
+        }
     }
 
     /**

@@ -22,6 +22,7 @@ import org.knowm.xchart.XYSeries;
 import org.knowm.xchart.style.markers.SeriesMarkers;
 import org.raja.image.ImageComparison;
 import org.raja.image.ImageOutput;
+import org.raja.image.OutputFile;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
@@ -590,19 +591,12 @@ public final class TradeoffStudy {
                         false));
             }
         }
-        try {
-            BitmapEncoder.saveBitmap(chart, file.toString(), BitmapEncoder.BitmapFormat.PNG);
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        }
+        // by the rules of every output of Raja (OutputFile), not BitmapEncoder.saveBitmap's own write
+        OutputFile.of(file).writeStream(out -> out.write(BitmapEncoder.getBitmapBytes(chart, BitmapEncoder.BitmapFormat.PNG)));
     }
 
     private static void write(Path file, String text) {
-        try {
-            Files.write(file, text.getBytes(StandardCharsets.UTF_8));
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        }
+        OutputFile.of(file).writeStream(out -> out.write(text.getBytes(StandardCharsets.UTF_8)));
     }
 
     static String psnr(double v) {

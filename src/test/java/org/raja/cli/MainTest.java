@@ -36,6 +36,16 @@ class MainTest {
 
     /** Runs {@link Main#run} with System.out and System.err captured (and restored afterwards). */
     static Run run(String... args) {
+        RawRun r = runRaw(args);
+        return new Run(r.code(), new String(r.out(), StandardCharsets.UTF_8), r.err());
+    }
+
+    /** What one run of the command line did, with its standard output as bytes (an image, for {@code -o -}). */
+    record RawRun(int code, byte[] out, String err) {
+    }
+
+    /** As {@link #run}, keeping the bytes of standard output. */
+    static RawRun runRaw(String... args) {
         synchronized (CONSOLE) {
             PrintStream oldOut = System.out;
             PrintStream oldErr = System.err;
@@ -53,7 +63,7 @@ class MainTest {
                 System.setOut(oldOut);
                 System.setErr(oldErr);
             }
-            return new Run(code, out.toString(StandardCharsets.UTF_8), err.toString(StandardCharsets.UTF_8));
+            return new RawRun(code, out.toByteArray(), err.toString(StandardCharsets.UTF_8));
         }
     }
 

@@ -430,39 +430,39 @@ class RenderCommandTest {
         assertEquals(List.of(scene, dir.resolve("sub")), filesIn(dir));
     }
 
-    // ------------------------------------------------------------------ failures (exit 1)
+    // ------------------------------------------------------------------ outputs refused before the render (exit 2)
 
     @Test
     @Conformance
-    void unwritableOutputDirectoryExitsOne() throws IOException {
+    void unwritableOutputDirectoryExitsTwoBeforeRendering() throws IOException {
         Path out = dir.resolve("no").resolve("such").resolve("dir").resolve("x.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "8x6", "-q");
-        assertEquals(1, r.code(), r::toString);
-        assertTrue(r.err().startsWith("raja: cannot write " + out), r::toString);
+        assertEquals(2, r.code(), r::toString);
+        assertEquals("raja: cannot write " + out + ": directory " + out.getParent() + " does not exist", r.err().strip());
         r.assertNoStackTrace();
         assertEquals(List.of(), filesIn(dir));
     }
 
     @Test
     @Conformance
-    void outputBelowARegularFileExitsOne() throws IOException {
+    void outputBelowARegularFileExitsTwo() throws IOException {
         Path file = dir.resolve("plain.txt");
         Files.writeString(file, "hello");
         Path out = file.resolve("x.png");
         Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "8x6", "-q");
-        assertEquals(1, r.code(), r::toString);
-        assertTrue(r.err().startsWith("raja: cannot write"), r::toString);
+        assertEquals(2, r.code(), r::toString);
+        assertEquals("raja: cannot write " + out + ": not a directory", r.err().strip());
         r.assertNoStackTrace();
         assertEquals("hello", Files.readString(file));
     }
 
     @Test
     @Conformance
-    void outputThatIsADirectoryExitsOneAndKeepsTheDirectory() throws IOException {
+    void outputThatIsADirectoryExitsTwoAndKeepsTheDirectory() throws IOException {
         Path target = Files.createDirectory(dir.resolve("images"));
         Run r = render(NESTED.toString(), "-o", target.toString(), "-r", "8x6", "-q");
-        assertEquals(1, r.code(), r::toString);
-        assertTrue(r.err().startsWith("raja: cannot write " + target), r::toString);
+        assertEquals(2, r.code(), r::toString);
+        assertEquals("raja: cannot write " + target + ": is a directory", r.err().strip());
         r.assertNoStackTrace();
         assertTrue(Files.isDirectory(target), "the directory is still there");
         assertEquals(List.of(target), filesIn(dir), "no temporary file is left behind");
@@ -484,11 +484,17 @@ class RenderCommandTest {
         Path out = dir.resolve("no").resolve("x.png");
         for (String flag : new String[] {"--debug", "-v"}) {
             Run r = render(NESTED.toString(), "-o", out.toString(), "-r", "8x6", "-q", flag);
-            assertEquals(1, r.code(), r::toString);
+            assertEquals(2, r.code(), r::toString);
             assertTrue(r.err().startsWith("raja: cannot write"), r::toString);
-            assertTrue(r.err().contains("UncheckedIOException"), r::toString);
+            assertTrue(r.err().contains("UsageException"), r::toString);
             assertTrue(r.err().contains("\tat org.raja."), r::toString);
         }
+        Path overlap = dir.resolve("overlap.raj");
+        Files.writeString(overlap, OVERLAP, StandardCharsets.UTF_8);
+        Run failed = render(overlap.toString(), "-o", dir.resolve("o.png").toString(), "-r", "32x24", "-q", "--debug");
+        assertEquals(1, failed.code(), failed::toString);
+        assertTrue(failed.err().startsWith("raja: render failed: "), failed::toString);
+        assertTrue(failed.err().contains("\tat org.raja."), failed::toString);
         Path scene = dir.resolve("bad.raj");
         Files.writeString(scene, "raja.renderer.Scene { world = 1 }");
         Run r = render(scene.toString(), "-o", dir.resolve("b.png").toString(), "--debug");

@@ -41,7 +41,7 @@ class AtomicFilesTest {
         Path target = dir.resolve("a.txt");
         AtomicFiles.write(target, tmp -> {
             assertEquals(dir, tmp.getParent());
-            assertTrue(tmp.getFileName().toString().startsWith(AtomicFiles.temporaryPrefix(target.toAbsolutePath())));
+            assertEquals(".a.txt.raja-" + ProcessHandle.current().pid() + ".tmp", tmp.getFileName().toString());
             Files.writeString(tmp, "new", StandardCharsets.UTF_8);
         });
         assertEquals("new", Files.readString(target));
@@ -66,17 +66,6 @@ class AtomicFilesTest {
         Path target = dir.resolve("no/a.txt");
         UncheckedIOException e = assertThrows(UncheckedIOException.class,
                 () -> AtomicFiles.write(target, tmp -> Files.writeString(tmp, "x")));
-        assertTrue(e.getMessage().contains("does not exist"), e.getMessage());
-    }
-
-    @Test
-    void deleteTemporariesRemovesOnlyThisProcesssTemporariesOfTheTarget() throws IOException {
-        Path target = dir.resolve("a.png");
-        Files.writeString(target, "old");
-        Files.createTempFile(dir, AtomicFiles.temporaryPrefix(target.toAbsolutePath()), ".tmp");
-        Files.writeString(dir.resolve(".a.png.other.tmp"), "someone else's");
-        Files.writeString(dir.resolve("b.png"), "b");
-        AtomicFiles.deleteTemporaries(target);
-        assertEquals(List.of(".a.png.other.tmp", "a.png", "b.png"), names());
+        assertEquals("cannot write " + target + ": directory " + dir.resolve("no") + " does not exist", e.getMessage());
     }
 }

@@ -1,0 +1,556 @@
+package org.raja.image;
+
+import java.io.BufferedOutputStream;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.io.UncheckedIOException;
+import java.nio.charset.Charset;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.AtomicMoveNotSupportedException;
+import java.nio.file.DirectoryStream;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.FileSystemException;
+import java.nio.file.Files;
+import java.nio.file.LinkOption;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.NotDirectoryException;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
+import java.nio.file.attribute.BasicFileAttributes;
+import java.util.Map;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+/**
+ * A file that Raja is about to write: checked by {@link #of} before anything is computed
+ * (so that a render does not run for an hour to fail at its end), then written by
+ * {@link #write} or {@link #writeStream}, which check it again. The rules (also in
+ * docs/reliability.md, "Output files"):
+ * <ul>
+ * <li>A symbolic link is followed (up to {@value #MAX_LINKS} links) and the rules apply to
+ * the file it leads to: the link stays, its target is written.</li>
+ * <li>A new file ({@link Method#CREATE}) is written to a temporary file beside it, then moved
+ * into place; it has the mode the process's umask gives any new file.</li>
+ * <li>An existing regular file is refused when it is not writable, or when its mode grants
+ * no write permission to anyone (a file made read-only on purpose is not replaced, even by
+ * root, as {@code rm} asks before removing one). Otherwise it is replaced atomically
+ * ({@link Method#REPLACE}) by a temporary file given its mode, owner and group first, or,
+ * when a replacement would lose something, written in place ({@link Method#IN_PLACE}), as
+ * the shell's {@code >} writes it: when it has other hard links, when its directory lets
+ * no new file be created (a writable file in a read-only directory), or when its owner or
+ * group cannot be given to a new file.</li>
+ * <li>A device or a FIFO is written through as a stream ({@link Method#STREAM}), never
+ * replaced: {@code /dev/null} stays a device. So is a descriptor of the process
+ * ({@code /dev/stdout}, {@code /dev/fd/N}: links into {@code /proc}), whatever it is open on.</li>
+ * <li>A directory, a socket, an empty name, a missing directory, a name too long for the
+ * file system are refused, with the reason.</li>
+ * <li>Temporary files are named {@code .NAME.raja-PID.tmp} (NAME shortened, with a hash,
+ * when the name would not fit the 255-byte limit of a file name). One is removed when the
+ * write fails, by a shutdown hook when the JVM stops during the write (Ctrl-C), and, when
+ * the process was killed ({@code kill -9}), by any later write into the same directory once
+ * process PID has ended.</li>
+ * </ul>
+ * Failures are {@link UncheckedIOException}s whose message is {@code cannot write FILE:
+ * REASON}, the reason in the operating system's words ("permission denied", "no space left
+ * on device"), never a temporary file's name.
+ */
+public final class OutputFile {
+    /** The most symbolic links followed, as Linux's {@code open} does. */
+    public static final int MAX_LINKS = 40;
+    /** The longest file name, in bytes, on the usual file systems (ext4, xfs, btrfs, tmpfs). */
+    static final int NAME_MAX = 255;
+    /** A temporary file of Raja: group 1 the target's name (perhaps shortened), 2 the process. */
+    private static final Pattern TEMPORARY = Pattern.compile("\\.(.*)\\.raja-(\\d+)(?:-\\d+)?\\.tmp");
+    /** The temporary files of this process that exist now, removed by a shutdown hook. */
+    private static final Set<Path> LIVE = ConcurrentHashMap.newKeySet();
+    private static final AtomicBoolean HOOK = new AtomicBoolean();
+
+    private static final Path PROC = Path.of("/proc");
+    private static final int S_IFMT = 0170000;
+    private static final int S_IFSOCK = 0140000;
+
+    /** How a file is written. */
+    public enum Method {
+        /** A new file: written to a temporary file beside it, moved into place. */
+        CREATE,
+        /** An existing regular file: replaced atomically by a temporary file with its mode, owner and group. */
+        REPLACE,
+        /** An existing regular file written in place, as the shell's {@code >} does (not atomic). */
+        IN_PLACE,
+        /** A device or a FIFO: written through as a stream. */
+        STREAM
+    }
+
+    /** Writes the content of a file to the path it is given. */
+    @FunctionalInterface
+    public interface StreamWriter {
+        /**
+         * @param out the stream of the file (closed by the caller)
+         * @throws IOException on failure
+         */
+        void write(OutputStream out) throws IOException;
+    }
+
+    private final Path file;
+    private final Path target;
+    private final Method method;
+    private final String why;
+    /** At write time, the temporary file of CREATE and REPLACE (created, attributes set); else null. */
+    private final Path temporary;
+
+    private OutputFile(Path file, Path target, Method method, String why, Path temporary) {
+        this.file = file;
+        this.target = target;
+        this.method = method;
+        this.why = why;
+        this.temporary = temporary;
+    }
+
+    /**
+     * Checks that a file can be written, by the rules of this class, without writing it.
+     *
+     * @param file the file, as the user named it (messages name it so)
+     * @return the file and how it will be written
+     * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be
+     */
+    public static OutputFile of(Path file) {
+        return plan(file, false);
+    }
+
+    /** @return the file as it was named */
+    public Path getFile() {
+        return file;
+    }
+
+    /** @return the file that is written: absolute, symbolic links followed */
+    public Path getTarget() {
+        return target;
+    }
+
+    /** @return how the file is written (as checked by {@link #of}; checked again when written) */
+    public Method getMethod() {
+        return method;
+    }
+
+    /** @return why the file is written in place, or null when it is not */
+    public String getInPlaceReason() {
+        return why;
+    }
+
+    /**
+     * Writes the file: checks it again, then writes it by its method.
+     *
+     * @param writer writes the content to the path it is given (a temporary file, or the file itself)
+     * @throws UncheckedIOException {@code cannot write FILE: REASON} on failure; a file
+     *     written through a temporary file is then as it was, the temporary file removed
+     */
+    public void write(AtomicFiles.FileWriter writer) {
+        plan(file, true).execute(writer);
+    }
+
+    /**
+     * Writes the file through a buffered stream: as {@link #write}.
+     *
+     * @param writer writes the content
+     * @throws UncheckedIOException {@code cannot write FILE: REASON} on failure
+     */
+    public void writeStream(StreamWriter writer) {
+        write(path -> {
+            try (OutputStream out = new BufferedOutputStream(
+                    Files.newOutputStream(path, StandardOpenOption.WRITE, StandardOpenOption.TRUNCATE_EXISTING), 1 << 16)) {
+                writer.write(out);
+            }
+        });
+    }
+
+    private void execute(AtomicFiles.FileWriter writer) {
+        if (temporary == null) {
+            try {
+                writer.write(target);
+            } catch (IOException | UncheckedIOException e) {
+                throw failure(file, reason(e) + (method == Method.IN_PLACE ? " (written in place: the file may be incomplete)" : ""), e);
+            }
+            return;
+        }
+        boolean moved = false;
+        try {
+            writer.write(temporary);
+            try {
+                Files.move(temporary, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            } catch (AtomicMoveNotSupportedException e) {
+                Files.move(temporary, target, StandardCopyOption.REPLACE_EXISTING);
+            }
+            moved = true;
+        } catch (IOException | UncheckedIOException e) {
+            throw failure(file, reason(e), e);
+        } finally {
+            if (!moved) {
+                delete(temporary);
+            }
+            LIVE.remove(temporary);
+        }
+    }
+
+    /**
+     * Works out how a file is written, or why it cannot be.
+     *
+     * @param keep whether to keep the temporary file of CREATE and REPLACE (to write it), or
+     *     to create it only to prove that it can be, and remove it
+     */
+    private static OutputFile plan(Path file, boolean keep) {
+        if (file.toString().isEmpty()) {
+            throw failure(file, "the file name is empty", null);
+        }
+        Path target = file.toAbsolutePath();
+        Attributes a;
+        for (int links = 0;; links++) {
+            try {
+                a = Attributes.of(target);
+            } catch (NoSuchFileException e) {
+                a = null;
+            } catch (IOException e) {
+                throw failure(file, reason(e), e);
+            }
+            if (a == null || !a.symbolicLink) {
+                break;
+            }
+            if (links == MAX_LINKS) {
+                throw failure(file, "too many levels of symbolic links", null);
+            }
+            try {
+                if (target.getParent().toRealPath().startsWith(PROC)) {
+                    // /dev/stdout, /dev/fd/N: a descriptor of the process, whose "link" names no file
+                    // (pipe:[1234]) or a file another process holds open: written through, as > does
+                    if (!Files.isWritable(target)) {
+                        throw failure(file, "permission denied", null);
+                    }
+                    return new OutputFile(file, target, Method.STREAM, null, null);
+                }
+                target = target.resolveSibling(Files.readSymbolicLink(target));
+            } catch (IOException e) {
+                throw failure(file, reason(e), e);
+            }
+        }
+        Path dir = target.getParent();
+        if (a == null) {
+            checkDirectory(file, target);
+            Path tmp;
+            try {
+                tmp = createTemporary(dir, target.getFileName().toString());
+            } catch (IOException e) {
+                throw failure(file, reason(e) + " (creating a file in " + shownDirectory(file, target) + ")", e);
+            }
+            return new OutputFile(file, target, Method.CREATE, null, kept(tmp, keep));
+        }
+        if (a.directory) {
+            throw failure(file, "is a directory", null);
+        }
+        if (!a.regular) {
+            if (a.mode >= 0 && (a.mode & S_IFMT) == S_IFSOCK) {
+                throw failure(file, "is a socket", null);
+            }
+            if (!Files.isWritable(target)) {
+                throw failure(file, "permission denied", null);
+            }
+            return new OutputFile(file, target, Method.STREAM, null, null);
+        }
+        if (a.mode >= 0 && (a.mode & 0222) == 0) {
+            throw failure(file, "the file is not writable (mode " + Integer.toOctalString(a.mode & 07777)
+                    + "): make it writable or remove it to replace it", null);
+        }
+        if (!Files.isWritable(target)) {
+            throw failure(file, readOnlyFileSystem(target) ? "read-only file system" : "permission denied", null);
+        }
+        if (a.links > 1) {
+            return new OutputFile(file, target, Method.IN_PLACE, "it has " + a.links + " hard links", null);
+        }
+        Path tmp;
+        try {
+            tmp = createTemporary(dir, target.getFileName().toString());
+        } catch (IOException e) {
+            return new OutputFile(file, target, Method.IN_PLACE, "no file can be created in its directory ("
+                    + reason(e) + ")", null);
+        }
+        try {
+            a.copyTo(tmp);
+        } catch (IOException | UnsupportedOperationException e) {
+            delete(tmp);
+            LIVE.remove(tmp);
+            return new OutputFile(file, target, Method.IN_PLACE, "its owner or group cannot be kept", null);
+        }
+        return new OutputFile(file, target, Method.REPLACE, null, kept(tmp, keep));
+    }
+
+    private static Path kept(Path tmp, boolean keep) {
+        if (!keep) {
+            delete(tmp);
+            LIVE.remove(tmp);
+            return null;
+        }
+        return tmp;
+    }
+
+    /** Fails unless the directory of a new file exists. */
+    private static void checkDirectory(Path file, Path target) {
+        try {
+            if (!Files.readAttributes(target.getParent(), BasicFileAttributes.class).isDirectory()) {
+                throw failure(file, shownDirectory(file, target) + " is not a directory", null);
+            }
+        } catch (NoSuchFileException e) {
+            throw failure(file, "directory " + shownDirectory(file, target) + " does not exist", e);
+        } catch (IOException e) {
+            throw failure(file, reason(e), e);
+        }
+    }
+
+    /** The directory of a file as the user would name it: relative when the file was. */
+    private static Path shownDirectory(Path file, Path target) {
+        if (target.equals(file.toAbsolutePath()) && file.getParent() != null) {
+            return file.getParent();
+        }
+        return target.equals(file.toAbsolutePath()) ? Path.of(".") : target.getParent();
+    }
+
+    private static boolean readOnlyFileSystem(Path p) {
+        try {
+            return Files.getFileStore(p).isReadOnly();
+        } catch (IOException e) {
+            return false;
+        }
+    }
+
+    /** What the operating system says of a file: {@code unix} attributes where there are, else basic ones. */
+    private static final class Attributes {
+        final boolean symbolicLink;
+        final boolean directory;
+        final boolean regular;
+        /** {@code st_mode}, type bits included, or -1 when unknown. */
+        final int mode;
+        final int links;
+        final int uid;
+        final int gid;
+
+        private Attributes(boolean symbolicLink, boolean directory, boolean regular, int mode, int links, int uid,
+                int gid) {
+            this.symbolicLink = symbolicLink;
+            this.directory = directory;
+            this.regular = regular;
+            this.mode = mode;
+            this.links = links;
+            this.uid = uid;
+            this.gid = gid;
+        }
+
+        /** The attributes of a path itself (a link is not followed). */
+        static Attributes of(Path p) throws IOException {
+            BasicFileAttributes b = Files.readAttributes(p, BasicFileAttributes.class, LinkOption.NOFOLLOW_LINKS);
+            Map<String, Object> u;
+            try {
+                u = Files.readAttributes(p, "unix:mode,nlink,uid,gid", LinkOption.NOFOLLOW_LINKS);
+            } catch (UnsupportedOperationException | IllegalArgumentException e) {
+                return new Attributes(b.isSymbolicLink(), b.isDirectory(), b.isRegularFile(), -1, 1, -1, -1);
+            }
+            return new Attributes(b.isSymbolicLink(), b.isDirectory(), b.isRegularFile(), (Integer) u.get("mode"),
+                    (Integer) u.get("nlink"), (Integer) u.get("uid"), (Integer) u.get("gid"));
+        }
+
+        /** Gives a new file these owner, group and permissions (in this order: a change of owner clears set-id bits). */
+        void copyTo(Path p) throws IOException {
+            if (mode < 0) {
+                return;
+            }
+            Attributes now = of(p);
+            if (now.uid != uid) {
+                Files.setAttribute(p, "unix:uid", uid);
+            }
+            if (now.gid != gid) {
+                Files.setAttribute(p, "unix:gid", gid);
+            }
+            Files.setAttribute(p, "unix:mode", mode & 07777);
+        }
+    }
+
+    // ------------------------------------------------------------------ temporary files
+
+    /**
+     * The name of a temporary file of this process for a target: {@code .NAME.raja-PID.tmp},
+     * {@code .NAME.raja-PID-K.tmp} for the K-th when several are written at once. When that
+     * would be longer than {@value #NAME_MAX} bytes (in the file name encoding), NAME is a
+     * prefix of the target's name followed by {@code ~} and a hash of the whole name.
+     *
+     * @param name the target's file name
+     * @param pid the process
+     * @param k 0 for the first temporary file of the target, then 1, 2...
+     * @return the name
+     */
+    static String temporaryName(String name, long pid, int k) {
+        String suffix = ".raja-" + pid + (k == 0 ? "" : "-" + k) + ".tmp";
+        if (bytes("." + name + suffix) <= NAME_MAX) {
+            return "." + name + suffix;
+        }
+        String tag = String.format("~%08x", name.hashCode());
+        int room = NAME_MAX - bytes("." + tag + suffix);
+        int end = 0;
+        while (end < name.length()) {
+            int next = name.offsetByCodePoints(end, 1);
+            if (bytes(name.substring(0, next)) > room) {
+                break;
+            }
+            end = next;
+        }
+        return "." + name.substring(0, end) + tag + suffix;
+    }
+
+    /** The bytes of a file name in the encoding the JVM gives file names ({@code sun.jnu.encoding}). */
+    private static int bytes(String name) {
+        Charset cs;
+        try {
+            cs = Charset.forName(System.getProperty("sun.jnu.encoding", Charset.defaultCharset().name()));
+        } catch (RuntimeException e) {
+            cs = Charset.defaultCharset();
+        }
+        return name.getBytes(cs).length;
+    }
+
+    /** Creates a new temporary file for a target, after removing those that dead processes left in the directory. */
+    private static Path createTemporary(Path dir, String name) throws IOException {
+        removeStale(dir, name);
+        long pid = ProcessHandle.current().pid();
+        for (int k = 0;; k++) {
+            Path p = dir.resolve(temporaryName(name, pid, k));
+            LIVE.add(p);
+            installHook();
+            try {
+                return Files.createFile(p);
+            } catch (FileAlreadyExistsException e) {
+                LIVE.remove(p);
+                if (k >= 1000) {
+                    throw e;
+                }
+            } catch (IOException | RuntimeException e) {
+                LIVE.remove(p);
+                throw e;
+            }
+        }
+    }
+
+    private static void installHook() {
+        if (HOOK.compareAndSet(false, true)) {
+            try {
+                Runtime.getRuntime().addShutdownHook(new Thread(OutputFile::deleteTemporaries, "raja-temporary-files"));
+            } catch (IllegalStateException shuttingDown) {
+                // the JVM is stopping: a temporary file left now is removed by a later write
+            }
+        }
+    }
+
+    /** Removes the temporary files of this process (the shutdown hook). */
+    private static void deleteTemporaries() {
+        for (Path p : LIVE) {
+            delete(p);
+        }
+    }
+
+    /**
+     * Removes the temporary files that processes which have ended left in a directory (a
+     * process killed while it wrote): Raja's ({@code .NAME.raja-PID.tmp}) for any target, and
+     * those of earlier versions of Raja ({@code .NAME.PID.RANDOM.tmp}) for this target.
+     * Best effort: what cannot be listed or removed stays.
+     *
+     * @param dir the directory
+     * @param name the target's file name
+     */
+    static void removeStale(Path dir, String name) {
+        Pattern legacy = Pattern.compile("\\." + Pattern.quote(name) + "\\.(\\d+)\\.\\d+\\.tmp");
+        try (DirectoryStream<Path> ds = Files.newDirectoryStream(dir, ".*.tmp")) {
+            for (Path p : ds) {
+                String n = p.getFileName().toString();
+                Matcher m = TEMPORARY.matcher(n);
+                Matcher l = legacy.matcher(n);
+                String pid = m.matches() ? m.group(2) : l.matches() ? l.group(1) : null;
+                if (pid != null && hasEnded(pid)) {
+                    delete(p);
+                }
+            }
+        } catch (IOException | RuntimeException e) {
+            // best effort: a directory that cannot be listed keeps its files
+        }
+    }
+
+    /** Whether the process of a temporary file's name has ended (a number too large for a PID has). */
+    private static boolean hasEnded(String pid) {
+        long n;
+        try {
+            n = Long.parseLong(pid);
+        } catch (NumberFormatException e) {
+            return true;
+        }
+        return n != ProcessHandle.current().pid() && ProcessHandle.of(n).map(h -> !h.isAlive()).orElse(true);
+    }
+
+    private static void delete(Path p) {
+        try {
+            Files.deleteIfExists(p);
+        } catch (IOException e) {
+            // best effort: the name says whose it is, and a later write removes it
+        }
+    }
+
+    // ------------------------------------------------------------------ messages
+
+    private static UncheckedIOException failure(Path file, String reason, Throwable cause) {
+        String message = "cannot write " + (file.toString().isEmpty() ? "''" : file) + ": " + reason;
+        return new UncheckedIOException(message,
+                cause instanceof IOException ? (IOException) cause : new IOException(message, cause));
+    }
+
+    /**
+     * The reason of an I/O failure in the operating system's words, without the file names
+     * Java puts in some messages: "permission denied", "no space left on device", "file name
+     * too long". The innermost I/O exception is the one asked (ImageIO, for one, wraps the
+     * error of its stream in "I/O error writing PNG file!"), or the runtime exception it wraps
+     * (ImageIO's "Caught exception during read: " wraps "Invalid scanline stride").
+     *
+     * @param e the failure (an {@link IOException} or an {@link UncheckedIOException})
+     * @return its reason, lower case first
+     */
+    public static String reason(Exception e) {
+        Throwable t = e instanceof UncheckedIOException && e.getCause() != null ? e.getCause() : e;
+        while (t.getCause() instanceof IOException) {
+            t = t.getCause();
+        }
+        if (t instanceof AccessDeniedException) {
+            return "permission denied";
+        } else if (t instanceof NoSuchFileException) {
+            return "no such file or directory";
+        } else if (t instanceof NotDirectoryException) {
+            return "not a directory";
+        } else if (t instanceof FileAlreadyExistsException) {
+            return "file exists";
+        } else if (t instanceof FileSystemException) {
+            String r = ((FileSystemException) t).getReason();
+            return r != null ? lowerFirst(r) : t.getClass().getSimpleName();
+        }
+        if (t instanceof java.io.EOFException) {
+            return "unexpected end of file";
+        }
+        if (t.getCause() instanceof RuntimeException) {
+            t = t.getCause(); // ImageIO's "Caught exception during read: " says nothing of its cause
+        }
+        String m = t.getMessage();
+        return m == null || m.isBlank() ? t.getClass().getSimpleName() : lowerFirst(m);
+    }
+
+    /** "No space left on device" becomes "no space left on device"; "I/O error" and "PNG..." stay. */
+    private static String lowerFirst(String s) {
+        if (s.length() > 1 && Character.isUpperCase(s.charAt(0))
+                && (Character.isLowerCase(s.charAt(1)) || s.charAt(1) == ' ')) {
+            return Character.toLowerCase(s.charAt(0)) + s.substring(1);
+        }
+        return s;
+    }
+}
