@@ -1,12 +1,17 @@
 package org.raja.cli;
 
+import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.nio.file.attribute.BasicFileAttributes;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import org.raja.image.ImageOutput;
+import org.raja.image.OutputFile;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Parameters;
 
@@ -14,12 +19,15 @@ import picocli.CommandLine.Parameters;
  * {@code raja merge OUT TILE...}: assembles the PNG tiles of a split render ({@code raja
  * render --tile I/N} or {@code --region}) into the full image. Each tile carries its place
  * and the full size in PNG text entries ({@link ImageOutput#WINDOW_KEY},
- * {@link ImageOutput#SIZE_KEY}); the tiles must cover the image without overlapping.
+ * {@link ImageOutput#SIZE_KEY}) and a fingerprint of its scene file, options and Raja version
+ * ({@link ImageOutput#FINGERPRINT_KEYS}); the tiles must agree on it and cover the image
+ * without overlapping. Every bad tile is a usage error (exit 2) naming it; OUT is checked
+ * before a tile is read.
  */
 @Command(versionProvider = RajaCommand.Version.class, name = "merge", mixinStandardHelpOptions = true,
         description = {"Assembles PNG tiles written by `raja render --tile I/N` (or --region) into the full image.",
-            "The tiles must come from the same image, share a format (png or png16, alpha or not),",
-            "and cover it without overlapping; the result is bit-identical to the full render."})
+            "The tiles must come from the same scene file, options and Raja version, share a format (png or png16,",
+            "alpha or not), and cover the image without overlapping; the result is bit-identical to the full render."})
 final class MergeCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "OUT", description = "the PNG to write, or - for standard output")
     private String output;
@@ -32,17 +40,25 @@ final class MergeCommand implements Callable<Integer> {
         Output out = Output.of(output, tiles, "tile");
         List<ImageOutput.Tile> read = new ArrayList<>();
         for (Path t : tiles) {
-            if (!Files.isRegularFile(t)) {
-                throw new UsageException("no such tile: " + t);
-            }
-            if (ImageOutput.Format.ofFile(t) == ImageOutput.Format.PFM) {
-                throw new UsageException("cannot merge " + t + ": PFM tiles carry no offset; render PNG tiles");
-            }
+            checkTileFile(t);
+            ImageOutput.Tile tile;
             try {
-                read.add(ImageOutput.readTile(t));
-            } catch (IllegalArgumentException e) {
+                tile = ImageOutput.readTile(t);
+            } catch (IllegalArgumentException | UncheckedIOException e) {
                 throw new UsageException(e.getMessage());
             }
+            if (!tile.isTile()) {
+                throw new UsageException(t + " is not a tile of Raja: it has no " + ImageOutput.WINDOW_KEY + " and "
+                        + ImageOutput.SIZE_KEY + " text entries (render tiles with raja render --tile I/N or --region)");
+            }
+            for (String key : ImageOutput.FINGERPRINT_KEYS) {
+                if (!tile.getText().containsKey(key)) {
+                    throw new UsageException(t + " has no fingerprint (" + String.join(", ", ImageOutput.FINGERPRINT_KEYS)
+                            + "): an older Raja rendered it, and it cannot be told from tiles of another scene; "
+                            + "render it again");
+                }
+            }
+            read.add(tile);
         }
         java.awt.image.BufferedImage merged;
         try {
@@ -53,5 +69,26 @@ final class MergeCommand implements Callable<Integer> {
         // encoded while the temporary file exists: a Ctrl-C then removes it (OutputFile)
         out.write(stream -> stream.write(ImageOutput.encodePng(merged, Map.of())));
         return Main.OK;
+    }
+
+    /** A tile must be an existing regular file, in PNG. */
+    private static void checkTileFile(Path t) {
+        BasicFileAttributes a;
+        try {
+            a = Files.readAttributes(t, BasicFileAttributes.class);
+        } catch (NoSuchFileException e) {
+            throw new UsageException("no such tile: " + t);
+        } catch (IOException e) {
+            throw new UsageException("cannot read tile " + t + ": " + OutputFile.reason(e));
+        }
+        if (a.isDirectory()) {
+            throw new UsageException(t + " is a directory, not a tile");
+        }
+        if (!a.isRegularFile()) {
+            throw new UsageException(t + " is not a regular file, not a tile");
+        }
+        if (ImageOutput.Format.ofFile(t) == ImageOutput.Format.PFM) {
+            throw new UsageException("cannot merge " + t + ": PFM tiles carry no offset; render PNG tiles");
+        }
     }
 }

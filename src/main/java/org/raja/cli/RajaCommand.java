@@ -18,12 +18,17 @@ final class RajaCommand implements Runnable {
         throw new CommandLine.ParameterException(spec.commandLine(), "a command is required: render, check, merge or tradeoff");
     }
 
+    /** @return the version from the jar's manifest, or "(development build)" without one */
+    static String version() {
+        String v = RajaCommand.class.getPackage().getImplementationVersion();
+        return v != null ? v : "(development build)";
+    }
+
     /** The version from the jar's manifest. */
     static final class Version implements CommandLine.IVersionProvider {
         @Override
         public String[] getVersion() {
-            String v = RajaCommand.class.getPackage().getImplementationVersion();
-            return new String[] {"raja " + (v != null ? v : "(development build)"),
+            return new String[] {"raja " + version(),
                 "Java " + System.getProperty("java.version") + ", " + System.getProperty("os.name")};
         }
     }

@@ -263,8 +263,8 @@ final class RenderCommand implements Callable<Integer> {
         Scene s = readScene(renderStats);
         long t1 = System.nanoTime();
         renderStats.setParseNanos(t1 - t0);
-        java.util.Map<String, String> text = org.raja.image.ImageOutput.tileText(options.getWindow(), options.getWidth(),
-                options.getHeight());
+        java.util.Map<String, String> text = tile != null || region != null
+                ? TileFingerprint.of(scene, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
         // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (OutputFile)
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);

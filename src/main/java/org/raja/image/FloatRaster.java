@@ -13,6 +13,13 @@ import java.util.Objects;
  * The arrays are the raster's own and are mutable: the raster is not thread-safe.
  */
 public final class FloatRaster {
+    /**
+     * The most pixels of an image Raja renders, reads as a tile or merges (2^28: a 16384x16384
+     * image), so that its rasters stay within Java's arrays and a crafted size is refused
+     * before anything is allocated.
+     */
+    public static final long MAX_PIXELS = 1L << 28;
+
     private final int width;
     private final int height;
     private final int x;

@@ -8,8 +8,8 @@ import org.raja.image.Region;
  * exact), sampler, thread count, and an optional region (a window of the image). Immutable; build with {@link #builder()}.
  */
 public final class RenderOptions {
-    /** The largest number of pixels of an image (2^28). */
-    public static final long MAX_PIXELS = 1L << 28;
+    /** The largest number of pixels of an image (2^28): {@link org.raja.image.FloatRaster#MAX_PIXELS}. */
+    public static final long MAX_PIXELS = org.raja.image.FloatRaster.MAX_PIXELS;
     /** The largest maximum depth accepted. */
     public static final int MAX_DEPTH = 1000;
 

@@ -324,6 +324,9 @@ class OutputFilesCliTest {
             java.util.Map<String, String> text = new java.util.LinkedHashMap<>();
             text.put("raja.window", "0," + 1200 * i + ",2400,1200");
             text.put("raja.size", "2400,2400");
+            for (String key : org.raja.image.ImageOutput.FINGERPRINT_KEYS) {
+                text.put(key, "same");
+            }
             Path t = dir.resolve("t" + i + ".png");
             org.raja.image.ImageOutput.writePng(im, t, text);
             args.add(t.toString());
