@@ -80,9 +80,23 @@ public final class Main {
         }
     }
 
-    /** @return the configured picocli command line */
+    /**
+     * The configured picocli command line. {@code @file} arguments are not expanded ({@code raja
+     * check @scene.raj} names a file called {@code @scene.raj}, it does not read scene.raj as
+     * a list of arguments), and file names Java cannot represent are usage errors that say why.
+     *
+     * @return the command line
+     */
     public static CommandLine commandLine() {
         CommandLine cl = new CommandLine(new RajaCommand());
+        cl.setExpandAtFiles(false);
+        cl.registerConverter(Path.class, name -> {
+            try {
+                return path(name);
+            } catch (UsageException e) {
+                throw new CommandLine.TypeConversionException(e.getMessage());
+            }
+        });
         cl.setExecutionExceptionHandler(new ErrorHandler());
         cl.setParameterExceptionHandler((ex, a) -> {
             ex.getCommandLine().getErr().println("raja: " + ex.getMessage());

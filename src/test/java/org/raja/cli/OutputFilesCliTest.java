@@ -31,7 +31,8 @@ import org.raja.cli.MainTest.Run;
 /**
  * The output files of the command line (docs/reliability.md, "Output files"): checked before
  * the render, replaced atomically with their mode, links and devices kept, standard output,
- * temporary files, a full disk.
+ * temporary files, and the errors of a careless or hostile user: {@code @file} arguments,
+ * file names under {@code LC_ALL=C}, a full disk.
  */
 @Tag("slow")
 class OutputFilesCliTest {
@@ -342,5 +343,90 @@ class OutputFilesCliTest {
         new ProcessBuilder(kill.toString(), "-INT", Long.toString(p.pid())).start().waitFor();
         assertTrue(p.waitFor(60, TimeUnit.SECONDS));
         assertEquals(List.of("t0.png", "t1.png"), names(), "no temporary file, and no half image");
+    }
+
+    // ------------------------------------------------------------------ arguments
+
+    @Test
+    void atFileArgumentsAreFileNamesNotListsOfArguments() throws IOException {
+        Path scene = Files.copy(SCENE, dir.resolve("scene.raj"));
+        Run r = MainTest.run("check", "@" + scene);
+        assertEquals(Main.USAGE, r.code(), r::toString);
+        assertTrue(r.err().startsWith("@" + scene + ": cannot read file"), r::toString);
+        r.assertNoStackTrace();
+        Path secret = Files.writeString(dir.resolve("secret"), "the-content-of-a-private-file");
+        Run s = MainTest.run("check", "@" + secret);
+        assertEquals(Main.USAGE, s.code(), s::toString);
+        assertFalse(s.err().contains("the-content-of-a-private-file"), s::toString);
+        Run h = MainTest.run("check", "@/etc/hostname");
+        assertEquals(Main.USAGE, h.code(), h::toString);
+        assertTrue(h.err().startsWith("@/etc/hostname: cannot read file"), h::toString);
+    }
+
+    private Process javaWithLocale(String locale, String... args) throws IOException {
+        List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-XX:-UsePerfData", "-cp", System.getProperty("java.class.path"), Main.class.getName()));
+        cmd.addAll(List.of(args));
+        ProcessBuilder pb = new ProcessBuilder(cmd).directory(dir.toFile());
+        pb.environment().keySet().removeIf(k -> k.equals("LANG") || k.startsWith("LC_"));
+        pb.environment().put("LC_ALL", locale);
+        return pb.start();
+    }
+
+    @Test
+    void aNonAsciiSceneNameUnderTheCLocaleIsAClearUsageError() throws Exception {
+        Path scene;
+        try {
+            scene = Files.copy(SCENE, dir.resolve("scène.raj"));
+        } catch (java.nio.file.InvalidPathException e) {
+            Assumptions.abort("the tests themselves run under an ASCII locale");
+            return;
+        }
+        Process p = javaWithLocale("C", "check", "scène.raj");
+        String err = new String(p.getErrorStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertTrue(p.waitFor(60, TimeUnit.SECONDS));
+        assertEquals(Main.USAGE, p.exitValue(), err);
+        assertTrue(err.contains("cannot use the file name") && err.contains("run under a UTF-8 locale, e.g. LC_ALL=C.UTF-8"),
+                err);
+        assertFalse(err.contains("Exception"), err);
+        // the advice works (where the system has C.UTF-8)
+        Process u = javaWithLocale("C.UTF-8", "check", "scène.raj");
+        String out = new String(u.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertTrue(u.waitFor(60, TimeUnit.SECONDS));
+        Assumptions.assumeTrue(u.exitValue() == 0, "no C.UTF-8 locale here");
+        assertTrue(out.startsWith("scène.raj: OK"), out);
+        assertTrue(Files.exists(scene));
+    }
+
+    /**
+     * The launcher runs Java under C.UTF-8 when the locale is C, POSIX or none (and leaves
+     * another locale alone): run on a copy, with a stand-in for java that prints its locale.
+     */
+    @Test
+    void theLauncherRunsJavaUnderAUtf8LocaleWhenTheLocaleIsC() throws Exception {
+        Path home = Files.createDirectories(dir.resolve("raja"));
+        Path launcher = Files.copy(Path.of("raja"), home.resolve("raja"));
+        Files.createDirectories(home.resolve("target"));
+        Files.writeString(home.resolve("target").resolve("raja-0-cli.jar"), ""); // no sources: not stale
+        Path fake = Files.writeString(dir.resolve("java"), "#!/bin/sh\necho \"LC_ALL=${LC_ALL-unset} $*\"\n");
+        Files.setPosixFilePermissions(fake, PosixFilePermissions.fromString("rwxr-xr-x"));
+        String[][] cases = {{"C", "C.UTF-8"}, {"POSIX", "C.UTF-8"}, {"", "C.UTF-8"}, {"en_US.UTF-8", "en_US.UTF-8"}};
+        for (String[] c : cases) {
+            ProcessBuilder pb = new ProcessBuilder("bash", launcher.toString(), "check", "scène.raj");
+            pb.environment().keySet().removeIf(k -> k.equals("LANG") || k.startsWith("LC_"));
+            if (!c[0].isEmpty()) {
+                pb.environment().put("LC_ALL", c[0]);
+            }
+            pb.environment().put("RAJA_JAVA", fake.toString());
+            Process p = pb.start();
+            String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
+            String err = new String(p.getErrorStream().readAllBytes(), StandardCharsets.UTF_8);
+            assertTrue(p.waitFor(60, TimeUnit.SECONDS));
+            assertEquals("LC_ALL=" + c[1] + " -jar " + home.resolve("target").resolve("raja-0-cli.jar")
+                    + " check scène.raj", out, "locale '" + c[0] + "': " + err);
+            if (c[1].equals("C.UTF-8")) { // (bash itself warns of a locale the system lacks)
+                assertEquals("", err, "no warning from bash");
+            }
+        }
     }
 }
