@@ -11,6 +11,7 @@ import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.Callable;
+import org.raja.image.OutputFile;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.renderer.GridSampler;
@@ -102,11 +103,19 @@ final class TradeoffCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        if (Files.exists(out) && !Files.isDirectory(out)) {
+            throw new UsageException("invalid value for --out: " + out + " is not a directory (it holds the study's "
+                    + "tradeoff.csv, tradeoff.md and charts)");
+        }
         if (redraw) {
+            Path csv = out.resolve("tradeoff.csv");
+            if (!Files.exists(csv)) {
+                throw new UsageException("no " + csv + ": --redraw draws the charts of a study that wrote it");
+            }
             List<TradeoffStudy.Result> all;
             try {
-                all = TradeoffStudy.readCsv(out.resolve("tradeoff.csv"));
-            } catch (IllegalArgumentException e) {
+                all = TradeoffStudy.readCsv(csv);
+            } catch (IllegalArgumentException | UncheckedIOException e) {
                 throw new UsageException(e.getMessage());
             }
             System.setProperty("java.awt.headless", "true");
@@ -172,7 +181,7 @@ final class TradeoffCommand implements Callable<Integer> {
         try {
             Files.createDirectories(out);
         } catch (IOException e) {
-            throw new UncheckedIOException(e);
+            throw new UsageException("cannot create the --out directory " + out + ": " + OutputFile.reason(e));
         }
         System.setProperty("java.awt.headless", "true");
         TradeoffStudy study = new TradeoffStudy(size[0], size[1], referenceLevel, referenceDepth, referenceAccuracy,

@@ -486,32 +486,55 @@ public final class TradeoffStudy {
      *
      * @param file the CSV
      * @return the results, without ray counts
-     * @throws IllegalArgumentException when the file is not a CSV of this version
-     * @throws UncheckedIOException when the file cannot be read
+     * @throws IllegalArgumentException when the file is not a CSV of this version, or a row is
+     *     malformed: {@code FILE:LINE: what is wrong}
+     * @throws UncheckedIOException {@code cannot read FILE: REASON} when the file cannot be read
      */
     public static List<Result> readCsv(Path file) {
         List<String> lines;
         try {
             lines = Files.readAllLines(file, StandardCharsets.UTF_8);
         } catch (IOException e) {
-            throw new UncheckedIOException(e);
+            throw new UncheckedIOException("cannot read " + file + ": " + OutputFile.reason(e), e);
         }
         if (lines.isEmpty() || !lines.get(0).equals(CSV_HEADER)) {
             throw new IllegalArgumentException(file + " is not a tradeoff.csv of this version");
         }
+        String[] columns = CSV_HEADER.split(",");
         List<Result> out = new ArrayList<>();
-        for (String line : lines.subList(1, lines.size())) {
-            String[] f = line.split(",", -1);
-            Setting s = new Setting(f[2], f[3], Integer.parseInt(f[4]),
-                    f[5].isEmpty() ? 0 : Double.parseDouble(f[5]), Integer.parseInt(f[6]), Double.parseDouble(f[7]));
-            RenderStatistics rays = new RenderStatistics();
-            Result r = new Result(f[0], s, Double.parseDouble(f[8]), Double.parseDouble(f[9]),
-                    ImageComparison.of(f[10].equals("inf") ? Double.POSITIVE_INFINITY : Double.parseDouble(f[10]),
-                            Integer.parseInt(f[11]), Double.parseDouble(f[12])), rays, 1);
-            r.pareto = Boolean.parseBoolean(f[16]);
-            out.add(r);
+        for (int n = 1; n < lines.size(); n++) {
+            String where = file + ":" + (n + 1) + ": ";
+            String[] f = lines.get(n).split(",", -1);
+            if (f.length != columns.length) {
+                throw new IllegalArgumentException(where + "expected " + columns.length + " comma-separated fields ("
+                        + CSV_HEADER + "), found " + f.length);
+            }
+            try {
+                Setting s = new Setting(f[2], f[3], (int) field(f, 4, where, true),
+                        f[5].isEmpty() ? 0 : field(f, 5, where, false), (int) field(f, 6, where, true),
+                        field(f, 7, where, false));
+                RenderStatistics rays = new RenderStatistics();
+                Result r = new Result(f[0], s, field(f, 8, where, false), field(f, 9, where, false),
+                        ImageComparison.of(f[10].equals("inf") ? Double.POSITIVE_INFINITY : field(f, 10, where, false),
+                                (int) field(f, 11, where, true), field(f, 12, where, false)), rays, 1);
+                r.pareto = Boolean.parseBoolean(f[16]);
+                out.add(r);
+            } catch (IllegalArgumentException e) {
+                throw e.getMessage() != null && e.getMessage().startsWith(where) ? e
+                        : new IllegalArgumentException(where + e.getMessage());
+            }
         }
         return out;
+    }
+
+    /** Field k of a CSV row as a number, or an error naming its line and column. */
+    private static double field(String[] f, int k, String where, boolean integer) {
+        try {
+            return integer ? Integer.parseInt(f[k]) : Double.parseDouble(f[k]);
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException(where + "bad " + (integer ? "integer" : "number") + " in column " + (k + 1)
+                    + " (" + CSV_HEADER.split(",")[k] + "): '" + f[k] + "'");
+        }
     }
 
     /**

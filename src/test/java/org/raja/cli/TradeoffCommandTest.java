@@ -248,4 +248,39 @@ class TradeoffCommandTest {
             r.assertNoStackTrace();
         }
     }
+
+    @Test
+    void redrawOfAMalformedCsvSaysTheLineAndColumn() throws Exception {
+        Path out = Files.createDirectories(dir.resolve("study"));
+        Path csv = out.resolve("tradeoff.csv");
+        String row = "csg,grid 2 d5 acc 1,grid,grid,2,,5,1,0.1000,0.0900,30.00,12,0.01000,100,50,2.00,true";
+        Files.writeString(csv, TradeoffStudy.CSV_HEADER + "\n" + row + "\ncsg,grid 2,grid\n");
+        MainTest.Run r = run("tradeoff", "--redraw", "--out", out.toString());
+        assertEquals(2, r.code(), r::toString);
+        assertEquals("raja: " + csv + ":3: expected 17 comma-separated fields (" + TradeoffStudy.CSV_HEADER
+                + "), found 3", r.err().strip(), r::toString);
+        r.assertNoStackTrace();
+        Files.writeString(csv, TradeoffStudy.CSV_HEADER + "\n" + row.replace(",0.1000,", ",fast,") + "\n");
+        MainTest.Run n = run("tradeoff", "--redraw", "--out", out.toString());
+        assertEquals(2, n.code(), n::toString);
+        assertEquals("raja: " + csv + ":2: bad number in column 9 (median_s): 'fast'", n.err().strip(), n::toString);
+        Files.delete(csv);
+        MainTest.Run none = run("tradeoff", "--redraw", "--out", out.toString());
+        assertEquals(2, none.code(), none::toString);
+        assertEquals("raja: no " + csv + ": --redraw draws the charts of a study that wrote it", none.err().strip());
+    }
+
+    @Test
+    void anOutThatIsAFileIsAUsageError() throws Exception {
+        Path file = Files.writeString(dir.resolve("afile"), "mine");
+        for (List<String> args : List.of(List.of("tradeoff", "--redraw", "--out", file.toString()),
+                List.of("tradeoff", "scenes/nested-glass.raj", "--out", file.toString()))) {
+            MainTest.Run r = run(args.toArray(new String[0]));
+            assertEquals(2, r.code(), r::toString);
+            assertEquals("raja: invalid value for --out: " + file + " is not a directory (it holds the study's "
+                    + "tradeoff.csv, tradeoff.md and charts)", r.err().strip(), r::toString);
+            r.assertNoStackTrace();
+        }
+        assertEquals("mine", Files.readString(file));
+    }
 }
