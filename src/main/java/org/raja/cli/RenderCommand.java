@@ -19,6 +19,8 @@ import org.raja.renderer.Sampler;
 import org.raja.renderer.SamplerSettingException;
 import org.raja.renderer.Samplers;
 import org.raja.scene.Scene;
+import org.raja.tradeoff.ExactModeGuard;
+import org.raja.tradeoff.TradeoffStudy;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -119,6 +121,12 @@ final class RenderCommand implements Callable<Integer> {
 
     @Option(names = {"-e", "--exact"}, description = "exact mode: no cut level (accuracy 0)")
     private boolean exact;
+
+    @Option(names = "--exact-budget", paramLabel = "SECONDS", defaultValue = "" + ExactModeGuard.DEFAULT_BUDGET,
+            description = "exact mode (-e or --accuracy 0): probes estimate the render's time, and a render estimated "
+                    + "over these seconds is refused, with the estimate and the deepest -d that fits; 0 renders "
+                    + "anyway (default: ${DEFAULT-VALUE})")
+    private double exactBudget;
 
     @Option(names = "--accuracy", paramLabel = "X", defaultValue = "1",
             description = "cut-level factor: rays weighing less than X/255 of the light are not traced (default: ${DEFAULT-VALUE})")
@@ -254,6 +262,10 @@ final class RenderCommand implements Callable<Integer> {
     public Integer call() {
         int[] size = parseResolution(resolution);
         RenderOptions options = withWindow(options(size));
+        if (!(exactBudget >= 0) || Double.isInfinite(exactBudget)) {
+            throw new UsageException("invalid value for --exact-budget: must be a finite number of seconds, at least 0 "
+                    + "(0: no limit), was " + TradeoffStudy.plain(exactBudget));
+        }
         String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
         // checked before the scene is read and rendered, so that a render does not fail at its end
         Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(),
@@ -263,6 +275,7 @@ final class RenderCommand implements Callable<Integer> {
         Scene s = readScene(renderStats);
         long t1 = System.nanoTime();
         renderStats.setParseNanos(t1 - t0);
+        checkExactCost(s, options);
         java.util.Map<String, String> text = tile != null || region != null
                 ? TileFingerprint.of(scene, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
         // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (OutputFile)
@@ -288,6 +301,28 @@ final class RenderCommand implements Callable<Integer> {
                     (t2 - t1) / 1e9, (t1 - t0) / 1e9, out);
         }
         return Main.OK;
+    }
+
+    /**
+     * Exact mode (accuracy 0) with a deep ray tree can take days: its cost is estimated by
+     * {@link ExactModeGuard}, and a render estimated over --exact-budget is refused (exit 2)
+     * with the estimate and the ways on; one estimated at 10 s or more is announced.
+     */
+    private void checkExactCost(Scene s, RenderOptions options) {
+        if (options.getAccuracy() != 0 || exactBudget == 0) {
+            return;
+        }
+        ExactModeGuard.Estimate e = ExactModeGuard.estimate(s, options, exactBudget);
+        if (!e.fits()) {
+            throw new UsageException(e.describe() + ", over --exact-budget " + TradeoffStudy.plain(exactBudget) + " s. "
+                    + (e.getFittingDepth() > 0 ? "Lower the depth (-d " + e.getFittingDepth() + " fits the budget), "
+                            + "leave" : "Leave")
+                    + " exact mode (without -e, rays that weigh less than 1/255 of the light are not traced), "
+                    + "or give --exact-budget 0 to render anyway");
+        }
+        if (!quiet && e.getSeconds() >= 10) {
+            System.err.println("raja: " + e.describe());
+        }
     }
 
     private RenderOptions options(int[] size) {

@@ -112,8 +112,8 @@ final class ReferenceGuard {
         this.threads = threads;
     }
 
-    /** One probe render. */
-    private static final class Probe {
+    /** One probe render: its rays, its primary rays and its wall time (also {@link ExactModeGuard}'s). */
+    static final class Probe {
         final long rays;
         final long primary;
         final double seconds;
@@ -123,27 +123,41 @@ final class ReferenceGuard {
             this.primary = primary;
             this.seconds = seconds;
         }
-    }
 
-    /** A probe runs on one thread: small renders split unevenly among threads, which made the times noisier. */
-    private RenderOptions options(int w, int h, int depth) {
-        return RenderOptions.builder().size(w, h).depth(depth).accuracy(accuracy).sampler(BasicSampler.INSTANCE)
-                .threads(1).build();
+        /**
+         * @param scene the scene
+         * @param options the probe's settings (on one thread: small renders split unevenly among
+         *     threads, which made the times noisier)
+         * @return the probe
+         */
+        static Probe run(Scene scene, RenderOptions options) {
+            RenderStatistics stats = new RenderStatistics();
+            Renderer renderer = new Renderer(options);
+            long t0 = System.nanoTime();
+            renderer.render(scene, stats, RenderListener.NONE);
+            double s = (System.nanoTime() - t0) / 1e9;
+            return new Probe(stats.getTotal(), stats.getPrimary(), s);
+        }
     }
 
     private Probe probe(Scene scene, int w, int h, int depth) {
-        RenderStatistics stats = new RenderStatistics();
-        Renderer renderer = new Renderer(options(w, h, depth));
-        long t0 = System.nanoTime();
-        renderer.render(scene, stats, RenderListener.NONE);
-        double s = (System.nanoTime() - t0) / 1e9;
-        return new Probe(stats.getTotal(), stats.getPrimary(), s);
+        return Probe.run(scene, RenderOptions.builder().size(w, h).depth(depth).accuracy(accuracy)
+                .sampler(BasicSampler.INSTANCE).threads(1).build());
     }
 
-    /** The threads the reference render will use (the renderer uses no more than one per 32x32 pixels). */
+    /** The threads the reference render will use. */
     private int referenceThreads() {
-        int t = threads != null ? threads : RenderOptions.builder().build().getThreads();
-        return (int) Math.max(1, Math.min(t, ((long) width * height + 1023) / 1024));
+        return renderThreads(threads != null ? threads : RenderOptions.builder().build().getThreads(),
+                (long) width * height);
+    }
+
+    /**
+     * @param threads the threads asked for
+     * @param pixels the pixels of the render
+     * @return the threads the render uses: the renderer uses no more than one per 32x32 pixels
+     */
+    static int renderThreads(int threads, long pixels) {
+        return (int) Math.max(1, Math.min(threads, (pixels + 1023) / 1024));
     }
 
     /**
@@ -242,7 +256,7 @@ final class ReferenceGuard {
 
     /**
      * @param seconds a duration
-     * @return it in words: "0.5 s", "41 s", "7 min", "3.2 h", "12 days"
+     * @return it in words: "0.5 s", "41 s", "7 min", "3.2 h", "12 days", "3.1e8 years"
      */
     static String duration(double seconds) {
         if (seconds < 10) {
@@ -253,8 +267,10 @@ final class ReferenceGuard {
             return String.format(Locale.ROOT, "%.0f min", seconds / 60);
         } else if (seconds < 48 * 3600) {
             return String.format(Locale.ROOT, "%.1f h", seconds / 3600);
+        } else if (seconds < 730 * 86400) {
+            return String.format(Locale.ROOT, "%.0f days", seconds / 86400);
         }
-        return String.format(Locale.ROOT, "%.0f days", seconds / 86400);
+        return count(seconds / (365.25 * 86400)) + " years";
     }
 
     /**
@@ -262,6 +278,9 @@ final class ReferenceGuard {
      * @return it with two significant digits, as "3.0", "51" or "1.3e3"
      */
     static String count(double v) {
+        if (!(v < 1e300)) {
+            return "1e300 or more";
+        }
         if (v < 1000) {
             return String.format(Locale.ROOT, v < 10 ? "%.1f" : "%.0f", v);
         }

@@ -32,7 +32,7 @@ import org.raja.cli.MainTest.Run;
  * The output files of the command line (docs/reliability.md, "Output files"): checked before
  * the render, replaced atomically with their mode, links and devices kept, standard output,
  * temporary files, and the errors of a careless or hostile user: {@code @file} arguments,
- * file names under {@code LC_ALL=C}, a full disk.
+ * file names under {@code LC_ALL=C}, a full disk, an exact render that would never end.
  */
 @Tag("slow")
 class OutputFilesCliTest {
@@ -428,5 +428,39 @@ class OutputFilesCliTest {
                 assertEquals("", err, "no warning from bash");
             }
         }
+    }
+
+    // ------------------------------------------------------------------ exact mode
+
+    @Test
+    void anExactRenderThatWouldNeverEndIsRefusedWithItsEstimate() throws IOException {
+        Path out = dir.resolve("e.png");
+        Run r = MainTest.run("render", SCENE.toString(), "-r", "2x2", "-e", "-d", "1000", "-q", "-o", out.toString());
+        assertEquals(Main.USAGE, r.code(), r::toString);
+        assertTrue(r.err().startsWith("raja: exact mode at depth 1000 would trace about "), r::toString);
+        assertTrue(r.err().contains("extrapolated by x") && r.err().contains("years"), r::toString);
+        assertTrue(r.err().contains("over --exact-budget 600 s") && r.err().contains("give --exact-budget 0 to render "
+                + "anyway"), r::toString);
+        assertTrue(r.err().matches("(?s).*Lower the depth \\(-d \\d+ fits the budget\\).*"), r::toString);
+        r.assertNoStackTrace();
+        assertFalse(Files.exists(out));
+    }
+
+    @Test
+    void theExactBudgetDecidesAndZeroLiftsIt() throws IOException {
+        Path out = dir.resolve("e.png");
+        Run tight = MainTest.run("render", SCENE.toString(), "-r", "8x6", "-e", "-q", "--exact-budget", "1e-9", "-o",
+                out.toString());
+        assertEquals(Main.USAGE, tight.code(), tight::toString);
+        assertTrue(tight.err().startsWith("raja: exact mode at depth 8 would trace about "), tight::toString);
+        assertTrue(tight.err().contains("over --exact-budget 0.000000001 s"), tight::toString);
+        assertFalse(Files.exists(out));
+        assertEquals(0, MainTest.run("render", SCENE.toString(), "-r", "8x6", "-e", "-q", "--exact-budget", "0", "-o",
+                out.toString()).code());
+        assertTrue(Files.exists(out));
+        assertEquals(0, MainTest.run("render", SCENE.toString(), "-r", "8x6", "-e", "-q", "-o", out.toString()).code(),
+                "a cheap exact render fits the default budget");
+        assertUsage(MainTest.run("render", SCENE.toString(), "-e", "--exact-budget", "-1", "-o", out.toString()),
+                "invalid value for --exact-budget: must be a finite number of seconds, at least 0 (0: no limit), was -1");
     }
 }

@@ -16,5 +16,10 @@ class ReferenceGuardTest {
         assertEquals("51", ReferenceGuard.count(51.2));
         assertEquals("1.3e3", ReferenceGuard.count(1318.7));
         assertEquals("1.0e4", ReferenceGuard.count(9999));
+        // the estimates of an exact render that would never end (ExactModeGuard)
+        assertEquals("12 days", ReferenceGuard.duration(12 * 86400));
+        assertEquals("3.1e8 years", ReferenceGuard.duration(3.1e8 * 365.25 * 86400));
+        assertEquals("1e300 or more", ReferenceGuard.count(Double.POSITIVE_INFINITY));
+        assertEquals("1e300 or more years", ReferenceGuard.duration(1e308));
     }
 }
