@@ -4,11 +4,8 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.Paths;
 import java.util.concurrent.Callable;
-import org.raja.image.AtomicFiles;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.io.TorusSolverOverride;
@@ -22,6 +19,8 @@ import org.raja.renderer.Sampler;
 import org.raja.renderer.SamplerSettingException;
 import org.raja.renderer.Samplers;
 import org.raja.scene.Scene;
+import org.raja.tradeoff.ExactModeGuard;
+import org.raja.tradeoff.TradeoffStudy;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -40,8 +39,9 @@ final class RenderCommand implements Callable<Integer> {
     private Path scene;
 
     @Option(names = {"-o", "--output"}, paramLabel = "FILE",
-            description = "the PNG to write (default: the scene's base name with .png, in the current directory)")
-    private Path output;
+            description = "the PNG to write, or - for standard output (default: the scene's base name with .png, in "
+                    + "the current directory)")
+    private String output;
 
     @Option(names = {"-r", "--resolution"}, paramLabel = "WxH", defaultValue = "256x192",
             description = "image size in pixels (default: ${DEFAULT-VALUE})")
@@ -122,6 +122,12 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = {"-e", "--exact"}, description = "exact mode: no cut level (accuracy 0)")
     private boolean exact;
 
+    @Option(names = "--exact-budget", paramLabel = "SECONDS", defaultValue = "" + ExactModeGuard.DEFAULT_BUDGET,
+            description = "exact mode (-e or --accuracy 0): probes estimate the render's time, and a render estimated "
+                    + "over these seconds is refused, with the estimate and the deepest -d that fits; 0 renders "
+                    + "anyway (default: ${DEFAULT-VALUE})")
+    private double exactBudget;
+
     @Option(names = "--accuracy", paramLabel = "X", defaultValue = "1",
             description = "cut-level factor: rays weighing less than X/255 of the light are not traced (default: ${DEFAULT-VALUE})")
     private double accuracy;
@@ -159,7 +165,7 @@ final class RenderCommand implements Callable<Integer> {
 
     private org.raja.image.ImageOutput.Format outputFormat() {
         if (format == null) {
-            return output != null ? org.raja.image.ImageOutput.Format.ofFile(output)
+            return output != null ? org.raja.image.ImageOutput.Format.ofFile(Main.path(output))
                     : org.raja.image.ImageOutput.Format.PNG;
         }
         try {
@@ -219,8 +225,9 @@ final class RenderCommand implements Callable<Integer> {
         }
     }
 
-    /** Renders and writes the output in its format, filling the statistics. */
-    private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RenderListener progress, Path out) {
+    /** Renders and writes the output in its format, with PNG text entries, filling the statistics. */
+    private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RenderListener progress, Output out,
+            java.util.Map<String, String> text) {
         org.raja.image.ImageOutput.Format f = outputFormat();
         org.raja.image.ImageOutput.Gamma g = outputGamma();
         RenderOptions o = renderer.getOptions();
@@ -228,10 +235,9 @@ final class RenderCommand implements Callable<Integer> {
             // the original's 8-bit output, with no float raster in memory
             java.awt.image.BufferedImage image = renderer.render(s, rs, progress);
             long e0 = System.nanoTime();
-            byte[] png = org.raja.image.ImageOutput.encodePng(image,
-                    org.raja.image.ImageOutput.tileText(o.getWindow(), o.getWidth(), o.getHeight()));
+            byte[] png = org.raja.image.ImageOutput.encodePng(image, text);
             long e1 = System.nanoTime();
-            org.raja.image.ImageOutput.writePngBytes(png, out);
+            out.write(stream -> stream.write(png));
             rs.setOutputNanos(e1 - e0, System.nanoTime() - e1);
         } else {
             try {
@@ -241,7 +247,7 @@ final class RenderCommand implements Callable<Integer> {
             }
             org.raja.image.FloatRaster raster = renderer.renderRaster(s, rs, progress);
             long e0 = System.nanoTime();
-            org.raja.image.ImageOutput.write(raster, out, f, alpha, g);
+            out.write(stream -> org.raja.image.ImageOutput.write(raster, stream, f, alpha, g, text));
             rs.setOutputNanos(System.nanoTime() - e0, 0); // encoded while written
         }
     }
@@ -256,28 +262,26 @@ final class RenderCommand implements Callable<Integer> {
     public Integer call() {
         int[] size = parseResolution(resolution);
         RenderOptions options = withWindow(options(size));
-        String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
-        Path out = output != null ? output : Paths.get(baseName(sceneName) + outputFormat().suffix());
-        if (scene != null && Files.exists(out) && Files.exists(scene) && sameFile(scene, out)) {
-            throw new UsageException("refusing to write the image over the scene file " + scene);
+        if (!(exactBudget >= 0) || Double.isInfinite(exactBudget)) {
+            throw new UsageException("invalid value for --exact-budget: must be a finite number of seconds, at least 0 "
+                    + "(0: no limit), was " + TradeoffStudy.plain(exactBudget));
         }
+        String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
+        // checked before the scene is read and rendered, so that a render does not fail at its end
+        Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(),
+                scene != null ? java.util.List.of(scene) : java.util.List.of(), "scene file");
         long t0 = System.nanoTime();
         RenderStatistics renderStats = new RenderStatistics();
         Scene s = readScene();
         long t1 = System.nanoTime();
         renderStats.setParseNanos(t1 - t0);
-        // on Ctrl-C during the write, the target is either the old file or the complete new one
-        Thread cleanup = new Thread(() -> AtomicFiles.deleteTemporaries(out), "raja-cleanup");
-        Runtime.getRuntime().addShutdownHook(cleanup);
+        checkExactCost(s, options);
+        java.util.Map<String, String> text = tile != null || region != null
+                ? TileFingerprint.of(scene, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
+        // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (OutputFile)
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
-            renderOutput(renderer, s, renderStats, progress, out);
-        } finally {
-            try {
-                Runtime.getRuntime().removeShutdownHook(cleanup);
-            } catch (IllegalStateException shuttingDown) {
-                // the hook is running or has run
-            }
+            renderOutput(renderer, s, renderStats, progress, out, text);
         }
         long t2 = System.nanoTime();
         if (printStats) {
@@ -297,6 +301,28 @@ final class RenderCommand implements Callable<Integer> {
                     (t2 - t1) / 1e9, (t1 - t0) / 1e9, out);
         }
         return Main.OK;
+    }
+
+    /**
+     * Exact mode (accuracy 0) with a deep ray tree can take days: its cost is estimated by
+     * {@link ExactModeGuard}, and a render estimated over --exact-budget is refused (exit 2)
+     * with the estimate and the ways on; one estimated at 10 s or more is announced.
+     */
+    private void checkExactCost(Scene s, RenderOptions options) {
+        if (options.getAccuracy() != 0 || exactBudget == 0) {
+            return;
+        }
+        ExactModeGuard.Estimate e = ExactModeGuard.estimate(s, options, exactBudget);
+        if (!e.fits()) {
+            throw new UsageException(e.describe() + ", over --exact-budget " + TradeoffStudy.plain(exactBudget) + " s. "
+                    + (e.getFittingDepth() > 0 ? "Lower the depth (-d " + e.getFittingDepth() + " fits the budget), "
+                            + "leave" : "Leave")
+                    + " exact mode (without -e, rays that weigh less than 1/255 of the light are not traced), "
+                    + "or give --exact-budget 0 to render anyway");
+        }
+        if (!quiet && e.getSeconds() >= 10) {
+            System.err.println("raja: " + e.describe());
+        }
     }
 
     private RenderOptions options(int[] size) {
@@ -367,13 +393,5 @@ final class RenderCommand implements Callable<Integer> {
     static String baseName(String fileName) {
         int dot = fileName.lastIndexOf('.');
         return dot > 0 ? fileName.substring(0, dot) : fileName;
-    }
-
-    private static boolean sameFile(Path a, Path b) {
-        try {
-            return Files.isSameFile(a, b);
-        } catch (IOException e) {
-            return false;
-        }
     }
 }
