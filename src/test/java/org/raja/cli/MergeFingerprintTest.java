@@ -111,8 +111,8 @@ class MergeFingerprintTest {
         assertFalse(Files.exists(dir.resolve("merged.png")));
         Path deeper = tile(SCENE, 1, "-d", "5");
         assertRefused(merge(t0, deeper), t0 + " and " + deeper + " were rendered with different options (raja.options "
-                + "'8x6, adaptive 4 threshold 0.1, depth 8, accuracy 1, png, gamma linear' and '8x6, adaptive 4 "
-                + "threshold 0.1, depth 5, accuracy 1, png, gamma linear')");
+                + "'8x6, " + org.raja.renderer.Samplers.recommended() + ", depth 8, accuracy 1, png, gamma linear' and '8x6, "
+                + org.raja.renderer.Samplers.recommended() + ", depth 5, accuracy 1, png, gamma linear')");
         Path srgb = tile(SCENE, 1, "--gamma", "srgb");
         assertTrue(merge(t0, srgb).err().contains("were rendered with different options"), "the gamma is an option");
         Path older = retext(tile(SCENE, 1), "older.png", Map.of(ImageOutput.VERSION_KEY, "0.4.0"));
