@@ -334,14 +334,25 @@ class OutputFilesCliTest {
         }
         Process p = new ProcessBuilder(args).redirectOutput(ProcessBuilder.Redirect.DISCARD)
                 .redirectError(ProcessBuilder.Redirect.DISCARD).start();
+        Path status = Path.of("/proc", Long.toString(p.pid()), "status");
+        Assumptions.assumeTrue(Files.isReadable(status), "no /proc here to see the signals a process ignores");
+        String ignored = Files.readAllLines(status).stream().filter(l -> l.startsWith("SigIgn:")).findFirst().orElse("");
+        Assumptions.assumeFalse(!ignored.isEmpty() && (Long.parseLong(ignored.substring(7).trim(), 16) & 2) != 0,
+                "SIGINT is ignored here (started in the background by a shell without job control)");
+        // the temporary file of the write, seen twice 0.1 s apart: not the one the check before the
+        // merge creates and removes at once
         boolean seen = false;
         while (p.isAlive() && !seen) {
-            seen = names().stream().anyMatch(n -> n.startsWith(".merged.png.raja-"));
+            if (names().stream().anyMatch(n -> n.startsWith(".merged.png.raja-"))) {
+                Thread.sleep(100);
+                seen = names().stream().anyMatch(n -> n.startsWith(".merged.png.raja-"));
+            }
             Thread.sleep(2);
         }
         Assumptions.assumeTrue(seen && p.isAlive(), "the merge ended before its write could be interrupted");
         new ProcessBuilder(kill.toString(), "-INT", Long.toString(p.pid())).start().waitFor();
         assertTrue(p.waitFor(60, TimeUnit.SECONDS));
+        assertEquals(130, p.exitValue(), "stopped by SIGINT");
         assertEquals(List.of("t0.png", "t1.png"), names(), "no temporary file, and no half image");
     }
 
