@@ -263,22 +263,39 @@ public final class Bvh {
     }
 
     /**
-     * For each item, how many other items have a box that meets its own (closed boxes:
-     * touching counts), found by querying the hierarchy with each box.
+     * For each item, whether another item's box meets its own (closed boxes: touching
+     * counts). Each item queries the hierarchy with its box and stops at the first other
+     * item it meets, so that the work is that of one descent per item plus the nodes whose
+     * boxes meet an isolated item's box: near-linear, where counting every overlap was
+     * quadratic for items that all overlap (50,000 solids sharing one form).
      *
-     * @return the counts, indexed by item
+     * @return the answers, indexed by item
      */
-    public int[] overlapCounts() {
+    public boolean[] overlapping() {
+        return overlapping(new long[1]);
+    }
+
+    /**
+     * {@link #overlapping()}, adding to {@code visits[0]} the number of nodes it visits (for
+     * tests of its cost).
+     *
+     * @param visits a counter
+     * @return the answers, indexed by item
+     */
+    boolean[] overlapping(long[] visits) {
         int n = items.length;
         double[] own = itemBoxes;
-        int[] result = new int[n];
+        boolean[] result = new boolean[n];
         int[] stack = new int[depth + 2];
+        long visited = 0;
         for (int i = 0; i < n; i++) {
             int sp = 0;
             stack[sp++] = 0;
             int o = 6 * i;
+            search:
             while (sp > 0) {
                 int e = stack[--sp];
+                visited++;
                 if (disjoint(box, 6 * e, own, o)) {
                     continue;
                 }
@@ -286,7 +303,8 @@ public final class Bvh {
                     for (int k = 0; k < count[e]; k++) {
                         int j = items[first[e] + k];
                         if (j != i && !disjoint(own, 6 * j, own, o)) {
-                            result[i]++;
+                            result[i] = true;
+                            break search;
                         }
                     }
                 } else {
@@ -295,6 +313,7 @@ public final class Bvh {
                 }
             }
         }
+        visits[0] += visited;
         return result;
     }
 

@@ -71,9 +71,9 @@ public final class MemberIndex {
         this.bvh = boxed.isEmpty() ? null : new Bvh(boxes.toArray(new Bounds[0]));
         this.isolated = new boolean[n];
         if (bvh != null) {
-            int[] overlaps = bvh.overlapCounts();
+            boolean[] overlapping = bvh.overlapping();
             for (int k = 0; k < bvhMember.length; k++) {
-                isolated[bvhMember[k]] = overlaps[k] == 0;
+                isolated[bvhMember[k]] = !overlapping[k];
             }
         }
     }

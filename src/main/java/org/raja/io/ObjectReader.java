@@ -7,6 +7,7 @@ import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Vector3D;
 import org.raja.solid.DirectedGraph;
+import org.raja.solid.InvalidPriorityException;
 
 /**
  * Typed access to the fields of one object of a scene file, for {@link ObjectType} readers.
@@ -235,26 +236,18 @@ public final class ObjectReader {
         if (!(v instanceof GraphNode)) {
             throw wrongType(field, "a priority graph [[ @a >> @b, ... ]]", v);
         }
-        List<DirectedGraph.Edge<U>> edges = new ArrayList<>();
-        for (Edge e : ((GraphNode) v).edges()) {
+        List<Edge> written = ((GraphNode) v).edges();
+        List<DirectedGraph.Edge<U>> edges = new ArrayList<>(written.size());
+        for (Edge e : written) {
             String what = "priority in field '" + field + "' of " + type.getName();
-            U major = context.resolve(e.major(), expected, what);
-            U minor = context.resolve(e.minor(), expected, what);
-            if (major == minor) {
-                throw new SceneException(e.position(), "priority of @" + e.major().label() + " over itself");
-            }
-            for (DirectedGraph.Edge<U> f : edges) {
-                if (f.getMajor() == minor && f.getMinor() == major) {
-                    throw new SceneException(e.position(), "opposite priorities @" + e.major().label() + " >> @"
-                            + e.minor().label() + " and @" + e.minor().label() + " >> @" + e.major().label());
-                }
-            }
-            edges.add(new DirectedGraph.Edge<>(major, minor));
+            edges.add(new DirectedGraph.Edge<>(context.resolve(e.major(), expected, what),
+                    context.resolve(e.minor(), expected, what)));
         }
         try {
             return new DirectedGraph<>(edges, context::name);
-        } catch (IllegalArgumentException ex) {
-            throw new SceneException(v.position(), ex.getMessage(), ex);
+        } catch (InvalidPriorityException ex) {
+            // The graph states the rule (no self-edge, no opposite edges); the file says where.
+            throw new SceneException(written.get(ex.getEdgeIndex()).position(), ex.getMessage(), ex);
         }
     }
 

@@ -2,11 +2,13 @@ package org.raja.solid;
 
 import java.util.ArrayList;
 import java.util.Collection;
+import java.util.Collections;
 import java.util.IdentityHashMap;
 import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Set;
 import java.util.function.Function;
 
 /**
@@ -50,26 +52,29 @@ public final class DirectedGraph<T> {
     }
 
     private final List<Edge<T>> edges;
-    private final Map<T, List<T>> successors = new IdentityHashMap<>();
+    // The minors of each major, as identity sets: hasEdge is a lookup, not a scan, so that
+    // building a graph of many edges from one node is linear in the edges.
+    private final Map<T, Set<T>> successors = new IdentityHashMap<>();
 
     /**
      * @param edges the edges
      * @param name how to name a node in error messages
-     * @throws IllegalArgumentException on a self-edge or opposite edges
+     * @throws InvalidPriorityException on a self-edge or opposite edges: the first edge, in
+     *         order, that is one or makes one
      */
     public DirectedGraph(List<Edge<T>> edges, Function<? super T, String> name) {
         this.edges = List.copyOf(edges);
-        for (Edge<T> e : this.edges) {
+        for (int i = 0; i < this.edges.size(); i++) {
+            Edge<T> e = this.edges.get(i);
             if (e.major == e.minor) {
-                throw new IllegalArgumentException("priority of " + name.apply(e.major) + " over itself");
+                throw new InvalidPriorityException(i, "priority of " + name.apply(e.major) + " over itself");
             }
             if (hasEdge(e.minor, e.major)) {
-                throw new IllegalArgumentException("opposite priorities " + name.apply(e.major) + " >> "
+                throw new InvalidPriorityException(i, "opposite priorities " + name.apply(e.major) + " >> "
                         + name.apply(e.minor) + " and " + name.apply(e.minor) + " >> " + name.apply(e.major));
             }
-            if (!hasEdge(e.major, e.minor)) {
-                successors.computeIfAbsent(e.major, k -> new ArrayList<>()).add(e.minor);
-            }
+            successors.computeIfAbsent(e.major, k -> Collections.newSetFromMap(new IdentityHashMap<>(2)))
+                    .add(e.minor);
         }
     }
 
@@ -100,16 +105,8 @@ public final class DirectedGraph<T> {
      * @return whether {@code major >> minor} is an edge
      */
     public boolean hasEdge(T major, T minor) {
-        List<T> s = successors.get(major);
-        if (s == null) {
-            return false;
-        }
-        for (T t : s) {
-            if (t == minor) {
-                return true;
-            }
-        }
-        return false;
+        Set<T> s = successors.get(major);
+        return s != null && s.contains(minor);
     }
 
     /**

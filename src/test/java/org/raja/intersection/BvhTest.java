@@ -175,6 +175,59 @@ class BvhTest {
         assertEquals(0, countAt(bvh, 5, 2, 3));
     }
 
+    /** Whether two closed boxes meet, by their coordinates. */
+    private static boolean meet(Bounds a, Bounds b) {
+        return a.getMinX() <= b.getMaxX() && b.getMinX() <= a.getMaxX() && a.getMinY() <= b.getMaxY()
+                && b.getMinY() <= a.getMaxY() && a.getMinZ() <= b.getMaxZ() && b.getMinZ() <= a.getMaxZ();
+    }
+
+    @Test
+    void overlappingTellsWhetherAnotherBoxMeetsEachBoxAsTheBruteForceDoes() {
+        Random rnd = new Random(16004);
+        int overlapping = 0;
+        int isolated = 0;
+        for (int trial = 0; trial < 200; trial++) {
+            int n = trial % 40 == 0 ? 0 : 1 + rnd.nextInt(trial % 3 == 0 ? 400 : 30);
+            Bounds[] boxes = randomBoxes(rnd, n);
+            if (trial % 5 == 0 && n > 1) {
+                boxes[n - 1] = boxes[0]; // an exact copy, as of a form shared by two solids
+            }
+            boolean[] got = new Bvh(boxes).overlapping();
+            assertEquals(n, got.length);
+            for (int i = 0; i < n; i++) {
+                boolean expected = false;
+                for (int j = 0; j < n && !expected; j++) {
+                    expected = j != i && meet(boxes[i], boxes[j]);
+                }
+                assertEquals(expected, got[i], "trial " + trial + ", box " + i + " " + boxes[i]);
+                if (expected) {
+                    overlapping++;
+                } else {
+                    isolated++;
+                }
+            }
+        }
+        assertTrue(overlapping > 1000 && isolated > 1000, overlapping + " overlapping, " + isolated + " isolated");
+    }
+
+    @Test
+    void overlappingOfBoxesThatAllCoincideVisitsFewNodesPerBox() {
+        // 50,000 solids sharing one form: every box meets every other. Counting every overlap
+        // visited ~n^2/4 nodes; stopping at the first overlap visits about one descent per box.
+        int n = 50_000;
+        Bounds[] boxes = new Bounds[n];
+        for (int i = 0; i < n; i++) {
+            boxes[i] = Bounds.ofBall(1, 2, 3, 0.5);
+        }
+        Bvh bvh = new Bvh(boxes);
+        long[] visits = new long[1];
+        boolean[] got = bvh.overlapping(visits);
+        for (boolean b : got) {
+            assertTrue(b);
+        }
+        assertTrue(visits[0] <= 64L * n, visits[0] + " node visits for " + n + " boxes");
+    }
+
     private static int countAt(Bvh bvh, double x, double y, double z) {
         int n = 0;
         for (int p = bvh.firstAt(x, y, z); p >= 0; p = bvh.nextAt(p, x, y, z)) {

@@ -780,6 +780,28 @@ class SceneReaderTest {
     }
 
     @Test
+    void manyPrioritiesFromOneSolidAreReadAndTheOppositeOneIsPointedAt() {
+        // Each edge is checked by a lookup, not against every edge before it (50,000 edges are
+        // timed by hand in docs/reliability.md): the graph is read whole, and an opposite edge at
+        // its end is reported where it is written.
+        int n = 5_000;
+        StringBuilder text = new StringBuilder("raja.shape.Aggregate { solids = [\n").append(solid("hub", sphere(1)));
+        StringBuilder edges = new StringBuilder();
+        for (int i = 0; i < n; i++) {
+            text.append(",\n").append(solid("s" + i, "raja.shape.Sphere { center = raja.Point3D { " + (3 * i + 10)
+                    + " ; 0 ; 0 } radius = 1 }"));
+            edges.append(i == 0 ? "" : ", ").append("@hub >> @s").append(i);
+        }
+        text.append("\n]\npriorities = [[ ").append(edges);
+        Aggregate a = assertInstanceOf(Aggregate.class, read(text + " ]] }", Object.class));
+        assertEquals(n, a.getPriorities().getEdges().size());
+        assertTrue(a.getPriorities().hasEdges(a.getSolids().get(0), a.getSolids().subList(1, n + 1)));
+        String opposite = text + ", @s" + (n - 1) + " >> @hub ]] }";
+        assertError(opposite, Object.class, at(opposite, "@s" + (n - 1) + " >> @hub"),
+                "opposite priorities @s" + (n - 1) + " >> @hub and @hub >> @s" + (n - 1));
+    }
+
+    @Test
     void priorityCycleIsAcceptedAsTheOriginalAcceptedIt() {
         String text = "raja.shape.Aggregate { solids = [\n" + solid("a", sphere(1)) + ",\n" + solid("b", sphere(2))
                 + ",\n" + solid("c", sphere(3)) + "\n]\npriorities = [[ @a >> @b, @b >> @c, @c >> @a ]] }";

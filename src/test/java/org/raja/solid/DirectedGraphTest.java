@@ -152,4 +152,33 @@ class DirectedGraphTest {
         edges.add(e(nodes.get(n - 1), nodes.get(0)));
         assertTrue(new DirectedGraph<>(edges, x -> "n").hasEdge(nodes.get(n - 1), nodes.get(0)), "a long cycle is accepted");
     }
+
+    @Test
+    void fiftyThousandEdgesFromOneNodeAreAllFoundAndTheFirstOppositeEdgeIsNamedByIndex() {
+        // The edges of one solid over 50,000 others: each edge's check is a lookup, not a
+        // scan of the edges from that solid (measured by hand in docs/reliability.md).
+        int n = 50_000;
+        Integer hub = Integer.valueOf(-1_000_000);
+        List<Integer> others = new ArrayList<>();
+        List<DirectedGraph.Edge<Integer>> edges = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            others.add(Integer.valueOf(i + 10_000_000));
+            edges.add(e(hub, others.get(i)));
+        }
+        DirectedGraph<Integer> g = new DirectedGraph<>(edges);
+        for (Integer o : others) {
+            assertTrue(g.hasEdge(hub, o));
+            assertFalse(g.hasEdge(o, hub));
+        }
+        assertTrue(g.hasEdges(hub, others));
+        assertFalse(g.hasEdge(hub, Integer.valueOf(10_000_000)), "identity, not equality");
+        edges.add(e(others.get(n / 2), others.get(7)));
+        edges.add(e(others.get(n - 1), hub));
+        edges.add(e(others.get(3), others.get(3)));
+        InvalidPriorityException x = assertThrows(InvalidPriorityException.class,
+                () -> new DirectedGraph<>(edges, v -> "#" + v));
+        assertEquals(n + 1, x.getEdgeIndex(), x.getMessage());
+        assertEquals("opposite priorities #" + (n - 1 + 10_000_000) + " >> #-1000000 and #-1000000 >> #"
+                + (n - 1 + 10_000_000), x.getMessage());
+    }
 }
