@@ -15,6 +15,15 @@ import org.raja.shape.Bounds;
  * containment, as the package documentation states.
  */
 public abstract class BasicForm implements Form, Surface, FormSet {
+    /**
+     * The checking mode of forms, for the authors of their own: with the system property
+     * {@code raja.checkForms=true} (read once, when this class loads), every crossing a form
+     * gives the tracer is checked, and a {@link FormContractException} naming the form's class
+     * is thrown when its {@link #roots} are not in ascending order, hold NaN or are more than
+     * {@link #maxRoots()}, or its {@link #normal} there is not of unit length. Off by default,
+     * it costs nothing: the branch on this constant is compiled away.
+     */
+    static final boolean CHECK_FORMS = Boolean.getBoolean("raja.checkForms");
 
     /** Constructor for subclasses. */
     protected BasicForm() {
@@ -114,6 +123,9 @@ public abstract class BasicForm implements Form, Surface, FormSet {
             Point3D o = ray.getOrigin();
             Vector3D d = ray.getDirection();
             n = roots(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(), out);
+        }
+        if (CHECK_FORMS) {
+            FormCheck.check(this, ray, n, out, tMax);
         }
         int k = 0;
         for (int i = 0; i < n; i++) {
