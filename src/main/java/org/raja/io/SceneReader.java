@@ -10,6 +10,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Objects;
 import java.util.concurrent.atomic.AtomicReference;
+import org.raja.form.ShapeDepth;
 import org.raja.scene.Scene;
 
 /**
@@ -25,6 +26,8 @@ import org.raja.scene.Scene;
 public final class SceneReader {
     /** The stack size of the thread that binds a parsed file (deeply nested files recurse). */
     private static final long BINDING_STACK = 512L << 20;
+    /** The deepest nesting of objects, through labels, that binding follows: the graph's limit and a margin. */
+    static final int MAX_BINDING_NESTING = ShapeDepth.MAX + 64;
 
     private final SceneRegistry registry;
     private final SceneParser.Options options;
@@ -470,6 +473,11 @@ public final class SceneReader {
                         + (s != null ? " (did you mean " + s + "?)" : ""));
             }
             checkShape(node, type);
+            if (binding.size() >= MAX_BINDING_NESTING) {
+                // Labels let objects nest beyond the parser's limit; binding recurses along them.
+                throw new SceneException(node.position(), "objects nested more than " + MAX_BINDING_NESTING
+                        + " deep through labels (a scene graph may be " + ShapeDepth.MAX + " deep)");
+            }
             binding.put(node, Boolean.TRUE);
             Object value = type.read(new ObjectReader(node, type, this));
             binding.remove(node);

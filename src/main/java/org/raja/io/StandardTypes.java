@@ -66,7 +66,7 @@ final class StandardTypes {
                                 r.list("lights", LightSource.class, List.of()),
                                 r.object("backgroundLight", RGB.class, RGB.BLACK),
                                 r.object("ambiantLight", RGB.class, RGB.BLACK),
-                                ambientVolume(r))))
+                                r.object("ambiantVolume", Volume.class, IsotropicVolume.VACUUM))))
                         .writer((x, w) -> w.object("solid", x.getSolid()).list("lights", x.getLights())
                                 .object("backgroundLight", x.getBackgroundLight())
                                 .object("ambiantLight", x.getAmbiantLight())
@@ -111,14 +111,7 @@ final class StandardTypes {
                                         + MAX_CSG_LEAVES);
                             }
                             Volume volume = r.object("volume", Volume.class, IsotropicVolume.VACUUM);
-                            if (volume instanceof IsotropicVolume && ((IsotropicVolume) volume).getIndex() <= 0
-                                    && Transparency.mayTransmit(form)) {
-                                throw new SceneException(r.position("volume"), "refractive index must be positive "
-                                        + "for a solid that transmits light, was "
-                                        + ((IsotropicVolume) volume).getIndex()
-                                        + " (the original's opaque solids may keep 0)");
-                            }
-                            return new BasicSolid(form, volume, r.label());
+                            return r.build(() -> new BasicSolid(form, volume, r.label()));
                         })
                         .writer((s, w) -> w.object("texturedForm", s.getTexturedForm()).object("volume", s.getVolume()))
                         .build(),
@@ -157,7 +150,7 @@ final class StandardTypes {
                         .build(),
                 ObjectType.builder("raja.shape.Complement", Complement.class)
                         .fields("texturedForm")
-                        .reader(r -> new Complement(r.object("texturedForm", TexturedForm.class)))
+                        .reader(r -> r.build(() -> new Complement(r.object("texturedForm", TexturedForm.class))))
                         .writer((c, w) -> w.object("texturedForm", c.getTexturedForm()))
                         .build(),
                 ObjectType.builder("raja.shape.Sphere", Sphere.class)
@@ -313,15 +306,6 @@ final class StandardTypes {
                     + " basic forms (each use of a shared part counts), more than the limit of " + MAX_WORLD_LEAVES);
         }
         return s;
-    }
-
-    private static Volume ambientVolume(ObjectReader r) {
-        Volume v = r.object("ambiantVolume", Volume.class, IsotropicVolume.VACUUM);
-        if (v instanceof IsotropicVolume && ((IsotropicVolume) v).getIndex() <= 0) {
-            throw new SceneException(r.position("ambiantVolume"), "ambiantVolume must have a positive refractive "
-                    + "index, was " + ((IsotropicVolume) v).getIndex());
-        }
-        return v;
     }
 
     private static LocalTexture localTexture(ObjectReader r) {

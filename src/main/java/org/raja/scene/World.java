@@ -27,7 +27,8 @@ public final class World {
      * @param backgroundLight the colour of rays that meet nothing
      * @param ambiantLight the ambient light
      * @param ambiantVolume the volume around every solid
-     * @throws IllegalArgumentException on an invalid colour
+     * @throws IllegalArgumentException on an invalid colour, or an ambient volume that carries
+     *         no light ({@link Volume#mayCarryLight}: an isotropic volume of index 0 or less)
      */
     public World(Solid solid, List<? extends LightSource> lights, RGB backgroundLight, RGB ambiantLight,
             Volume ambiantVolume) {
@@ -36,6 +37,10 @@ public final class World {
         this.backgroundLight = checked(backgroundLight, "backgroundLight");
         this.ambiantLight = checked(ambiantLight, "ambiantLight");
         this.ambiantVolume = Objects.requireNonNull(ambiantVolume, "ambiantVolume");
+        if (!Volume.mayCarryLight(ambiantVolume)) {
+            throw new IllegalArgumentException("ambiantVolume must have a positive refractive index, was "
+                    + ((IsotropicVolume) ambiantVolume).getIndex());
+        }
     }
 
     /**

@@ -8,6 +8,7 @@ import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
 import org.raja.form.FormSet;
+import org.raja.form.ShapeDepth;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.intersection.MemberIndex;
@@ -25,13 +26,14 @@ public final class Aggregate implements Solid {
     private final String label;
     private final MemberIndex index;
     private final long leaves;
+    private final int depth;
 
     /**
      * @param solids the members, each at most once
      * @param priorities edges between members
      * @param label the label of the scene file, or null
-     * @throws IllegalArgumentException when a member appears twice or an edge names a solid
-     *         that is not a member
+     * @throws IllegalArgumentException when a member appears twice, an edge names a solid
+     *         that is not a member, or the graph would be deeper than {@link ShapeDepth#MAX}
      */
     public Aggregate(List<? extends Solid> solids, DirectedGraph<Solid> priorities, String label) {
         this.solids = solids.toArray(new Solid[0]);
@@ -59,12 +61,15 @@ public final class Aggregate implements Solid {
         }
         Bounds[] bounds = new Bounds[n];
         long l = 0;
+        int deepest = 0;
         for (int i = 0; i < n; i++) {
             bounds[i] = this.solids[i].bounds();
             long k = this.solids[i].leafCount();
             l = l > Long.MAX_VALUE - k ? Long.MAX_VALUE : l + k;
+            deepest = Math.max(deepest, this.solids[i].depth());
         }
         this.leaves = l;
+        this.depth = ShapeDepth.above(deepest, "Aggregate");
         this.index = new MemberIndex(bounds);
     }
 
@@ -102,6 +107,11 @@ public final class Aggregate implements Solid {
     private String describe(int i) {
         String l = solids[i].getLabel();
         return l != null ? "@" + l : "solid #" + (i + 1) + " (" + solids[i].getClass().getSimpleName() + ")";
+    }
+
+    @Override
+    public int depth() {
+        return depth;
     }
 
     @Override

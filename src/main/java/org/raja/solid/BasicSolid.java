@@ -4,6 +4,7 @@ import java.util.Objects;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.form.FormSet;
+import org.raja.form.ShapeDepth;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
@@ -19,21 +20,31 @@ public final class BasicSolid implements Solid {
     private final TexturedForm texturedForm;
     private final Volume volume;
     private final String label;
+    private final int depth;
 
     /**
      * @param texturedForm the shape
      * @param volume the matter inside
      * @param label the label of the scene file, or null
+     * @throws IllegalArgumentException when the shape may let light through and the volume
+     *         carries none ({@link Volume#mayCarryLight}: an isotropic volume of index 0 or
+     *         less), or when the graph would be deeper than {@link ShapeDepth#MAX}
      */
     public BasicSolid(TexturedForm texturedForm, Volume volume, String label) {
         this.texturedForm = Objects.requireNonNull(texturedForm, "texturedForm");
         this.volume = Objects.requireNonNull(volume, "volume");
+        if (!Volume.mayCarryLight(volume) && Transparency.mayTransmit(texturedForm)) {
+            throw new IllegalArgumentException("volume " + volume + ": the refractive index must be positive for a"
+                    + " solid that transmits light (the original's opaque solids may keep 0)");
+        }
         this.label = label;
+        this.depth = ShapeDepth.above(texturedForm.depth(), "BasicSolid");
     }
 
     /**
      * @param texturedForm the shape
      * @param volume the matter inside
+     * @throws IllegalArgumentException as {@link #BasicSolid(TexturedForm, Volume, String)}
      */
     public BasicSolid(TexturedForm texturedForm, Volume volume) {
         this(texturedForm, volume, null);
@@ -52,6 +63,11 @@ public final class BasicSolid implements Solid {
     /** @return the matter inside */
     public Volume getVolume() {
         return volume;
+    }
+
+    @Override
+    public int depth() {
+        return depth;
     }
 
     @Override

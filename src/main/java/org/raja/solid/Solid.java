@@ -3,6 +3,7 @@ package org.raja.solid;
 import org.raja.LightRay;
 import org.raja.Ray;
 import org.raja.form.FormAwareShape;
+import org.raja.form.ShapeDepth;
 import org.raja.geometry.SolidLocalGeometry;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
@@ -36,6 +37,17 @@ public interface Solid extends FormAwareShape, Volume {
      *         part counted, saturating at {@link Long#MAX_VALUE}
      */
     default long leafCount() {
+        return 1;
+    }
+
+    /**
+     * The depth of the solid in the scene graph (see {@link ShapeDepth}): one more than its
+     * shape's or its deepest member's. An implementation that holds other shapes overrides
+     * this with {@link ShapeDepth#above}, computed once when built.
+     *
+     * @return the depth, at most {@link ShapeDepth#MAX}
+     */
+    default int depth() {
         return 1;
     }
 

@@ -3,6 +3,7 @@ package org.raja.texturedform;
 import java.util.Objects;
 import org.raja.Ray;
 import org.raja.form.FormSet;
+import org.raja.form.ShapeDepth;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
@@ -14,10 +15,15 @@ import org.raja.shape.Bounds;
  */
 public final class Complement implements TexturedForm {
     private final TexturedForm texturedForm;
+    private final int depth;
 
-    /** @param texturedForm the form whose outside this is */
+    /**
+     * @param texturedForm the form whose outside this is
+     * @throws IllegalArgumentException when the graph would be deeper than {@link ShapeDepth#MAX}
+     */
     public Complement(TexturedForm texturedForm) {
         this.texturedForm = Objects.requireNonNull(texturedForm, "texturedForm");
+        this.depth = ShapeDepth.above(texturedForm.depth(), "Complement");
     }
 
     /** @return the form whose outside this is */
@@ -29,6 +35,11 @@ public final class Complement implements TexturedForm {
     @Override
     public Bounds bounds() {
         return Bounds.INFINITE;
+    }
+
+    @Override
+    public int depth() {
+        return depth;
     }
 
     @Override

@@ -5,6 +5,7 @@ import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.FormSet;
+import org.raja.form.ShapeDepth;
 import org.raja.intersection.CoincidentForms;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
@@ -22,12 +23,14 @@ public abstract class CompositeForm implements TexturedForm {
     static final int INDEX_THRESHOLD = 8;
     private MemberIndex index;
     private final long leaves;
+    private final int depth;
     private Bounds bounds;
 
     /**
      * @param members the members, possibly none
-     * @throws IllegalArgumentException when the list is null or holds null, or when a member
-     *         is built on a form that is not a basic form (see {@link BasicTexturedForm})
+     * @throws IllegalArgumentException when the list is null or holds null, when a member
+     *         is built on a form that is not a basic form (see {@link BasicTexturedForm}), or
+     *         when the graph would be deeper than {@link ShapeDepth#MAX}
      */
     protected CompositeForm(List<? extends TexturedForm> members) {
         if (members == null) {
@@ -35,6 +38,7 @@ public abstract class CompositeForm implements TexturedForm {
         }
         this.members = members.toArray(new TexturedForm[0]);
         long l = 0;
+        int deepest = 0;
         for (TexturedForm m : this.members) {
             if (m == null) {
                 throw new IllegalArgumentException(getClass().getSimpleName() + " members must not be null");
@@ -47,8 +51,10 @@ public abstract class CompositeForm implements TexturedForm {
             }
             long k = m.leafCount();
             l = l > Long.MAX_VALUE - k ? Long.MAX_VALUE : l + k;
+            deepest = Math.max(deepest, m.depth());
         }
         this.leaves = l;
+        this.depth = ShapeDepth.above(deepest, getClass().getSimpleName());
     }
 
     /**
@@ -83,6 +89,11 @@ public abstract class CompositeForm implements TexturedForm {
     @Override
     public final long leafCount() {
         return leaves;
+    }
+
+    @Override
+    public final int depth() {
+        return depth;
     }
 
     /** @return the members' bounds combined by the set operation, computed once */

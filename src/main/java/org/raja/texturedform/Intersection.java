@@ -15,6 +15,7 @@ public final class Intersection extends CompositeForm {
     /** @param texturedForms the members; none makes all of space */
     public Intersection(List<? extends TexturedForm> texturedForms) {
         super(texturedForms);
+        bounds(); // now, from the members' own: asked later, it would recurse down a deep chain
     }
 
     @Override

@@ -4,6 +4,7 @@ import org.raja.LightRay;
 import org.raja.Ray;
 import org.raja.form.FormAwareShape;
 import org.raja.form.FormSet;
+import org.raja.form.ShapeDepth;
 import org.raja.geometry.TexturedLocalGeometry;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
@@ -37,6 +38,17 @@ public interface TexturedForm extends FormAwareShape {
      * @return the number of leaves
      */
     default long leafCount() {
+        return 1;
+    }
+
+    /**
+     * The depth of the shape in the scene graph (see {@link ShapeDepth}): 1 for a leaf, one
+     * more than its deepest member for a shape made of others. An implementation that holds
+     * other shapes overrides this with {@link ShapeDepth#above}, computed once when built.
+     *
+     * @return the depth, at most {@link ShapeDepth#MAX}
+     */
+    default int depth() {
         return 1;
     }
 

@@ -15,6 +15,7 @@ public final class Union extends CompositeForm {
     /** @param texturedForms the members; none makes the empty set */
     public Union(List<? extends TexturedForm> texturedForms) {
         super(texturedForms);
+        bounds(); // now, from the members' own: asked later, it would recurse down a deep chain
         if (size() >= INDEX_THRESHOLD) {
             buildIndex();
         }

@@ -17,6 +17,7 @@ import java.util.function.IntFunction;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.form.ShapeDepth;
 import org.raja.golden.Conformance;
 import org.raja.io.SceneException;
 import org.raja.io.SceneReader;
@@ -133,17 +134,66 @@ class HostileInputTest {
         assertFalse(r.failed(), r::describe);
     }
 
-    @Test
-    void aLabelChainOfAHundredThousandComplementsBypassesTheNestingLimitAndStillWorks() {
-        // Complement (@c0) { texturedForm = @c1 }, ..., defined flat in the ignored textureIn of the floor:
-        // a CSG tree 100,000 deep from a file nested 8 deep.
-        int n = 100_000;
+    /**
+     * {@code C (@c0) { field = @c1 }, C (@c1) { ... }, ..., last}: a chain of {@code n} objects
+     * through labels, defined flat, the first referring to one defined after it (so that binding
+     * follows the chain down), as a list for the ignored {@code textureIn} of the floor.
+     */
+    static String labelChain(int n, String open, String close, String last) {
         StringBuilder h = new StringBuilder("[ ");
         for (int i = 0; i < n; i++) {
-            h.append("raja.shape.Complement (@c").append(i).append(") { texturedForm = @c").append(i + 1).append(" }, ");
+            h.append(open.replace("#", "c" + i)).append("@c").append(i + 1).append(close).append(", ");
         }
-        h.append(sphere("c" + n)).append(" ]");
-        survives("a chain of 100,000 Complements through labels", scene("@c0", h.toString()));
+        return h.append(last).append(" ]").toString();
+    }
+
+    static String complementChain(int n) {
+        return labelChain(n, "raja.shape.Complement (@#) { texturedForm = ", " }", sphere("c" + n));
+    }
+
+    @Test
+    void aLabelChainAtTheDepthLimitLoadsAndRenders() {
+        // Complement (@c0) { texturedForm = @c1 }, ...: a CSG tree as deep as the limit (an even
+        // chain of Complements, a one-member union of the sphere, the solid and the aggregate)
+        // from a file nested 8 deep.
+        int n = ShapeDepth.MAX - 4;
+        Oracle.Result r = survives("a chain of " + n + " Complements through labels, at the depth limit",
+                scene("@c0", labelChain(n, "raja.shape.Complement (@#) { texturedForm = ", " }",
+                        "raja.shape.Union (@c" + n + ") { texturedForms = [ " + sphere(null) + " ] }")));
+        assertEquals(Oracle.Verdict.RENDERED, r.verdict(), r::describe);
+    }
+
+    @Test
+    void aLabelChainOneLevelBeyondTheDepthLimitIsRefusedAtTheObjectThatExceedsIt() {
+        String text = scene("@c0", complementChain(ShapeDepth.MAX));
+        Oracle.Result r = survives("a chain of " + ShapeDepth.MAX + " Complements through labels", text);
+        assertSceneError(r, "invalid raja.shape.Complement: Complement would nest " + (ShapeDepth.MAX + 1)
+                + " levels of textured forms and solids, more than the limit of " + ShapeDepth.MAX);
+        SceneException e = (SceneException) r.error();
+        assertEquals(1, e.getLine());
+        assertEquals(text.indexOf("raja.shape.Complement (@c0)") + 1, e.getColumn());
+    }
+
+    @Test
+    void longLabelChainsAreRefusedWhereBindingStopsFollowingThem() {
+        // The issue's crashes: a chain binding follows down (it refers to labels defined later)
+        // is refused where the nesting of objects passes the graph's limit and a margin, before
+        // anything deep is built; the render threads never see it.
+        String complements = scene("@c0", complementChain(100_000));
+        Oracle.Result c = survives("a chain of 100,000 Complements through labels", complements);
+        assertSceneError(c, "objects nested more than " + (ShapeDepth.MAX + 64) + " deep through labels");
+        int at = ((SceneException) c.error()).getColumn() - 1;
+        assertTrue(complements.startsWith("raja.shape.Complement (@c" + (ShapeDepth.MAX + 64 - 4) + ")", at),
+                () -> complements.substring(at, at + 40));
+        String unions = scene("@c0", labelChain(400_000, "raja.shape.Union (@#) { texturedForms = [ ", " ] }",
+                sphere("c400000")));
+        assertSceneError(survives("a chain of 400,000 one-member Unions through labels", unions),
+                "deep through labels");
+        String aggregates = scene("SOLID", labelChain(300_000, "raja.shape.Aggregate (@#) { priorities = [[ ]] "
+                + "solids = [ ", " ] }", "raja.shape.BasicSolid (@c300000) { texturedForm = " + sphere(null) + " }"))
+                .replace("raja.shape.BasicSolid { texturedForm = SOLID }", "@c0");
+        assertSceneError(survives("a chain of 300,000 one-member Aggregates through labels", aggregates),
+                "deep through labels");
     }
 
     @Test

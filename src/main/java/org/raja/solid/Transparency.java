@@ -1,7 +1,10 @@
-package org.raja.io;
+package org.raja.solid;
 
 import java.util.ArrayDeque;
+import java.util.Collections;
 import java.util.Deque;
+import java.util.IdentityHashMap;
+import java.util.Set;
 import org.raja.texture.DamierTexture;
 import org.raja.texture.PlainTexture;
 import org.raja.texture.Texture;
@@ -16,14 +19,21 @@ final class Transparency {
     }
 
     /**
+     * Walks the form's graph, each shared part once (a graph of shared parts is walked in the
+     * number of its objects, not of its uses).
+     *
      * @param form a textured form
      * @return false only when every leaf's textures are known to have no global transmission
      */
     static boolean mayTransmit(TexturedForm form) {
+        Set<TexturedForm> seen = Collections.newSetFromMap(new IdentityHashMap<>());
         Deque<TexturedForm> todo = new ArrayDeque<>();
         todo.push(form);
         while (!todo.isEmpty()) {
             TexturedForm f = todo.pop();
+            if (!seen.add(f)) {
+                continue;
+            }
             if (f instanceof BasicTexturedForm) {
                 BasicTexturedForm b = (BasicTexturedForm) f;
                 if (mayTransmit(b.getTextureIn()) || mayTransmit(b.getTextureOut())) {
