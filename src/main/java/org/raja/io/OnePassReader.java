@@ -154,31 +154,53 @@ final class OnePassReader {
     }
 
     private void skipBlanks() {
-        while (has(0)) {
-            int c = buf[pos];
-            if (c == ' ' || c == '\t' || c == '\f') {
-                pos++;
-            } else if (c == '\n') {
-                pos++;
-                newLine();
-            } else if (c == '\r') {
-                pos++;
-                if (has(0) && buf[pos] == '\n') {
-                    pos++;
-                }
-                newLine();
-            } else if (c == '/' && peek(1) == '/') {
-                pos += 2;
-                while (has(0) && buf[pos] != '\n' && buf[pos] != '\r') {
-                    if (buf[pos] < 0) {
-                        throw BAIL; // non-ASCII in a comment: the general reader checks its UTF-8
-                    }
-                    pos++;
-                }
-            } else {
+        while (true) {
+            // the common case inline: a run of spaces, then a token, within the window
+            byte[] b = buf;
+            int p = pos;
+            int end = limit;
+            while (p < end && b[p] == ' ') {
+                p++;
+            }
+            pos = p;
+            if (p < end && b[p] > ' ' && b[p] != '/') {
+                return;
+            }
+            if (!skipOneBlank()) {
                 return;
             }
         }
+    }
+
+    /** Skips one blank other than a space run, or a comment; false at anything else or the end. */
+    private boolean skipOneBlank() {
+        if (!has(0)) {
+            return false;
+        }
+        int c = buf[pos];
+        if (c == ' ' || c == '\t' || c == '\f') {
+            pos++;
+        } else if (c == '\n') {
+            pos++;
+            newLine();
+        } else if (c == '\r') {
+            pos++;
+            if (has(0) && buf[pos] == '\n') {
+                pos++;
+            }
+            newLine();
+        } else if (c == '/' && peek(1) == '/') {
+            pos += 2;
+            while (has(0) && buf[pos] != '\n' && buf[pos] != '\r') {
+                if (buf[pos] < 0) {
+                    throw BAIL; // non-ASCII in a comment: the general reader checks its UTF-8
+                }
+                pos++;
+            }
+        } else {
+            return false;
+        }
+        return true;
     }
 
     private void newLine() {
@@ -224,9 +246,19 @@ final class OnePassReader {
     /** Reads letters, digits, {@code _} and {@code .} from {@code pos + from}; returns their count. */
     private int word(int from) {
         int k = from;
-        while (has(k) && Syntax.isWordChar(buf[pos + k])) {
-            k++;
-            if (k - from > options.maxNameLength()) {
+        int max = from + options.maxNameLength();
+        while (true) {
+            int p = pos + k;
+            if (p >= limit) {
+                if (!has(k)) {
+                    break; // the window was refilled, or the file ended: pos + k is read again
+                }
+                continue;
+            }
+            if (!Syntax.isWordChar(buf[p])) {
+                break;
+            }
+            if (++k > max) {
                 throw BAIL;
             }
         }
