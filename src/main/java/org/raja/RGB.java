@@ -27,6 +27,19 @@ public final class RGB {
     /** White (1, 1, 1), under the original's name ({@link #WHITE}). */
     public static final RGB white = WHITE;
 
+    /**
+     * The largest component of a colour a scene holds: a light, the ambient or background
+     * light, a texture's coefficients. A pixel is 1 at full white, so this leaves a million
+     * times that for lights of high dynamic range and scales, while every product the tracer
+     * forms from such colours stays far inside the range of a float: one hit's local light,
+     * {@code (ambient + Σ lights) × (kd + krl)}, is at most about {@code 2^31 × 2e12} for as
+     * many lights as a list can hold, and a pixel of a scene whose textures return no more
+     * light than they receive ({@code krg + ktg <= 1}) at most a thousand times that at the
+     * deepest depth, below {@code 1e25}. docs/reliability.md ("Limits") gives the argument,
+     * and what the renderer does for textures that amplify light.
+     */
+    public static final double MAX_COMPONENT = 1e6;
+
     private final double r;
     private final double g;
     private final double b;
@@ -124,11 +137,28 @@ public final class RGB {
         return r == 0 && g == 0 && b == 0;
     }
 
-    /** @return true when every component is finite and non-negative */
+    /**
+     * @return true when this is a colour a scene may hold: every component finite,
+     *         non-negative and at most {@link #MAX_COMPONENT}
+     */
     public boolean isValid() {
-        return r >= 0 && g >= 0 && b >= 0
-                && r < Double.POSITIVE_INFINITY && g < Double.POSITIVE_INFINITY
-                && b < Double.POSITIVE_INFINITY;
+        return r >= 0 && g >= 0 && b >= 0 && r <= MAX_COMPONENT && g <= MAX_COMPONENT && b <= MAX_COMPONENT;
+    }
+
+    /**
+     * The check of every colour a scene holds (lights, textures, the world's colours).
+     *
+     * @param c a colour
+     * @param name how the message names it
+     * @return {@code c}
+     * @throws IllegalArgumentException when {@code c} is null or not {@linkplain #isValid() valid}
+     */
+    public static RGB requireValid(RGB c, String name) {
+        if (c == null || !c.isValid()) {
+            throw new IllegalArgumentException(name + " must have finite, non-negative components of at most "
+                    + "1e6 (RGB.MAX_COMPONENT), was " + c);
+        }
+        return c;
     }
 
     /**

@@ -264,8 +264,9 @@ final class StandardTypes {
                             double[] n = r.numbers();
                             RGB c = new RGB(n[0], n[1], n[2]);
                             if (!c.isValid()) {
-                                throw new SceneException(r.position(), "raja.RGB components must be finite and "
-                                        + "non-negative, found " + n[0] + " ; " + n[1] + " ; " + n[2]);
+                                throw new SceneException(r.position(), "raja.RGB components must be finite, "
+                                        + "non-negative and at most 1e6 (RGB.MAX_COMPONENT), found " + n[0] + " ; "
+                                        + n[1] + " ; " + n[2]);
                             }
                             return c;
                         })

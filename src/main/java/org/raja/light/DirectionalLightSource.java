@@ -22,9 +22,7 @@ public final class DirectionalLightSource implements LightSource {
         if (direction == null || !direction.isFinite() || direction.norm() == 0) {
             throw new IllegalArgumentException("direction must be a finite, non-zero vector, was " + direction);
         }
-        if (light == null || !light.isValid()) {
-            throw new IllegalArgumentException("light must be a finite, non-negative colour, was " + light);
-        }
+        RGB.requireValid(light, "light");
         this.direction = direction.normalize();
         this.given = direction;
         this.towards = this.direction.negate();

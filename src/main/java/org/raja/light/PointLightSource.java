@@ -21,9 +21,7 @@ public final class PointLightSource implements LightSource {
         if (origin == null || !origin.isFinite()) {
             throw new IllegalArgumentException("origin must be a finite point, was " + origin);
         }
-        if (light == null || !light.isValid()) {
-            throw new IllegalArgumentException("light must be a finite, non-negative colour, was " + light);
-        }
+        RGB.requireValid(light, "light");
         this.origin = origin;
         this.light = light;
     }

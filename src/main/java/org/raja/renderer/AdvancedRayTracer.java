@@ -29,6 +29,11 @@ import org.raja.volume.Volume;
  * {@code R = ½ sin²(θi−θt)/sin²(θi+θt) · (1 + cos²(θi+θt)/cos²(θi−θt))}; at exactly normal
  * incidence its limit {@code ((nI − nT)/(nI + nT))²} is used. No NaN reaches a pixel.
  *
+ * <p>No NaN comes from the colours: they are bounded ({@link RGB#MAX_COMPONENT}) and a
+ * ray's weight is kept finite, so that a colour is finite for every scene whose textures do
+ * not amplify light, and at worst infinite, never NaN, for one that does (the float raster
+ * saturates it; see docs/reliability.md, "Limits").
+ *
  * <p>Where no solid defines the index of a side of a hit, it is the world's ambient
  * volume's index at the hit point, as the original's
  * {@code World.getAmbiantRefractiveIndex(point)} gave it.
@@ -218,9 +223,9 @@ public final class AdvancedRayTracer {
                 tr *= 1 - r;
                 tg *= 1 - r;
                 tb *= 1 - r;
-                double cr = wr * tr;
-                double cg = wg * tg;
-                double cb = wb * tb;
+                double cr = finite(wr * tr);
+                double cg = finite(wg * tg);
+                double cb = finite(wb * tb);
                 if (!belowCut(cr, cg, cb)) {
                     double a = (inside ? cosT : -cosT) - k * s;
                     Vector3D t = dir.scale(k).add(a, n);
@@ -231,13 +236,25 @@ public final class AdvancedRayTracer {
                 }
             }
         }
-        double cr = wr * rr;
-        double cg = wg * rg;
-        double cb = wb * rb;
+        double cr = finite(wr * rr);
+        double cg = finite(wg * rg);
+        double cb = finite(wb * rb);
         if (!belowCut(cr, cg, cb)) {
             ctx.getStatistics().countReflected();
             trace(g.spawnRay(m), depth - 1, cr, cg, cb, ctx, acc);
         }
+    }
+
+    /**
+     * A ray's weight, at most {@link Double#MAX_VALUE}. Weights are products of coefficients
+     * of at most {@link RGB#MAX_COMPONENT}, so textures that return more light than they
+     * receive ({@code krg + ktg > 1}) make them grow geometrically with depth; an infinite
+     * weight times a zero coefficient would be NaN. Kept finite, a weight makes at worst an
+     * infinite sum, which the raster stores as the largest float. Below the bound (every
+     * weight of every scene whose textures do not amplify light) this is the identity.
+     */
+    private static double finite(double w) {
+        return w < Double.MAX_VALUE ? w : Double.MAX_VALUE;
     }
 
     /**

@@ -188,11 +188,20 @@ public final class Renderer {
         float[] f = raster.getRgb();
         float[] al = raster.getAlpha();
         return (p, c, a) -> {
-            f[3 * p] = (float) c[0];
-            f[3 * p + 1] = (float) c[1];
-            f[3 * p + 2] = (float) c[2];
+            f[3 * p] = toFloat(c[0]);
+            f[3 * p + 1] = toFloat(c[1]);
+            f[3 * p + 2] = toFloat(c[2]);
             al[p] = a;
         };
+    }
+
+    /**
+     * A colour channel as a float of the raster: saturated at the largest float, which only a
+     * scene whose textures amplify light over many bounces can exceed (the float raster and
+     * the PFM never hold an infinity; docs/reliability.md, "Limits").
+     */
+    static float toFloat(double v) {
+        return (float) Math.min(v, Float.MAX_VALUE);
     }
 
     /** Bytes per pixel of a raster render: 3 colour floats and an alpha float, and an 8-bit image. */

@@ -34,8 +34,8 @@ public final class World {
             Volume ambiantVolume) {
         this.solid = Objects.requireNonNull(solid, "solid");
         this.lights = List.copyOf(lights);
-        this.backgroundLight = checked(backgroundLight, "backgroundLight");
-        this.ambiantLight = checked(ambiantLight, "ambiantLight");
+        this.backgroundLight = RGB.requireValid(backgroundLight, "backgroundLight");
+        this.ambiantLight = RGB.requireValid(ambiantLight, "ambiantLight");
         this.ambiantVolume = Objects.requireNonNull(ambiantVolume, "ambiantVolume");
         if (!Volume.mayCarryLight(ambiantVolume)) {
             throw new IllegalArgumentException("ambiantVolume must have a positive refractive index, was "
@@ -63,13 +63,6 @@ public final class World {
      */
     public World(Solid solid) {
         this(solid, List.of());
-    }
-
-    private static RGB checked(RGB c, String name) {
-        if (c == null || !c.isValid()) {
-            throw new IllegalArgumentException(name + " must be finite and non-negative, was " + c);
-        }
-        return c;
     }
 
     /** @return the top solid */

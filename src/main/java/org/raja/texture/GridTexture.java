@@ -31,10 +31,10 @@ abstract class GridTexture implements Texture {
         if (!Double.isFinite(x) || !Double.isFinite(y)) {
             throw new IllegalArgumentException("x and y must be finite, were " + x + ", " + y);
         }
-        this.kdUn = kdUn;
-        this.kdDeux = kdDeux;
-        this.kr = kr;
-        this.kt = kt;
+        this.kdUn = LocalTexture.check(kdUn, "kdUn");
+        this.kdDeux = LocalTexture.check(kdDeux, "kdDeux");
+        this.kr = LocalTexture.check(kr, "kr");
+        this.kt = LocalTexture.check(kt, "kt");
         this.ns = ns;
         this.nt = nt;
         this.step = step;

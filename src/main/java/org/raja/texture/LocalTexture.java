@@ -27,8 +27,9 @@ public final class LocalTexture {
      * @param ktg global transmission
      * @param ns highlight exponent, non-negative
      * @param nt transmission exponent, non-negative
-     * @throws IllegalArgumentException when a colour has a negative or non-finite
-     *         component or an exponent is negative
+     * @throws IllegalArgumentException when a colour is not {@linkplain RGB#isValid() valid}
+     *         (a component negative, not finite or above {@link RGB#MAX_COMPONENT}) or an
+     *         exponent is negative
      */
     public LocalTexture(RGB kd, RGB krl, RGB krg, RGB ktl, RGB ktg, int ns, int nt) {
         this.kd = check(kd, "kd");
@@ -57,8 +58,9 @@ public final class LocalTexture {
      * @param kt transmission, local and global
      * @param ns highlight exponent, non-negative
      * @param nt transmission exponent, non-negative
-     * @throws IllegalArgumentException when a colour has a negative or non-finite
-     *         component or an exponent is negative
+     * @throws IllegalArgumentException when a colour is not {@linkplain RGB#isValid() valid}
+     *         (a component negative, not finite or above {@link RGB#MAX_COMPONENT}) or an
+     *         exponent is negative
      */
     public LocalTexture(RGB kd, RGB kr, RGB kt, int ns, int nt) {
         this(kd, kr, kr, kt, kt, ns, nt);
@@ -74,12 +76,9 @@ public final class LocalTexture {
         return new LocalTexture(kd, RGB.BLACK, RGB.BLACK, RGB.BLACK, RGB.BLACK, 0, 0);
     }
 
-    private static RGB check(RGB c, String name) {
-        Objects.requireNonNull(c, name);
-        if (!c.isValid()) {
-            throw new IllegalArgumentException(name + " must have finite, non-negative components, was " + c);
-        }
-        return c;
+    /** The check of every colour of a texture: not null (NullPointerException), and valid. */
+    static RGB check(RGB c, String name) {
+        return RGB.requireValid(Objects.requireNonNull(c, name), name);
     }
 
     /** @return the diffuse colour */
