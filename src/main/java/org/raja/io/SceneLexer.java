@@ -202,6 +202,12 @@ final class SceneLexer {
             }
             limit += n;
         }
+        if (Math.max(line, column) > Integer.MAX_VALUE - buf.length) {
+            // Lines and columns are ints, and the characters held are not counted yet: past this
+            // point a position could overflow, so the file is too large to report errors in.
+            throw error(line, column, "file too large: its lines or columns pass " + (Integer.MAX_VALUE - buf.length)
+                    + ", beyond which no position can be given");
+        }
         return true;
     }
 

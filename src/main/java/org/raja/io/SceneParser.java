@@ -42,6 +42,8 @@ public final class SceneParser {
 
     /** The default nesting limit: objects, lists and graphs inside each other, the top level counting 1. */
     public static final int DEFAULT_MAX_NESTING = 4096;
+    /** The largest file {@link #parse(Path)} reads whole: the largest byte array Java allocates. */
+    static final long MAX_TREE_FILE_BYTES = Integer.MAX_VALUE - 8;
 
     /** The default limit on the length of a name, a label or a number, in characters. */
     public static final int DEFAULT_MAX_NAME_LENGTH = 1024;
@@ -346,6 +348,12 @@ public final class SceneParser {
         String file = path.toString();
         byte[] bytes;
         try {
+            if (Files.size(path) > MAX_TREE_FILE_BYTES) {
+                // No Java array holds it, whatever the heap: say so rather than run out of memory.
+                throw new SceneException(file, 0, 0, "cannot read file: too large to parse as a tree ("
+                        + Files.size(path) + " bytes, more than " + MAX_TREE_FILE_BYTES
+                        + "); SceneReader.read(Path) streams it");
+            }
             bytes = Files.readAllBytes(path);
         } catch (IOException e) {
             throw new SceneException(file, 0, 0, "cannot read file: " + reason(e), e);

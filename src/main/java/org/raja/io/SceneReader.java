@@ -110,7 +110,9 @@ public final class SceneReader {
             return false;
         }
         try {
-            return Files.size(file) <= Runtime.getRuntime().maxMemory() / TREE_BYTES_PER_FILE_BYTE;
+            long size = Files.size(file);
+            return size <= Runtime.getRuntime().maxMemory() / TREE_BYTES_PER_FILE_BYTE
+                    && size <= SceneParser.MAX_TREE_FILE_BYTES;
         } catch (IOException e) {
             return true;
         }
