@@ -5,6 +5,7 @@ import java.util.Deque;
 import java.util.IdentityHashMap;
 import java.util.Map;
 import java.util.TreeMap;
+import org.raja.io.SceneAnalysis;
 import org.raja.light.DirectionalLightSource;
 import org.raja.light.LightSource;
 import org.raja.light.PointLightSource;
@@ -19,7 +20,10 @@ import org.raja.texturedform.Complement;
 import org.raja.texturedform.CompositeForm;
 import org.raja.texturedform.TexturedForm;
 
-/** Counts what a scene holds, for {@code raja check}. */
+/**
+ * Counts what a scene holds, for {@code raja check}, and prints what the library's
+ * {@link SceneAnalysis} can tell of it without rendering (depth, copies of one form, priorities).
+ */
 final class SceneSummary {
     private int solids;
     private int aggregates;
@@ -30,9 +34,11 @@ final class SceneSummary {
     private int directionalLights;
     private int otherLights;
     private String camera;
+    private SceneAnalysis analysis;
 
     static SceneSummary of(Scene scene) {
         SceneSummary s = new SceneSummary();
+        s.analysis = SceneAnalysis.of(scene);
         Map<Object, Boolean> seen = new IdentityHashMap<>();
         Deque<Object> todo = new ArrayDeque<>();
         todo.push(scene.getWorld().getSolid());
@@ -125,6 +131,28 @@ final class SceneSummary {
         }
         b.append('\n');
         b.append("  camera: ").append(camera).append('\n');
+        b.append("  depth: ").append(analysis.getDepth()).append(analysis.getDepth() == 1 ? " level" : " levels")
+                .append(" of solids and textured forms (at most ").append(analysis.getMaxDepth()).append(")\n");
+        for (SceneAnalysis.Copies c : analysis.getCopies()) {
+            b.append("  acne: ").append(c.form()).append(" is written ").append(c.objects())
+                    .append(" times, as different objects: where the copies coincide, a ray leaving one meets"
+                            + " another at once (acne, as in the original); write it once with a label and refer"
+                            + " to it\n");
+        }
+        for (SceneAnalysis.Overlap o : analysis.getOverlaps()) {
+            b.append("  priority: ").append(o.first()).append(" and ").append(o.second()).append(" overlap")
+                    .append(o.at() == null ? "" : " (at " + o.at() + ")")
+                    .append(" with no priority between them: a ray meeting the overlap stops the render (add ")
+                    .append(o.first()).append(" >> ").append(o.second()).append(" or the reverse)\n");
+        }
+        if (analysis.hasMoreOverlaps()) {
+            b.append("  priority: there may be more such pairs than listed (the search stops at ")
+                    .append(SceneAnalysis.MAX_OVERLAPS).append(" per aggregate)\n");
+        }
+        for (SceneAnalysis.Cycle c : analysis.getCycles()) {
+            b.append("  priority: the priorities of ").append(String.join(", ", c.solids()))
+                    .append(" form a cycle: a ray meeting a point all of them contain stops the render\n");
+        }
         return b.toString();
     }
 }

@@ -13,8 +13,12 @@ import org.raja.texturedform.Complement;
 import org.raja.texturedform.CompositeForm;
 import org.raja.texturedform.TexturedForm;
 
-/** Whether a textured form may let light through (for the validation of refractive indices). */
-final class Transparency {
+/**
+ * Whether a textured form may let light through, as far as its textures tell when it is built:
+ * for the rule on refractive indices ({@code BasicSolid}) and for the analysis of priorities
+ * (only a solid light may enter needs priorities over the solids it overlaps).
+ */
+public final class Transparency {
     private Transparency() {
     }
 
@@ -25,7 +29,7 @@ final class Transparency {
      * @param form a textured form
      * @return false only when every leaf's textures are known to have no global transmission
      */
-    static boolean mayTransmit(TexturedForm form) {
+    public static boolean mayTransmit(TexturedForm form) {
         Set<TexturedForm> seen = Collections.newSetFromMap(new IdentityHashMap<>());
         Deque<TexturedForm> todo = new ArrayDeque<>();
         todo.push(form);

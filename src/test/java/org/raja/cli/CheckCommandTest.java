@@ -40,7 +40,8 @@ class CheckCommandTest {
                 "  forms: 4 (1 Plane, 3 Sphere)",
                 "  lights: 1 (1 point, 0 directional)",
                 "  camera: HorizontalCamera at (-6.0, 0.0, 1.2) looking along [1.0, 0.0, -0.2], focal 2.2,"
-                        + " screen 2.0 x 1.5"), lines(r.out()));
+                        + " screen 2.0 x 1.5",
+                "  depth: 3 levels of solids and textured forms (at most 50000)"), lines(r.out()));
         assertEquals("", r.err(), r::toString);
     }
 
@@ -56,7 +57,8 @@ class CheckCommandTest {
         assertEquals("  forms: 11 (1 Cone, 1 Cylinder, 5 Plane, 4 Sphere)", l.get(2));
         assertEquals("  lights: 2 (1 point, 1 directional)", l.get(3));
         assertTrue(l.get(4).startsWith("  camera: HorizontalCamera at (-9.0, 0.0, 2.5)"), r::toString);
-        assertEquals(5, l.size());
+        assertEquals("  depth: 5 levels of solids and textured forms (at most 50000)", l.get(5));
+        assertEquals(6, l.size(), "nothing to warn of: the two copies of a plane lie in solids apart");
     }
 
     @Test
@@ -180,5 +182,37 @@ class CheckCommandTest {
         assertEquals(0, r.code(), r::toString);
         assertTrue(r.out().contains("Usage: raja check"), r::toString);
         assertTrue(r.out().contains("SCENE"), r::toString);
+    }
+
+    @Test
+    void aLabelChainBeyondTheDepthLimitIsAPositionedErrorWhereItWasCalledOk() throws IOException {
+        // 300,000 one-member Aggregates, each referring to the next through its label (defined in
+        // the ignored textureIn of the floor): check said OK, and render overflowed its stack.
+        int n = 300_000;
+        StringBuilder b = new StringBuilder("Scene { world = World { solid = Aggregate { solids = [\n"
+                + "BasicSolid { texturedForm = BasicTexturedForm { form = Plane { origin = Point3D { 0 ; 0 ; -5 }"
+                + " normal = Vector3D { 0 ; 0 ; 1 } } texture = PlainTexture (@t) { localTexture = LocalTexture { } }"
+                + " textureIn = [\n");
+        for (int i = 0; i < n; i++) {
+            b.append("Aggregate (@a").append(i).append(") { solids = [ @a").append(i + 1).append(" ] },\n");
+        }
+        b.append("BasicSolid (@a").append(n).append(") { texturedForm = BasicTexturedForm { form = Sphere { center ="
+                + " Point3D { 0 ; 0 ; 0 } radius = 1 } texture = @t } }\n] } }, @a0 ] } }\n camera = HorizontalCamera {"
+                + " origin = Point3D { -5 ; 0 ; 0 } direction = Vector3D { 1 ; 0 ; 0 } focal = 1 screenWidth = 1"
+                + " screenHeight = 1 } }\n");
+        Path scene = dir.resolve("chain.raj");
+        Files.writeString(scene, b);
+        Run r = run("check", scene.toString());
+        assertEquals(2, r.code(), r::toString);
+        // Binding follows @a0, @a1... down, and stops where objects nest past the limit and a margin:
+        // at one of the chain's lines, each of which holds one Aggregate.
+        String m = r.err().strip();
+        String prefix = scene + ":";
+        assertTrue(m.startsWith(prefix), m);
+        int line = Integer.parseInt(m.substring(prefix.length(), m.indexOf(':', prefix.length())));
+        assertTrue(line > org.raja.form.ShapeDepth.MAX && line < n, m);
+        assertEquals(prefix + line + ":1: objects nested more than " + (org.raja.form.ShapeDepth.MAX + 64)
+                + " deep through labels (a scene graph may be " + org.raja.form.ShapeDepth.MAX + " deep)", m);
+        r.assertNoStackTrace();
     }
 }

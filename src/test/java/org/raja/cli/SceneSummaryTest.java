@@ -46,7 +46,8 @@ class SceneSummaryTest {
                 + "  forms: 4 (1 Plane, 3 Sphere)\n"
                 + "  lights: 1 (1 point, 0 directional)\n"
                 + "  camera: HorizontalCamera at (-6.0, 0.0, 1.2) looking along [1.0, 0.0, -0.2], focal 2.2,"
-                + " screen 2.0 x 1.5\n", s.describe());
+                + " screen 2.0 x 1.5\n"
+                + "  depth: 3 levels of solids and textured forms (at most 50000)\n", s.describe());
     }
 
     @Test
@@ -68,7 +69,8 @@ class SceneSummaryTest {
                 + "  forms: 1 (1 Sphere)\n"
                 + "  lights: 0\n"
                 + "  camera: HorizontalCamera at (-5.0, 0.0, 0.0) looking along [1.0, 0.0, 0.0], focal 2.0,"
-                + " screen 2.0 x 1.5\n", s.describe());
+                + " screen 2.0 x 1.5\n"
+                + "  depth: 2 levels of solids and textured forms (at most 50000)\n", s.describe());
     }
 
     @Test
@@ -144,5 +146,25 @@ class SceneSummaryTest {
         String[] d = SceneSummary.of(s).describe().split("\n");
         assertEquals("  lights: 3 (0 point, 1 directional, 2 other)", d[2]);
         assertEquals("  camera: PinholeCamera", d[3]);
+    }
+
+    @Test
+    void whatTheAnalysisFindsIsPrintedAfterTheCounts() {
+        String glass = "PlainTexture { localTexture = LocalTexture { kd = 0.1 ktg = 0.8 } }";
+        String twice = "BasicSolid (@u) { texturedForm = Union { texturedForms = [ BasicTexturedForm { form = Sphere {"
+                + " center = Point3D { 0 ; 0 ; 0 } radius = 1 } texture = " + glass + " }, BasicTexturedForm { form ="
+                + " Sphere { center = Point3D { 0 ; 0 ; 0 } radius = 1 } texture = " + glass + " } ] } volume ="
+                + " IsotropicVolume { 1.5 } }";
+        String other = "BasicSolid (@v) { texturedForm = BasicTexturedForm { form = Sphere { center = Point3D { 1 ; 0 ;"
+                + " 0 } radius = 1 } texture = " + glass + " } volume = IsotropicVolume { 1.3 } }";
+        String[] d = SceneSummary.of(scene("Aggregate { solids = [ " + twice + ", " + other + " ] }", "[ ]"))
+                .describe().split("\n");
+        assertEquals(List.of("  depth: 4 levels of solids and textured forms (at most 50000)",
+                "  acne: Sphere (center (0.0, 0.0, 0.0), radius 1.0) is written 2 times, as different objects: where"
+                        + " the copies coincide, a ray leaving one meets another at once (acne, as in the original);"
+                        + " write it once with a label and refer to it",
+                "  priority: @u and @v overlap (at (0.03125, -0.1875, -0.0625)) with no priority between them: a ray"
+                        + " meeting the overlap stops the render (add @u >> @v or the reverse)"),
+                List.of(d).subList(4, d.length));
     }
 }

@@ -1,0 +1,128 @@
+package org.raja.io;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.raja.Point3D;
+import org.raja.scene.Scene;
+import org.raja.solid.Solid;
+
+/** What {@link SceneAnalysis} tells of a scene without rendering it. */
+class SceneAnalysisTest {
+    private static final String OPAQUE = "PlainTexture { localTexture = LocalTexture { kd = 0.5 } }";
+    private static final String GLASS = "PlainTexture { localTexture = LocalTexture { kd = 0.1 ktg = 0.8 } }";
+    private static final String CAMERA = "camera = HorizontalCamera { origin = Point3D { -5 ; 0 ; 0 }"
+            + " direction = Vector3D { 1 ; 0 ; 0 } focal = 2 screenWidth = 2 screenHeight = 1.5 }";
+
+    private static String sphere(double x, double r) {
+        return "Sphere { center = Point3D { " + x + " ; 0 ; 0 } radius = " + r + " }";
+    }
+
+    private static String solid(String label, String texturedForm, double index) {
+        return "BasicSolid" + (label == null ? "" : " (@" + label + ")") + " { texturedForm = " + texturedForm
+                + " volume = IsotropicVolume { " + index + " } }";
+    }
+
+    private static String leaf(String form, String texture) {
+        return "BasicTexturedForm { form = " + form + " texture = " + texture + " }";
+    }
+
+    private static SceneAnalysis analyse(String solids, String priorities) {
+        Scene s = SceneReader.standard().read("Scene { world = World { solid = Aggregate { solids = [ " + solids
+                + " ] priorities = [[ " + priorities + " ]] } } " + CAMERA + " }", "a.raj");
+        return SceneAnalysis.of(s);
+    }
+
+    @Test
+    void aUnionOfIdenticalSpheresWrittenOutSeparatelyShowsAcneAndSharedThroughALabelItDoesNot() {
+        String two = "Union { texturedForms = [ " + leaf(sphere(0, 1), OPAQUE) + ", " + leaf(sphere(0, 1), OPAQUE)
+                + " ] }";
+        SceneAnalysis a = analyse(solid(null, two, 1), "");
+        assertEquals(List.of(new SceneAnalysis.Copies("Sphere (center (0.0, 0.0, 0.0), radius 1.0)", 2)),
+                a.getCopies());
+        String shared = "Union { texturedForms = [ " + leaf("Sphere (@s) { center = Point3D { 0 ; 0 ; 0 } radius = 1 }",
+                OPAQUE) + ", " + leaf("@s", OPAQUE) + " ] }";
+        assertEquals(List.of(), analyse(solid(null, shared, 1), "").getCopies());
+        // The same numbers far apart in two bounded solids never coincide; a solid of one plane
+        // is all of its boundary, so a copy anywhere else does.
+        String apart = solid(null, "Intersection { texturedForms = [ " + leaf(sphere(0, 1), OPAQUE) + ", "
+                + leaf("Plane { origin = Point3D { 0 ; 0 ; 0 } normal = Vector3D { 0 ; 0 ; 1 } }", OPAQUE) + " ] }", 1)
+                + ", " + solid(null, "Intersection { texturedForms = [ " + leaf(sphere(9, 1), OPAQUE) + ", "
+                + leaf("Plane { origin = Point3D { 0 ; 0 ; 0 } normal = Vector3D { 0 ; 0 ; 1 } }", OPAQUE) + " ] }", 1);
+        assertEquals(List.of(), analyse(apart, "").getCopies());
+        String floor = solid(null, leaf("Plane { origin = Point3D { 0 ; 0 ; 0 } normal = Vector3D { 0 ; 0 ; 2 } }",
+                OPAQUE), 1);
+        assertEquals(1, analyse(apart + ", " + floor, "").getCopies().size(),
+                "the floor's plane, normalised, is the one of both halves of balls");
+    }
+
+    @Test
+    void overlapsWithoutAPriorityAreFoundWhereLightMayEnter() {
+        String a = solid("a", leaf(sphere(0, 1), GLASS), 1.5);
+        String b = solid("b", leaf(sphere(1.5, 1), GLASS), 1.3);
+        SceneAnalysis x = analyse(a + ", " + b, "");
+        assertEquals(List.of(new SceneAnalysis.Overlap("@a", "@b", null)), x.getOverlaps());
+        assertEquals(List.of(), analyse(a + ", " + b, "@b >> @a").getOverlaps());
+        assertEquals(List.of(), analyse(a + ", " + solid("b", leaf(sphere(2, 1), GLASS), 1.3), "").getOverlaps(),
+                "touching balls do not overlap");
+        String opaque = solid("c", leaf(sphere(0, 1), OPAQUE), 1) + ", " + solid("d", leaf(sphere(0.5, 1), OPAQUE), 1);
+        assertEquals(List.of(), analyse(opaque, "").getOverlaps(), "no ray enters opaque solids");
+        // A shape that is not one sphere or plane: a point inside both is looked for, and given.
+        String lens = solid("lens", "Intersection { texturedForms = [ " + leaf(sphere(-0.5, 1), GLASS) + ", "
+                + leaf(sphere(0.5, 1), GLASS) + " ] }", 1.5);
+        SceneAnalysis y = analyse(lens + ", " + solid("e", leaf(sphere(0.8, 0.5), OPAQUE), 1), "");
+        assertEquals(1, y.getOverlaps().size(), y.getOverlaps()::toString);
+        Point3D at = y.getOverlaps().get(0).at();
+        assertNotNull(at);
+        Solid[] solids = SceneReader.standard().read("Aggregate { solids = [ " + lens + " ] }", "l.raj",
+                org.raja.solid.Aggregate.class).getSolids().toArray(new Solid[0]);
+        assertTrue(solids[0].strictlyContains(at) && at.distance(new Point3D(0.8, 0, 0)) < 0.5, at::toString);
+        assertEquals(List.of(), analyse(lens + ", " + solid("e", leaf(sphere(3, 0.5), OPAQUE), 1), "")
+                .getOverlaps());
+        // Half-spaces: a glass ball half sunk in the floor, and one resting on it.
+        String floor = solid("floor", leaf("Plane { origin = Point3D { 0 ; 0 ; 0 } normal = Vector3D { 0 ; 0 ; 1 } }",
+                OPAQUE), 1);
+        String sunk = solid("sunk", leaf("Sphere { center = Point3D { 0 ; 0 ; 0.5 } radius = 1 }", GLASS), 1.5);
+        String resting = solid("resting", leaf("Sphere { center = Point3D { 5 ; 0 ; 1 } radius = 1 }", GLASS), 1.5);
+        assertEquals(List.of(new SceneAnalysis.Overlap("@floor", "@sunk", null)),
+                analyse(floor + ", " + sunk + ", " + resting, "").getOverlaps());
+    }
+
+    @Test
+    void manySolidsSharingOneFormAreListedUpToTheLimit() {
+        // The issue's 50,000 glass solids sharing one form (5,000 here): every pair overlaps; the
+        // listing stops at MAX_OVERLAPS and says there are more.
+        StringBuilder s = new StringBuilder(solid("s0", leaf("Sphere (@f) { center = Point3D { 0 ; 0 ; 0 } radius = 1 }",
+                GLASS), 1.5));
+        for (int i = 1; i < 5_000; i++) {
+            s.append(", ").append(solid("s" + i, leaf("@f", GLASS), 1.5));
+        }
+        SceneAnalysis a = analyse(s.toString(), "");
+        assertEquals(SceneAnalysis.MAX_OVERLAPS, a.getOverlaps().size());
+        assertTrue(a.hasMoreOverlaps());
+        assertEquals(List.of(), a.getCopies(), "one form, shared: no copies");
+    }
+
+    @Test
+    void cyclesOfPrioritiesAreNamed() {
+        String three = solid("a", leaf(sphere(0, 1), GLASS), 1.5) + ", " + solid("b", leaf(sphere(0.5, 1), GLASS), 1.4)
+                + ", " + solid("c", leaf(sphere(1, 1), GLASS), 1.3) + ", " + solid("d", leaf(sphere(9, 1), GLASS), 1.2);
+        SceneAnalysis a = analyse(three, "@a >> @b, @b >> @c, @c >> @a, @d >> @a");
+        assertEquals(List.of(new SceneAnalysis.Cycle(List.of("@a", "@b", "@c"))), a.getCycles());
+        assertEquals(List.of(), a.getOverlaps());
+        assertEquals(List.of(), analyse(three, "@a >> @b, @b >> @c, @a >> @c").getCycles());
+    }
+
+    @Test
+    void theDepthIsThatOfTheWorldsSolid() {
+        SceneAnalysis a = analyse(solid(null, "Complement { texturedForm = Complement { texturedForm = "
+                + leaf(sphere(0, 1), OPAQUE) + " } }", 1), "");
+        assertEquals(5, a.getDepth());
+        assertEquals(org.raja.form.ShapeDepth.MAX, a.getMaxDepth());
+        assertFalse(a.hasMoreOverlaps());
+    }
+}
