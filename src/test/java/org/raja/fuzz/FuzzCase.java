@@ -5,6 +5,7 @@ import net.jqwik.api.Arbitraries;
 import net.jqwik.api.Arbitrary;
 import net.jqwik.api.Combinators;
 import net.jqwik.api.Tuple;
+import org.raja.form.ShapeDepth;
 
 /**
  * A fuzz case: a seed scene and the 1 to 4 mutations applied to it, in order. Its {@link
@@ -57,6 +58,15 @@ final class FuzzCase {
                 mutation().list().ofMinSize(1).ofMaxSize(4)).as(FuzzCase::new);
     }
 
+    /**
+     * Sizes through a code in 1..20,000: a code divisible by 200 (not an end of the range) gives a
+     * rare size, one in 5 of the others a size in 65..medium, the rest 1..common.
+     */
+    private static Arbitrary<Integer> sized(int common, int medium, java.util.function.IntUnaryOperator rare) {
+        return Arbitraries.integers().between(1, 19_999).map(c -> c % 200 == 0 ? rare.applyAsInt(c / 200)
+                : c % 5 == 0 ? 65 + c % (medium - 64) : 1 + c % common);
+    }
+
     /** @return the arbitrary of single mutations, weighted */
     @SuppressWarnings("unchecked")
     static Arbitrary<Mutation> mutation() {
@@ -96,6 +106,16 @@ final class FuzzCase {
         Arbitrary<Mutation> priority = Combinators.combine(small, small, small).as(Mutation.AddPriority::new);
         Arbitrary<Mutation> share = Combinators.combine(small, Arbitraries.integers().between(1,
                 FuzzConfig.shareLevels()), small).as(Mutation.Share::new);
+        // Chains through labels and solids sharing a form: mostly short; rarely (1 code in 200)
+        // around the depth limit or far beyond it, or tens of thousands of solids, each such case
+        // reading megabytes for seconds. Sizes come through a code so that jqwik's edge cases
+        // (the ends of ranges, mixed in often) stay small.
+        Arbitrary<Integer> chain = sized(64, 2000, c -> c % 2 == 0
+                ? ShapeDepth.MAX - 8 + c % 17 : ShapeDepth.MAX + 9 + (int) ((c * 7919L) % 70_000));
+        Arbitrary<Mutation> labelChain = Combinators.combine(small, chain, small).as(Mutation.LabelChain::new);
+        Arbitrary<Integer> copies = sized(64, 500, c -> 2001 + (int) ((c * 7919L) % 48_000));
+        Arbitrary<Mutation> shareForm = Combinators.combine(small, copies, small).as(Mutation.ShareForm::new);
+        Arbitrary<Mutation> hugeColour = Combinators.combine(small, small, small).as(Mutation.HugeColour::new);
         return Arbitraries.frequencyOf(
                 Tuple.of(3, delete),
                 Tuple.of(3, copy),
@@ -110,6 +130,9 @@ final class FuzzCase {
                 Tuple.of(2, unlabel),
                 Tuple.of(4, graft),
                 Tuple.of(2, priority),
-                Tuple.of(1, share));
+                Tuple.of(1, share),
+                Tuple.of(1, labelChain),
+                Tuple.of(1, shareForm),
+                Tuple.of(2, hugeColour));
     }
 }

@@ -124,6 +124,35 @@ class FuzzMachineryTest {
     }
 
     @Test
+    void theMutationsOfTheLimitsDoWhatTheySay() {
+        String c = "S { texturedForm = T { } } B { form = F { } texture = X { } }";
+        assertEquals("S { texturedForm = @chain0s0_0 } B { form = F { } textureIn = [ raja.shape.Complement"
+                + " (@chain0s0_0) { texturedForm = @chain0s0_1 }, raja.shape.Complement (@chain0s0_1) { texturedForm ="
+                + " T { } } ] texture = X { } }", new Mutation.LabelChain(0, 2, 0).apply(c));
+        assertTrue(new Mutation.LabelChain(0, 1, 1).apply(c).contains("raja.shape.Union (@chain0s1_0) { texturedForms"
+                + " = [ T { } ] }"));
+        String w = "W { solid = A { } } B { texture = X { } }";
+        assertEquals("W { solid = @chain0s3_0 } B { textureIn = [ raja.shape.Aggregate (@chain0s3_0) { solids = [ A { }"
+                + " ] } ] texture = X { } }", new Mutation.LabelChain(0, 1, 3).apply(w));
+        assertEquals(c, new Mutation.LabelChain(0, 0, 0).apply(c), "no chain of length 0");
+        String agg = "A { solids = [ B { form = F { } } ] }";
+        String shared = new Mutation.ShareForm(0, 2, 0).apply(agg);
+        assertEquals("A { solids = [ raja.shape.BasicSolid { texturedForm = raja.shape.BasicTexturedForm { form ="
+                + " @shared0 texture = raja.shape.PlainTexture { localTexture = raja.shape.LocalTexture { kd = 0.5 } } }"
+                + " }, raja.shape.BasicSolid { texturedForm = raja.shape.BasicTexturedForm { form = @shared0 texture ="
+                + " raja.shape.PlainTexture { localTexture = raja.shape.LocalTexture { kd = 0.5 } } } }, B { form = F"
+                + " (@shared0) { } } ] }", shared);
+        assertTrue(new Mutation.ShareForm(0, 1, 1).apply("A { solids = [ ] x = B { form = @f } }")
+                .startsWith("A { solids = [ raja.shape.BasicSolid { texturedForm = raja.shape.BasicTexturedForm { form"
+                        + " = @f texture = raja.shape.PlainTexture { localTexture = raja.shape.LocalTexture { kd = 0.1"
+                        + " ktg = 0.8 } } } volume = raja.shape.IsotropicVolume { 1.5 } } ]"));
+        String t = "L { kd = 0.5 light = raja.RGB { 1 ; 2 ; 3 } }";
+        assertEquals("L { kd = 0.5 light = raja.RGB { 1 ; 1e50 ; 3 } }", new Mutation.HugeColour(0, 8, 1).apply(t));
+        assertEquals("L { kd = 0.5 light = raja.RGB { 1e7 ; 1e7 ; 1e7 } }", new Mutation.HugeColour(0, 4, 3).apply(t));
+        assertEquals("L { kd = 1e6 light = raja.RGB { 1 ; 2 ; 3 } }", new Mutation.HugeColour(0, 0, 4).apply(t));
+    }
+
+    @Test
     @Conformance // the first seed is then shared/scenes/original/csg.raj, in the original notation
     void aGraftTakesTheValueOfTheSameFieldOfASeed() {
         String g = new Mutation.Graft(0, 0, 0).apply("raja.renderer.Scene { world = @w camera = @c }");

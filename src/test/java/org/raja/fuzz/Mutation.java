@@ -367,6 +367,185 @@ sealed interface Mutation {
         }
     }
 
+    /**
+     * A deep chain through labels: the {@code which}-th {@code texturedForm} value V (style 0 to
+     * 2) or {@code solid} value (style 3) becomes {@code @L0}, and {@code C (@L0) { f = @L1 }},
+     * ..., {@code C (@Ln-1) { f = V }} are defined flat, in an ignored {@code textureIn} inserted
+     * before the first {@code texture} field (labels defined in an ignored field are defined), C
+     * being a Complement (style 0), a one-member Union (1) or Intersection (2), or a one-member
+     * Aggregate (3): a scene graph {@code length} deeper from a file nested no deeper. Each link
+     * refers to one defined after it, so that binding follows the chain down.
+     */
+    record LabelChain(int which, int length, int style) implements Mutation {
+        @Override
+        public String apply(String s) {
+            int st = style % 4;
+            String field = st == 3 ? "solid" : "texturedForm";
+            List<Token> ts = SceneText.tokens(s);
+            List<Integer> fs = new java.util.ArrayList<>();
+            for (int f : SceneText.fieldNames(s, ts)) {
+                if (ts.get(f).in(s).equals(field) && f + 2 < ts.size()) {
+                    fs.add(f);
+                }
+            }
+            if (fs.isEmpty() || length < 1) {
+                return s;
+            }
+            int f = fs.get(which % fs.size());
+            int start = ts.get(f + 2).start();
+            int end = SceneText.valueEnd(s, ts, f + 2)[0];
+            String value = s.substring(start, end);
+            String label = "@chain" + which + "s" + st + "_";
+            String open = switch (st) {
+                case 0 -> "raja.shape.Complement (#) { texturedForm = ";
+                case 1 -> "raja.shape.Union (#) { texturedForms = [ ";
+                case 2 -> "raja.shape.Intersection (#) { texturedForms = [ ";
+                default -> "raja.shape.Aggregate (#) { solids = [ ";
+            };
+            String close = st == 0 ? " }" : " ] }";
+            StringBuilder chain = new StringBuilder("textureIn = [ ");
+            for (int i = 0; i < length; i++) {
+                chain.append(i == 0 ? "" : ", ").append(open.replace("#", label + i))
+                        .append(i + 1 < length ? label + (i + 1) : value).append(close);
+            }
+            chain.append(" ] ");
+            String t = SceneText.replace(s, start, end, label + "0");
+            List<Token> tt = SceneText.tokens(t);
+            for (int g : SceneText.fieldNames(t, tt)) {
+                if (tt.get(g).in(t).equals("texture")) {
+                    int at = tt.get(g).start();
+                    return SceneText.replace(t, at, at, chain.toString());
+                }
+            }
+            return s;
+        }
+    }
+
+    /**
+     * Many solids sharing one form, as in the 50,000 solids of issue 16: the {@code which}-th
+     * {@code form} value gets a label (its own, if it has one), and {@code count} solids of that
+     * form are added at the start of the first {@code solids} list: opaque (style even) or glass
+     * (odd, so that their overlaps reach the priority rules).
+     */
+    record ShareForm(int which, int count, int style) implements Mutation {
+        @Override
+        public String apply(String s) {
+            List<Token> ts = SceneText.tokens(s);
+            List<Integer> forms = new java.util.ArrayList<>();
+            int solids = -1;
+            for (int f : SceneText.fieldNames(s, ts)) {
+                String name = ts.get(f).in(s);
+                if (name.equals("form") && f + 2 < ts.size()) {
+                    forms.add(f);
+                } else if (name.equals("solids") && solids < 0 && f + 2 < ts.size() && ts.get(f + 2).in(s).equals("[")) {
+                    solids = f + 2;
+                }
+            }
+            if (forms.isEmpty() || solids < 0 || count < 1) {
+                return s;
+            }
+            int v = forms.get(which % forms.size()) + 2;
+            String label;
+            String labelled = s;
+            int shift = 0;
+            if (ts.get(v).kind() == Kind.LABEL) {
+                label = ts.get(v).in(s);
+            } else if (v + 2 < ts.size() && ts.get(v + 1).in(s).equals("(") && ts.get(v + 2).kind() == Kind.LABEL) {
+                label = ts.get(v + 2).in(s);
+            } else if (ts.get(v).kind() == Kind.NAME) {
+                label = "@shared" + which;
+                String def = " (" + label + ")";
+                labelled = SceneText.replace(s, ts.get(v).end(), ts.get(v).end(), def);
+                shift = ts.get(v).end() <= ts.get(solids).end() ? def.length() : 0;
+            } else {
+                return s;
+            }
+            String texture = style % 2 == 0 ? "raja.shape.LocalTexture { kd = 0.5 }"
+                    : "raja.shape.LocalTexture { kd = 0.1 ktg = 0.8 }";
+            String volume = style % 2 == 0 ? "" : " volume = raja.shape.IsotropicVolume { 1.5 }";
+            String one = "raja.shape.BasicSolid { texturedForm = raja.shape.BasicTexturedForm { form = " + label
+                    + " texture = raja.shape.PlainTexture { localTexture = " + texture + " } }" + volume + " }";
+            boolean empty = solids + 1 < ts.size() && ts.get(solids + 1).in(s).equals("]");
+            StringBuilder b = new StringBuilder(" ");
+            for (int i = 0; i < count; i++) {
+                b.append(i == 0 ? "" : ", ").append(one);
+            }
+            b.append(empty ? "" : ",");
+            int at = ts.get(solids).end() + shift;
+            return SceneText.replace(labelled, at, at, b.toString());
+        }
+    }
+
+    /** Values at and beyond the bound of colours ({@code RGB.MAX_COMPONENT}, 1e6). */
+    List<String> COLOURS = List.of("1e6", "1000000", "999999.9999", "1000000.0000001", "1e7", "5e5", "1e20",
+            "3.4028235e38", "1e50", "1e100");
+
+    /**
+     * A huge colour: in the {@code which}-th {@code RGB { r ; g ; b }} body, one component (style
+     * 0 to 2) or every one (3) becomes one of {@link #COLOURS}; style 4 replaces the number of
+     * the {@code which}-th colour field that takes a grey ({@code kd}, {@code krl}, {@code krg},
+     * {@code ktl}, {@code ktg}, {@code kr}, {@code kt}, {@code kdUn}, {@code kdDeux}).
+     */
+    record HugeColour(int which, int value, int style) implements Mutation {
+        private static final java.util.Set<String> GREY_FIELDS = java.util.Set.of("kd", "krl", "krg", "ktl", "ktg",
+                "kr", "kt", "kdUn", "kdDeux");
+
+        @Override
+        public String apply(String s) {
+            String by = COLOURS.get(value % COLOURS.size());
+            List<Token> ts = SceneText.tokens(s);
+            int st = style % 5;
+            if (st == 4) {
+                List<Token> greys = new java.util.ArrayList<>();
+                for (int f : SceneText.fieldNames(s, ts)) {
+                    if (GREY_FIELDS.contains(ts.get(f).in(s)) && f + 2 < ts.size()
+                            && ts.get(f + 2).kind() == Kind.NUMBER) {
+                        greys.add(ts.get(f + 2));
+                    }
+                }
+                if (greys.isEmpty()) {
+                    return s;
+                }
+                Token t = greys.get(which % greys.size());
+                return SceneText.replace(s, t.start(), t.end(), by.split(" ")[0]);
+            }
+            List<List<Token>> bodies = new java.util.ArrayList<>();
+            for (int i = 0; i + 1 < ts.size(); i++) {
+                String x = ts.get(i).in(s);
+                if (!x.equals("raja.RGB") && !x.equals("RGB")) {
+                    continue;
+                }
+                int j = i + 1;
+                if (j + 2 < ts.size() && ts.get(j).in(s).equals("(")) {
+                    j += 3;
+                }
+                if (j < ts.size() && ts.get(j).in(s).equals("{")) {
+                    List<Token> numbers = new java.util.ArrayList<>();
+                    for (int k = j + 1; k < ts.size() && !ts.get(k).in(s).equals("}"); k++) {
+                        if (ts.get(k).kind() == Kind.NUMBER) {
+                            numbers.add(ts.get(k));
+                        }
+                    }
+                    if (!numbers.isEmpty()) {
+                        bodies.add(numbers);
+                    }
+                }
+            }
+            if (bodies.isEmpty()) {
+                return s;
+            }
+            List<Token> body = bodies.get(which % bodies.size());
+            if (st == 3) {
+                Token first = body.get(0);
+                Token last = body.get(body.size() - 1);
+                String v = by.split(" ")[0];
+                return SceneText.replace(s, first.start(), last.end(), v + " ; " + v + " ; " + v);
+            }
+            Token t = body.get(st % body.size());
+            return SceneText.replace(s, t.start(), t.end(), by.split(" ")[0]);
+        }
+    }
+
     private static List<Token> names(String s) {
         List<Token> out = new java.util.ArrayList<>();
         for (Token t : SceneText.tokens(s)) {

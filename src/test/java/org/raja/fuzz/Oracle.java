@@ -1,6 +1,5 @@
 package org.raja.fuzz;
 
-import java.awt.image.BufferedImage;
 import java.util.Arrays;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
@@ -11,6 +10,7 @@ import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import org.raja.image.FloatRaster;
 import org.raja.io.SceneException;
 import org.raja.io.SceneReader;
 import org.raja.renderer.RenderOptions;
@@ -22,8 +22,9 @@ import org.raja.solid.UnknownPriorityException;
  * The oracle of the fuzz tests. {@code SceneReader.standard().read(text, "fuzz.raj")} must either
  * return a scene or throw a {@link SceneException} whose message is {@code fuzz.raj:LINE:COL:
  * detail}, the position lying inside the text. A loaded scene, rendered tiny (6x4, depth 3, one
- * thread), must either give its image or throw an {@link UnknownPriorityException} (overlapping
- * solids without a priority, documented) or an {@link IllegalArgumentException} with a message.
+ * thread), must either give its image, every float of its raster finite and non-negative, or
+ * throw an {@link UnknownPriorityException} (overlapping solids without a priority, documented)
+ * or an {@link IllegalArgumentException} with a message.
  * Anything else is a failure: another throwable (including errors such as {@link
  * StackOverflowError} and {@link OutOfMemoryError}), a {@code null} scene, a malformed message, or
  * a case that does not finish within the timeout. Cases run on a daemon worker thread (the JVM's
@@ -262,10 +263,17 @@ final class Oracle {
         }
         phase.set(Phase.RENDER);
         try {
-            BufferedImage image = RENDERER.render(scene);
-            if (image == null || image.getWidth() != 6 || image.getHeight() != 4) {
-                return new Result(Verdict.FAILURE, Phase.RENDER, null, "the render returned " + image,
+            FloatRaster raster = RENDERER.renderRaster(scene);
+            if (raster == null || raster.getWidth() != 6 || raster.getHeight() != 4) {
+                return new Result(Verdict.FAILURE, Phase.RENDER, null, "the render returned " + raster,
                         System.nanoTime() - t0);
+            }
+            for (float v : raster.getRgb()) {
+                if (!(v >= 0 && v <= Float.MAX_VALUE)) {
+                    return new Result(Verdict.FAILURE, Phase.RENDER, null, "the render wrote " + v
+                            + " in the float raster (only finite, non-negative values are allowed)",
+                            System.nanoTime() - t0);
+                }
             }
             return new Result(Verdict.RENDERED, Phase.RENDER, null, null, System.nanoTime() - t0);
         } catch (UnknownPriorityException e) {
