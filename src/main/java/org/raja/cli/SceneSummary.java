@@ -142,12 +142,17 @@ final class SceneSummary {
         for (SceneAnalysis.Overlap o : analysis.getOverlaps()) {
             b.append("  priority: ").append(o.first()).append(" and ").append(o.second()).append(" overlap")
                     .append(o.at() == null ? "" : " (at " + o.at() + ")")
-                    .append(" with no priority between them: a ray meeting the overlap stops the render (add ")
-                    .append(o.first()).append(" >> ").append(o.second()).append(" or the reverse)\n");
+                    .append(" with no priority between them: a ray meeting the overlap stops the render (")
+                    .append(o.first().startsWith("@") && o.second().startsWith("@") ? "add " + o.first() + " >> "
+                            + o.second() + " or the reverse" : "label them and state a priority").append(")\n");
         }
         if (analysis.hasMoreOverlaps()) {
-            b.append("  priority: there may be more such pairs than listed (the search stops at ")
-                    .append(SceneAnalysis.MAX_OVERLAPS).append(" per aggregate)\n");
+            b.append("  priority: and more such pairs (").append(SceneAnalysis.MAX_OVERLAPS)
+                    .append(" are listed per aggregate)\n");
+        }
+        if (analysis.isSearchIncomplete()) {
+            b.append("  priority: the search for overlaps stopped early (more than ").append(SceneAnalysis.MAX_PAIRS)
+                    .append(" pairs of solids in an aggregate): some may not be listed\n");
         }
         for (SceneAnalysis.Cycle c : analysis.getCycles()) {
             b.append("  priority: the priorities of ").append(String.join(", ", c.solids()))

@@ -102,6 +102,7 @@ public final class SceneAnalysis {
     private final List<Overlap> overlaps = new ArrayList<>();
     private final List<Cycle> cycles = new ArrayList<>();
     private boolean moreOverlaps;
+    private boolean searchIncomplete;
     private final Map<Solid, Boolean> transmitting = new IdentityHashMap<>();
 
     private SceneAnalysis(int depth) {
@@ -218,13 +219,18 @@ public final class SceneAnalysis {
         return Collections.unmodifiableList(overlaps);
     }
 
-    /**
-     * @return whether more overlaps were found than are listed, or an aggregate had more than
-     *         {@link #MAX_PAIRS} pairs of members to compare or {@link #MAX_SEARCHED_PAIRS} to
-     *         search: then some overlaps may not be listed
-     */
+    /** @return whether an aggregate has more overlaps than the {@link #MAX_OVERLAPS} listed */
     public boolean hasMoreOverlaps() {
         return moreOverlaps;
+    }
+
+    /**
+     * @return whether the search for overlaps stopped early in an aggregate (more than
+     *         {@link #MAX_PAIRS} pairs of members to compare, or {@link #MAX_SEARCHED_PAIRS} to
+     *         search on the grid): then some overlaps may not be listed
+     */
+    public boolean isSearchIncomplete() {
+        return searchIncomplete;
     }
 
     /** @return the cycles of priorities */
@@ -439,6 +445,13 @@ public final class SceneAnalysis {
                 unbounded.add(i);
             }
         }
+        boolean any = false;
+        for (boolean t : transmits) {
+            any |= t;
+        }
+        if (!any) {
+            return; // no ray enters any member: no overlap is ever met
+        }
         bounded.sort(Comparator.comparingDouble(i -> r[i].minX()));
         long[] budget = {MAX_PAIRS, MAX_SEARCHED_PAIRS};
         List<Object[]> found = new ArrayList<>();
@@ -473,7 +486,7 @@ public final class SceneAnalysis {
     private boolean compare(List<Solid> members, DirectedGraph<Solid> p, Region[] r, boolean[] transmits, int i,
             int j, List<Object[]> found, long[] budget) {
         if (--budget[0] < 0) {
-            moreOverlaps = true;
+            searchIncomplete = true;
             return false;
         }
         Solid a = members.get(i);
@@ -491,7 +504,7 @@ public final class SceneAnalysis {
                 return true;
             }
             if (--budget[1] < 0) {
-                moreOverlaps = true;
+                searchIncomplete = true;
                 return false;
             }
             at = commonPoint(a, b, r[i].box(), r[j].box());

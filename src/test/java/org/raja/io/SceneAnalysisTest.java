@@ -104,7 +104,12 @@ class SceneAnalysisTest {
         SceneAnalysis a = analyse(s.toString(), "");
         assertEquals(SceneAnalysis.MAX_OVERLAPS, a.getOverlaps().size());
         assertTrue(a.hasMoreOverlaps());
+        assertFalse(a.isSearchIncomplete());
         assertEquals(List.of(), a.getCopies(), "one form, shared: no copies");
+        // Opaque, they need no priority: nothing is compared, nothing listed.
+        SceneAnalysis o = analyse(s.toString().replace(GLASS, OPAQUE), "");
+        assertEquals(List.of(), o.getOverlaps());
+        assertFalse(o.hasMoreOverlaps() || o.isSearchIncomplete());
     }
 
     @Test
