@@ -14,7 +14,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
-import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.Point3D;
@@ -57,22 +56,10 @@ class OnePassReaderTest {
         return p;
     }
 
-    private static List<Path> shippedScenes() throws IOException {
-        List<Path> out = new ArrayList<>();
-        for (Path root : List.of(Path.of("scenes"), TestSupport.originalScenes())) {
-            if (Files.isDirectory(root)) {
-                try (Stream<Path> s = Files.walk(root)) {
-                    s.filter(p -> p.toString().endsWith(".raj")).sorted().forEach(out::add);
-                }
-            }
-        }
-        return out;
-    }
-
     @Test
     void readsEveryShippedSceneItselfWithTheGeneralReadersValue() throws IOException {
         SceneWriter writer = SceneWriter.standard();
-        List<Path> scenes = shippedScenes();
+        List<Path> scenes = TestSupport.shippedScenes();
         for (Path p : scenes) {
             Scene fast = onePass(Files.readAllBytes(p), Scene.class);
             assertNotNull(fast, "the one-pass reader gave up on " + p);
@@ -236,7 +223,7 @@ class OnePassReaderTest {
     void mutatedScenesReadAsTheGeneralReaderReadsThem() throws IOException {
         // a small fuzz of its own: whatever the text, read(Path) and the general way agree
         List<String> seeds = new ArrayList<>();
-        for (Path p : shippedScenes()) {
+        for (Path p : TestSupport.shippedScenes()) {
             if (Files.size(p) < 20_000) {
                 seeds.add(Files.readString(p));
             }

@@ -8,9 +8,7 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
-import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.scene.Scene;
@@ -23,22 +21,10 @@ class StreamingReadTest {
 
     private final SceneReader reader = SceneReader.standard();
 
-    private static List<Path> shippedScenes() throws IOException {
-        List<Path> out = new ArrayList<>();
-        for (Path root : List.of(Path.of("scenes"), TestSupport.originalScenes())) {
-            if (Files.isDirectory(root)) {
-                try (Stream<Path> s = Files.walk(root)) {
-                    s.filter(p -> p.toString().endsWith(".raj")).sorted().forEach(out::add);
-                }
-            }
-        }
-        return out;
-    }
-
     @Test
     void readsEveryShippedSceneAsTheTreeDoes() throws IOException {
         SceneWriter writer = SceneWriter.standard();
-        List<Path> scenes = shippedScenes();
+        List<Path> scenes = TestSupport.shippedScenes();
         for (Path p : scenes) {
             Scene streamed = reader.read(p);
             Scene tree = reader.bind(SceneParser.parse(p), Scene.class);

@@ -25,6 +25,19 @@ final class TestSupport {
     }
 
     /** One of the original scenes. */
+    /** @return the scene files under scenes/ and the original's, sorted (the latter when ../shared is there) */
+    static java.util.List<Path> shippedScenes() throws IOException {
+        java.util.List<Path> out = new java.util.ArrayList<>();
+        for (Path root : java.util.List.of(Path.of("scenes"), originalScenes())) {
+            if (java.nio.file.Files.isDirectory(root)) {
+                try (java.util.stream.Stream<Path> s = java.nio.file.Files.walk(root)) {
+                    s.filter(p -> p.toString().endsWith(".raj")).sorted().forEach(out::add);
+                }
+            }
+        }
+        return out;
+    }
+
     static Path original(String name) {
         return originalScenes().resolve(name);
     }
