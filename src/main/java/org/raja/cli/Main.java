@@ -18,6 +18,8 @@ public final class Main {
     private static volatile long entryMillis;
     /** The classes loaded by then (taken only for {@code --stats}), or -1. */
     private static volatile long classesAtEntry = -1;
+    /** When {@link #run} was last entered (the start of a command's setup). */
+    private static volatile long runMillis;
 
     private Main() {
     }
@@ -39,6 +41,12 @@ public final class Main {
      */
     static long startToMainMillis() {
         return entryMillis == 0 ? -1 : entryMillis - processStartMillis();
+    }
+
+    /** @return milliseconds since the latest entry of {@link #run}, or -1 when not stamped */
+    static long sinceEntryMillis() {
+        long r = runMillis;
+        return r == 0 ? -1 : System.currentTimeMillis() - r;
     }
 
     /** @return the classes loaded when main was entered, or -1 when not taken */
@@ -92,6 +100,7 @@ public final class Main {
      */
     public static int run(String... args) {
         stampEntry(args);
+        runMillis = System.currentTimeMillis();
         try {
             return commandLine().execute(args);
         } catch (OutOfMemoryError e) {

@@ -271,6 +271,7 @@ final class RenderCommand implements Callable<Integer> {
         Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(),
                 scene != null ? java.util.List.of(scene) : java.util.List.of(), "scene file");
         long t0 = System.nanoTime();
+        long setup = Main.sinceEntryMillis();
         RenderStatistics renderStats = new RenderStatistics();
         Scene s = readScene();
         long t1 = System.nanoTime();
@@ -289,6 +290,9 @@ final class RenderCommand implements Callable<Integer> {
             long main = Main.startToMainMillis();
             if (main >= 0) {
                 renderStats.setStartToMain(main * 1_000_000L, Main.classesAtEntry());
+            }
+            if (setup >= 0) {
+                renderStats.setSetupNanos(setup * 1_000_000L);
             }
             renderStats.setProcess((System.currentTimeMillis() - start) * 1_000_000L,
                     java.lang.management.ManagementFactory.getClassLoadingMXBean().getTotalLoadedClassCount());

@@ -29,6 +29,7 @@ public final class RenderStatistics {
     private long refracted;
     // the process's phases outside the renderer, set by the caller (-1: not measured)
     private long startToMainNanos = -1;
+    private long setupNanos = -1;
     private long classesAtMain = -1;
     private long bindNanos = -1;
     private long encodeNanos = -1;
@@ -84,6 +85,19 @@ public final class RenderStatistics {
     /** @return the time from the start of the process to {@code main}, or -1 when not measured */
     public long getStartToMainNanos() {
         return startToMainNanos;
+    }
+
+    /**
+     * @param nanos the time from the entry of {@code main} to the start of the read (the
+     *     command line parsed, options and output checked), measured by the caller
+     */
+    public void setSetupNanos(long nanos) {
+        this.setupNanos = nanos;
+    }
+
+    /** @return the time from {@code main} to the start of the read, or -1 when not measured */
+    public long getSetupNanos() {
+        return setupNanos;
     }
 
     /**
@@ -299,6 +313,10 @@ public final class RenderStatistics {
         if (startToMainNanos >= 0) {
             b.append(String.format(r, "jvm start  %10.3f s  (process start to main%s)%n", startToMainNanos / 1e9,
                     classesAtMain < 0 ? "" : String.format(r, ", %,d classes loaded", classesAtMain)));
+        }
+        if (setupNanos >= 0) {
+            b.append(String.format(r, "setup      %10.3f s  (main to the read: arguments, options, output checked)%n",
+                    setupNanos / 1e9));
         }
         if (bindNanos >= 0) {
             // the parse time split: reading the text into the tree, then binding it

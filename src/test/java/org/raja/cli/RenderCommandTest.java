@@ -124,13 +124,13 @@ class RenderCommandTest {
 
     @Test
     void statsPrintEveryPhaseOfTheProcessWithANumber() {
-        // where a process's time goes: JVM start to main, read (parse and bind in one pass), build, render (with
+        // where a process's time goes: JVM start to main, setup (arguments and output checked), read (parse and bind in one pass), build, render (with
         // the JIT's warm-up), encode, write; no timed assertion, only that each is a number
         Path scene = java.nio.file.Paths.get("scenes", "nested-glass.raj");
         Run r = render(scene.toString(), "-o", dir.resolve("s.png").toString(), "-r", "40x30", "-q", "--stats");
         assertEquals(0, r.code(), r::toString);
         String number = "[0-9][0-9,]*(\\.[0-9]+)?";
-        for (String phase : new String[] {"jvm start", "read", "build", "render", "encode", "write", "total"}) {
+        for (String phase : new String[] {"jvm start", "setup", "read", "build", "render", "encode", "write", "total"}) {
             assertTrue(java.util.regex.Pattern.compile("(?m)^" + phase + " +" + number + " s").matcher(r.err()).find(),
                     phase + " in:\n" + r.err());
         }
