@@ -143,24 +143,32 @@ public final class Aggregate implements Solid {
             if (!nearestMemberHit(ray, tMax, state, tmp, first)) {
                 return false;
             }
-            Point3D o = ray.getOrigin();
-            Vector3D d = ray.getDirection();
-            double t = first.getT();
-            double x = o.getX() + t * d.getX();
-            double y = o.getY() + t * d.getY();
-            double z = o.getZ() + t * d.getZ();
-            int hm = first.getMember();
-            boolean leaving = first.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
-            FormSet on = first.getForm();
-            int s = firstInS(x, y, z, on, hm, leaving);
-            if (s == END) {
-                return answerOutsideAll(first, out);
-            }
-            int main = mainOf(s, x, y, z, on, hm, leaving, false);
-            return walk(ray, tMax, state, first, main, out);
+            return resolve(ray, tMax, state, first, out);
         } finally {
             state.releaseHits(hb);
         }
+    }
+
+    /**
+     * Steps 2 to 4 from H: the answer of {@link #nearestHit} when {@code first} is the
+     * nearest of the members' nearest hits before {@code tMax}.
+     */
+    private boolean resolve(Ray ray, double tMax, IntersectionState state, Hit first, Hit out) {
+        Point3D o = ray.getOrigin();
+        Vector3D d = ray.getDirection();
+        double t = first.getT();
+        double x = o.getX() + t * d.getX();
+        double y = o.getY() + t * d.getY();
+        double z = o.getZ() + t * d.getZ();
+        int hm = first.getMember();
+        boolean leaving = first.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
+        FormSet on = first.getForm();
+        int s = firstInS(x, y, z, on, hm, leaving);
+        if (s == END) {
+            return answerOutsideAll(first, out);
+        }
+        int main = mainOf(s, x, y, z, on, hm, leaving, false);
+        return walk(ray, tMax, state, first, main, out);
     }
 
     /**
@@ -441,30 +449,48 @@ public final class Aggregate implements Solid {
      */
     @Override
     public boolean anyHit(Ray ray, double tMax, IntersectionState state, Hit scratch) {
-        int hb = state.pushHits(1);
-        boolean undecided = false;
+        int hb = state.pushHits(2);
         Hit h = state.hit(hb);
+        // The nearest of the members' hits, as nearestMemberHit finds it (same ties): the
+        // members it skips, beyond its shrinking bound, are hit beyond the nearest, and
+        // those it asks give the same hit before that bound as here before tMax.
+        Hit best = state.hit(hb + 1);
+        best.setMember(-1);
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
-        try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
-                1 / d.getY(), 1 / d.getZ())) {
-            for (int m; (m = members.next(tMax)) >= 0;) {
-                if (!solids[m].nearestHit(ray, tMax, state, h)) {
-                    continue;
+        try {
+            try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
+                    1 / d.getY(), 1 / d.getZ())) {
+                for (int m; (m = members.next(tMax)) >= 0;) {
+                    if (!solids[m].nearestHit(ray, tMax, state, h)) {
+                        continue;
+                    }
+                    if (decides(h, m, o, d)) {
+                        return true;
+                    }
+                    if (best.getMember() < 0 || h.getT() < best.getT()
+                            || (h.getT() == best.getT() && tieWins(m, best.getMember()))) {
+                        h.setMember(m);
+                        best.copyFrom(h);
+                    }
                 }
-                double x = o.getX() + h.getT() * d.getX();
-                double y = o.getY() + h.getT() * d.getY();
-                double z = o.getZ() + h.getT() * d.getZ();
-                if (h.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) <= 0
-                        && firstInS(x, y, z, h.getForm(), m, false) == END) {
-                    return true;
-                }
-                undecided = true;
             }
+            // Undecided: the full resolution, from the nearest member hit found above.
+            return best.getMember() >= 0 && resolve(ray, tMax, state, best, scratch);
         } finally {
             state.releaseHits(hb);
         }
-        return undecided && nearestHit(ray, tMax, state, scratch);
+    }
+
+    /**
+     * Whether member {@code m}'s hit {@code h} decides a shadow ray: the ray enters the
+     * member there, at a point no other member strictly contains.
+     */
+    private boolean decides(Hit h, int m, Point3D o, Vector3D d) {
+        double x = o.getX() + h.getT() * d.getX();
+        double y = o.getY() + h.getT() * d.getY();
+        double z = o.getZ() + h.getT() * d.getZ();
+        return h.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) <= 0 && firstInS(x, y, z, h.getForm(), m, false) == END;
     }
 
     /** Closed containment: whether a member whose bounds hold the point contains it. */
