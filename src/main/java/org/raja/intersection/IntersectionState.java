@@ -225,6 +225,67 @@ public final class IntersectionState {
         hitTop = base;
     }
 
+    // What an aggregate learnt of its members' nearest hits along the current ray: member,
+    // its nearest hit's distance (infinite: none before the bound) and the bound it was
+    // asked with. A stack, like the others, so that nested aggregates keep their own.
+    private int[] memoMember = new int[16];
+    private double[] memoT = new double[16];
+    private double[] memoBound = new double[16];
+    private int memoTop;
+
+    /** @return the top of the member memo, to pass to {@link #releaseMemo} and the lookups */
+    public int memoMark() {
+        return memoTop;
+    }
+
+    /**
+     * Records what a member's nearest hit along the current ray was found to be.
+     *
+     * @param member the member
+     * @param t the distance of its nearest hit, or infinity when it has none before {@code bound}
+     * @param bound the exclusive bound it was asked with
+     */
+    public void memoPush(int member, double t, double bound) {
+        if (memoTop == memoMember.length) {
+            memoMember = Arrays.copyOf(memoMember, 2 * memoTop);
+            memoT = Arrays.copyOf(memoT, 2 * memoTop);
+            memoBound = Arrays.copyOf(memoBound, 2 * memoTop);
+        }
+        memoMember[memoTop] = member;
+        memoT[memoTop] = t;
+        memoBound[memoTop] = bound;
+        memoTop++;
+    }
+
+    /**
+     * Whether the memo above {@code mark} shows that {@code member} has no hit before
+     * {@code limit}: its nearest hit lies at or beyond it, or it had none before a bound at
+     * or beyond it.
+     *
+     * @param mark a value of {@link #memoMark}
+     * @param member a member
+     * @param limit an exclusive bound
+     * @return true when the member is known to have no hit before {@code limit}
+     */
+    public boolean memoNoneBefore(int mark, int member, double limit) {
+        for (int i = mark; i < memoTop; i++) {
+            if (memoMember[i] == member) {
+                double t = memoT[i];
+                return t == Double.POSITIVE_INFINITY ? memoBound[i] >= limit : t >= limit;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Pops the memo above a mark.
+     *
+     * @param mark a value of {@link #memoMark}
+     */
+    public void releaseMemo(int mark) {
+        memoTop = mark;
+    }
+
     /** @return how many member traversals are open (0 between rays) */
     public int openTraversals() {
         return openTraversals;

@@ -137,14 +137,16 @@ public final class Aggregate implements Solid {
     @Override
     public boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
         int hb = state.pushHits(2);
+        int memo = state.memoMark();
         try {
             Hit tmp = state.hit(hb);
             Hit first = state.hit(hb + 1);
             if (!nearestMemberHit(ray, tMax, state, tmp, first)) {
                 return false;
             }
-            return resolve(ray, tMax, state, first, out);
+            return resolve(ray, tMax, state, first, out, memo);
         } finally {
+            state.releaseMemo(memo);
             state.releaseHits(hb);
         }
     }
@@ -153,7 +155,7 @@ public final class Aggregate implements Solid {
      * Steps 2 to 4 from H: the answer of {@link #nearestHit} when {@code first} is the
      * nearest of the members' nearest hits before {@code tMax}.
      */
-    private boolean resolve(Ray ray, double tMax, IntersectionState state, Hit first, Hit out) {
+    private boolean resolve(Ray ray, double tMax, IntersectionState state, Hit first, Hit out, int memo) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
         double t = first.getT();
@@ -168,13 +170,14 @@ public final class Aggregate implements Solid {
             return answerOutsideAll(first, out);
         }
         int main = mainOf(s, x, y, z, on, hm, leaving, false);
-        return walk(ray, tMax, state, first, main, out);
+        return walk(ray, tMax, state, first, main, out, memo);
     }
 
     /**
      * Step 1: each member's nearest hit, the nearest of them into {@code best} (ties: see
      * {@link #tieWins}). The bound shrinks to the best hit so far, so the index skips the
-     * members beyond it.
+     * members beyond it. What each member asked answered goes on the state's memo, for the
+     * walk.
      */
     private boolean nearestMemberHit(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best) {
         Point3D o = ray.getOrigin();
@@ -184,7 +187,9 @@ public final class Aggregate implements Solid {
         try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
                 1 / d.getY(), 1 / d.getZ())) {
             for (int m; (m = members.next(limit)) >= 0;) {
-                if (solids[m].nearestHit(ray, limit, state, tmp)) {
+                boolean found = solids[m].nearestHit(ray, limit, state, tmp);
+                state.memoPush(m, found ? tmp.getT() : Double.POSITIVE_INFINITY, limit);
+                if (found) {
                     if (best.getMember() < 0 || tmp.getT() < best.getT()
                             || (tmp.getT() == best.getT() && tieWins(m, best.getMember()))) {
                         tmp.setMember(m);
@@ -347,7 +352,7 @@ public final class Aggregate implements Solid {
      * outer volume M; one on a member M has priority over is skipped; any other is an
      * {@link UnknownPriorityException}.
      */
-    private boolean walk(Ray ray, double tMax, IntersectionState state, Hit first, int main, Hit out) {
+    private boolean walk(Ray ray, double tMax, IntersectionState state, Hit first, int main, Hit out, int memo) {
         if (first.getMember() == main) {
             // The main member's own hit is the nearest of all: the walk ends there at once.
             return answerOnMain(ray, first, main, out);
@@ -359,7 +364,7 @@ public final class Aggregate implements Solid {
             mainHit.setMember(main);
             double limit = mainFound ? mainHit.getT() : tMax;
             int lb = state.pushHits(0);
-            collectHitsBefore(ray, limit, state, main);
+            collectHitsBefore(ray, limit, state, main, first, memo);
             int count = state.hitTop() - lb;
             if (mainFound) {
                 int slot = state.pushHits(1);
@@ -396,19 +401,30 @@ public final class Aggregate implements Solid {
         }
     }
 
-    /** Pushes on the hit stack the nearest hit of each member other than {@code main} before {@code limit}. */
-    private void collectHitsBefore(Ray ray, double limit, IntersectionState state, int main) {
+    /**
+     * Pushes on the hit stack the nearest hit of each member other than {@code main} before
+     * {@code limit}. A member is not asked again when step 1 already answered: {@code first}
+     * is its member's nearest hit, and the memo above {@code memo} shows the members with
+     * none before {@code limit}.
+     */
+    private void collectHitsBefore(Ray ray, double limit, IntersectionState state, int main, Hit first, int memo) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
         try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
                 1 / d.getY(), 1 / d.getZ())) {
             for (int m; (m = members.next(limit)) >= 0;) {
-                if (m == main) {
+                if (m == main || state.memoNoneBefore(memo, m, limit)) {
                     continue;
                 }
                 int slot = state.pushHits(1);
                 Hit h = state.hit(slot);
-                if (solids[m].nearestHit(ray, limit, state, h)) {
+                if (m == first.getMember()) {
+                    if (first.getT() < limit) {
+                        h.copyFrom(first);
+                    } else {
+                        state.releaseHits(slot);
+                    }
+                } else if (solids[m].nearestHit(ray, limit, state, h)) {
                     h.setMember(m);
                 } else {
                     state.releaseHits(slot);
@@ -458,13 +474,16 @@ public final class Aggregate implements Solid {
         best.setMember(-1);
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
+        int memo = state.memoMark();
         try {
             try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
                     1 / d.getY(), 1 / d.getZ())) {
                 for (int m; (m = members.next(tMax)) >= 0;) {
                     if (!solids[m].nearestHit(ray, tMax, state, h)) {
+                        state.memoPush(m, Double.POSITIVE_INFINITY, tMax);
                         continue;
                     }
+                    state.memoPush(m, h.getT(), tMax);
                     if (decides(h, m, o, d)) {
                         return true;
                     }
@@ -476,8 +495,9 @@ public final class Aggregate implements Solid {
                 }
             }
             // Undecided: the full resolution, from the nearest member hit found above.
-            return best.getMember() >= 0 && resolve(ray, tMax, state, best, scratch);
+            return best.getMember() >= 0 && resolve(ray, tMax, state, best, scratch, memo);
         } finally {
+            state.releaseMemo(memo);
             state.releaseHits(hb);
         }
     }

@@ -1,0 +1,42 @@
+package org.raja.intersection;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+
+class IntersectionStateTest {
+    @Test
+    void theMemoKnowsAMemberHasNoHitBeforeALimitOnlyFromWhatItWasTold() {
+        IntersectionState s = new IntersectionState();
+        int mark = s.memoMark();
+        s.memoPush(3, 2.5, 10); // nearest hit at 2.5
+        s.memoPush(7, Double.POSITIVE_INFINITY, 4); // none before 4
+        assertTrue(s.memoNoneBefore(mark, 3, 2.5), "a nearest hit at the limit is not before it");
+        assertFalse(s.memoNoneBefore(mark, 3, Math.nextUp(2.5)), "the nearest hit is before this limit");
+        assertTrue(s.memoNoneBefore(mark, 7, 4));
+        assertTrue(s.memoNoneBefore(mark, 7, 1));
+        assertFalse(s.memoNoneBefore(mark, 7, Math.nextUp(4.0)), "beyond the bound asked, nothing is known");
+        assertFalse(s.memoNoneBefore(mark, 5, 0.1), "a member never asked is unknown");
+    }
+
+    @Test
+    void nestedMemosAreStackedAndReleased() {
+        IntersectionState s = new IntersectionState();
+        int outer = s.memoMark();
+        s.memoPush(1, 5, 10);
+        int inner = s.memoMark();
+        for (int i = 0; i < 100; i++) { // past the first capacity
+            s.memoPush(i, Double.POSITIVE_INFINITY, 1);
+        }
+        assertTrue(s.memoNoneBefore(inner, 1, 1), "the inner memo answers for its own member 1");
+        assertFalse(s.memoNoneBefore(outer, 1, 6), "the outer memo answers first with its own entry");
+        s.releaseMemo(inner);
+        assertEquals(inner, s.memoMark());
+        assertFalse(s.memoNoneBefore(inner, 1, 1), "released entries are gone");
+        assertTrue(s.memoNoneBefore(outer, 1, 5));
+        s.releaseMemo(outer);
+        assertEquals(0, s.memoMark());
+    }
+}
