@@ -59,6 +59,9 @@ public final class WarmRays {
                 FloatRaster raster = r.renderRaster(scene, st, p -> { });
                 long t1 = System.nanoTime();
                 long c1 = os.getProcessCpuTime();
+                if (Boolean.getBoolean("raja.bench.each")) {
+                    System.out.printf("  run %d: wall %.3f s cpu %.3f s%n", i, (t1 - t0) / 1e9, (c1 - c0) / 1e9);
+                }
                 if (i >= warm) {
                     wall.add((t1 - t0) / 1e9);
                     cpu.add((c1 - c0) / 1e9);

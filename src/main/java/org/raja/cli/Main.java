@@ -102,7 +102,7 @@ public final class Main {
         stampEntry(args);
         runMillis = System.currentTimeMillis();
         try {
-            return commandLine().execute(args);
+            return commandLine(args.length > 0 ? args[0] : null).execute(args);
         } catch (OutOfMemoryError e) {
             // Errors bypass picocli's handlers: report this one plainly, without a trace.
             System.err.println("raja: out of memory (the JVM's heap is " + (Runtime.getRuntime().maxMemory() >> 20)
@@ -119,7 +119,29 @@ public final class Main {
      * @return the command line
      */
     public static CommandLine commandLine() {
+        return commandLine(null);
+    }
+
+    /**
+     * The command line for arguments whose first is {@code first}: when it names a
+     * subcommand other than {@code help}, only that one is registered (picocli builds each subcommand's model by
+     * reflection, tens of milliseconds of a process), else all of them.
+     *
+     * @param first the first argument, or null
+     * @return the command line
+     */
+    static CommandLine commandLine(String first) {
         CommandLine cl = new CommandLine(new RajaCommand());
+        boolean named = false;
+        for (Class<?> c : RajaCommand.SUBCOMMANDS) {
+            // "help NAME" needs every subcommand
+            named |= c != CommandLine.HelpCommand.class && RajaCommand.nameOf(c).equals(first);
+        }
+        for (Class<?> c : RajaCommand.SUBCOMMANDS) {
+            if (!named || RajaCommand.nameOf(c).equals(first)) {
+                cl.addSubcommand(c);
+            }
+        }
         cl.setExpandAtFiles(false);
         cl.registerConverter(Path.class, name -> {
             try {

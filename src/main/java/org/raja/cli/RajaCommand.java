@@ -6,10 +6,20 @@ import picocli.CommandLine;
 /** {@code raja}: the top-level command. */
 @Command(name = "raja", mixinStandardHelpOptions = true, versionProvider = RajaCommand.Version.class,
         description = "Raja: a ray tracer faithful to the 2001 Raja, for the Raja object notation (.raj).",
-        subcommands = {RenderCommand.class, CheckCommand.class, MergeCommand.class, TradeoffCommand.class,
-            CommandLine.HelpCommand.class},
         footer = {"", "Exit codes: 0 success, 2 usage error or bad scene, 1 failure while rendering or writing."})
 final class RajaCommand implements Runnable {
+    /** The subcommands, in the order of the help (registered by {@link Main#commandLine}). */
+    static final java.util.List<Class<?>> SUBCOMMANDS = java.util.List.of(RenderCommand.class, CheckCommand.class,
+            MergeCommand.class, TradeoffCommand.class, CommandLine.HelpCommand.class);
+
+    /**
+     * @param cls a subcommand class
+     * @return its name
+     */
+    static String nameOf(Class<?> cls) {
+        return cls.getAnnotation(CommandLine.Command.class).name();
+    }
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 

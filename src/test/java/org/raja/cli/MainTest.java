@@ -186,6 +186,21 @@ class MainTest {
     }
 
     @Test
+    void aCommandLineForOneSubcommandHasOnlyItAndHelpsAsTheFullOne() {
+        // the process builds only the subcommand it runs (picocli's model costs tens of ms each)
+        assertEquals(java.util.Set.of("render", "check", "merge", "tradeoff", "help"),
+                Main.commandLine().getSubcommands().keySet());
+        assertEquals(java.util.Set.of("render"), Main.commandLine("render").getSubcommands().keySet());
+        assertEquals(Main.commandLine().getSubcommands().keySet(), Main.commandLine("help").getSubcommands().keySet(),
+                "help NAME needs them all");
+        assertEquals(Main.commandLine().getSubcommands().keySet(), Main.commandLine("rendre").getSubcommands().keySet());
+        for (String name : new String[] {"render", "check", "merge", "tradeoff"}) {
+            assertEquals(Main.commandLine().getSubcommands().get(name).getUsageMessage(),
+                    Main.commandLine(name).getSubcommands().get(name).getUsageMessage(), name);
+        }
+    }
+
+    @Test
     void runDoesNotExit() {
         // reaching the second call proves the first did not call System.exit
         assertEquals(2, run().code());
