@@ -23,6 +23,7 @@
     <maven.compiler.release>17</maven.compiler.release>
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
     <junit.version>5.14.2</junit.version>
+    <picocli.version>4.7.7</picocli.version>
     <!-- Where the shared scenes and reference images live (see README). -->
     <raja.shared>${project.basedir}/../shared</raja.shared>
   </properties>
@@ -40,7 +41,7 @@
     <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
-      <version>4.7.7</version>
+      <version>${picocli.version}</version>
       <optional>true</optional>
     </dependency>
     <!-- The chart of the trade-off study (org.raja.tradeoff, run by "raja tradeoff"): error
@@ -204,6 +205,72 @@
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
               </transformers>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- The executable jar's picocli is compiled from picocli's own released sources (the
+           sources jar of the same version, same licence) for Java 17, in place of its Java 5
+           class files: the JDK's AOT cache and AppCDS skip class files older than version 50
+           ("Old class has been linked"), so every process loaded, verified and linked picocli
+           from the jar. Measured with the launcher's caches (docs/performance.md, "Fixed cost
+           of a process"): printing the version 0.26 -> 0.20 s, grid N=10 0.52 -> 0.46 s. Only the
+           "cli" jar changes: the library jar holds no picocli, and its pom still names
+           picocli (optional) as it was. -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-dependency-plugin</artifactId>
+        <version>3.8.1</version>
+        <executions>
+          <execution>
+            <id>picocli-sources</id>
+            <phase>prepare-package</phase>
+            <goals>
+              <goal>unpack</goal>
+            </goals>
+            <configuration>
+              <artifactItems>
+                <artifactItem>
+                  <groupId>info.picocli</groupId>
+                  <artifactId>picocli</artifactId>
+                  <version>${picocli.version}</version>
+                  <classifier>sources</classifier>
+                  <includes>picocli/**/*.java</includes>
+                  <outputDirectory>${project.build.directory}/picocli-sources</outputDirectory>
+                </artifactItem>
+              </artifactItems>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-antrun-plugin</artifactId>
+        <version>3.1.0</version>
+        <executions>
+          <execution>
+            <!-- after the shade plugin (same phase, declared after it) -->
+            <id>picocli-for-java-17</id>
+            <phase>package</phase>
+            <goals>
+              <goal>run</goal>
+            </goals>
+            <configuration>
+              <target>
+                <property name="cli.jar" value="${project.build.directory}/${project.build.finalName}-cli.jar"/>
+                <property name="cli.work" value="${project.build.directory}/cli-picocli17"/>
+                <delete dir="${cli.work}"/>
+                <mkdir dir="${cli.work}/classes"/>
+                <javac srcdir="${project.build.directory}/picocli-sources" destdir="${cli.work}/classes" release="17"
+                       encoding="UTF-8" debug="true" nowarn="true" includeantruntime="false"/>
+                <unzip src="${cli.jar}" dest="${cli.work}/jar"/>
+                <copy todir="${cli.work}/jar" overwrite="true">
+                  <fileset dir="${cli.work}/classes"/>
+                </copy>
+                <delete file="${cli.jar}"/>
+                <jar destfile="${cli.jar}" basedir="${cli.work}/jar" manifest="${cli.work}/jar/META-INF/MANIFEST.MF"/>
+                <delete dir="${cli.work}"/>
+              </target>
             </configuration>
           </execution>
         </executions>
