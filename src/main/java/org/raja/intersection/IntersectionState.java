@@ -232,6 +232,8 @@ public final class IntersectionState {
     private double[] memoT = new double[16];
     private double[] memoBound = new double[16];
     private int memoTop;
+    /** The most entries one aggregate's call keeps in the memo. */
+    public static final int MEMO_LIMIT = 32;
 
     /** @return the top of the member memo, to pass to {@link #releaseMemo} and the lookups */
     public int memoMark() {
@@ -239,13 +241,20 @@ public final class IntersectionState {
     }
 
     /**
-     * Records what a member's nearest hit along the current ray was found to be.
+     * Records what a member's nearest hit along the current ray was found to be, unless the
+     * memo above {@code mark} already holds {@link #MEMO_LIMIT} entries (a lookup scans them,
+     * so that a ray meeting thousands of members keeps the walk linear; a member left out is
+     * only asked again).
      *
+     * @param mark the value of {@link #memoMark} the caller's lookups will use
      * @param member the member
      * @param t the distance of its nearest hit, or infinity when it has none before {@code bound}
      * @param bound the exclusive bound it was asked with
      */
-    public void memoPush(int member, double t, double bound) {
+    public void memoPush(int mark, int member, double t, double bound) {
+        if (memoTop - mark >= MEMO_LIMIT) {
+            return;
+        }
         if (memoTop == memoMember.length) {
             memoMember = Arrays.copyOf(memoMember, 2 * memoTop);
             memoT = Arrays.copyOf(memoT, 2 * memoTop);

@@ -141,7 +141,7 @@ public final class Aggregate implements Solid {
         try {
             Hit tmp = state.hit(hb);
             Hit first = state.hit(hb + 1);
-            if (!nearestMemberHit(ray, tMax, state, tmp, first)) {
+            if (!nearestMemberHit(ray, tMax, state, tmp, first, memo)) {
                 return false;
             }
             return resolve(ray, tMax, state, first, out, memo);
@@ -176,10 +176,10 @@ public final class Aggregate implements Solid {
     /**
      * Step 1: each member's nearest hit, the nearest of them into {@code best} (ties: see
      * {@link #tieWins}). The bound shrinks to the best hit so far, so the index skips the
-     * members beyond it. What each member asked answered goes on the state's memo, for the
-     * walk.
+     * members beyond it. What each member asked answered goes on the state's memo above
+     * {@code memo}, for the walk.
      */
-    private boolean nearestMemberHit(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best) {
+    private boolean nearestMemberHit(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best, int memo) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
         best.setMember(-1);
@@ -188,7 +188,7 @@ public final class Aggregate implements Solid {
                 1 / d.getY(), 1 / d.getZ())) {
             for (int m; (m = members.next(limit)) >= 0;) {
                 boolean found = solids[m].nearestHit(ray, limit, state, tmp);
-                state.memoPush(m, found ? tmp.getT() : Double.POSITIVE_INFINITY, limit);
+                state.memoPush(memo, m, found ? tmp.getT() : Double.POSITIVE_INFINITY, limit);
                 if (found) {
                     if (best.getMember() < 0 || tmp.getT() < best.getT()
                             || (tmp.getT() == best.getT() && tieWins(m, best.getMember()))) {
@@ -480,10 +480,10 @@ public final class Aggregate implements Solid {
                     1 / d.getY(), 1 / d.getZ())) {
                 for (int m; (m = members.next(tMax)) >= 0;) {
                     if (!solids[m].nearestHit(ray, tMax, state, h)) {
-                        state.memoPush(m, Double.POSITIVE_INFINITY, tMax);
+                        state.memoPush(memo, m, Double.POSITIVE_INFINITY, tMax);
                         continue;
                     }
-                    state.memoPush(m, h.getT(), tMax);
+                    state.memoPush(memo, m, h.getT(), tMax);
                     if (decides(h, m, o, d)) {
                         return true;
                     }

@@ -11,8 +11,8 @@ class IntersectionStateTest {
     void theMemoKnowsAMemberHasNoHitBeforeALimitOnlyFromWhatItWasTold() {
         IntersectionState s = new IntersectionState();
         int mark = s.memoMark();
-        s.memoPush(3, 2.5, 10); // nearest hit at 2.5
-        s.memoPush(7, Double.POSITIVE_INFINITY, 4); // none before 4
+        s.memoPush(mark, 3, 2.5, 10); // nearest hit at 2.5
+        s.memoPush(mark, 7, Double.POSITIVE_INFINITY, 4); // none before 4
         assertTrue(s.memoNoneBefore(mark, 3, 2.5), "a nearest hit at the limit is not before it");
         assertFalse(s.memoNoneBefore(mark, 3, Math.nextUp(2.5)), "the nearest hit is before this limit");
         assertTrue(s.memoNoneBefore(mark, 7, 4));
@@ -22,13 +22,25 @@ class IntersectionStateTest {
     }
 
     @Test
+    void oneCallKeepsAtMostTheLimitSoThatLookupsStayShort() {
+        IntersectionState s = new IntersectionState();
+        int mark = s.memoMark();
+        for (int i = 0; i < 3 * IntersectionState.MEMO_LIMIT; i++) {
+            s.memoPush(mark, i, Double.POSITIVE_INFINITY, 1);
+        }
+        assertEquals(mark + IntersectionState.MEMO_LIMIT, s.memoMark());
+        assertTrue(s.memoNoneBefore(mark, IntersectionState.MEMO_LIMIT - 1, 1));
+        assertFalse(s.memoNoneBefore(mark, IntersectionState.MEMO_LIMIT, 1), "left out: unknown, asked again");
+    }
+
+    @Test
     void nestedMemosAreStackedAndReleased() {
         IntersectionState s = new IntersectionState();
         int outer = s.memoMark();
-        s.memoPush(1, 5, 10);
+        s.memoPush(outer, 1, 5, 10);
         int inner = s.memoMark();
-        for (int i = 0; i < 100; i++) { // past the first capacity
-            s.memoPush(i, Double.POSITIVE_INFINITY, 1);
+        for (int i = 0; i < IntersectionState.MEMO_LIMIT; i++) {
+            s.memoPush(inner, i, Double.POSITIVE_INFINITY, 1);
         }
         assertTrue(s.memoNoneBefore(inner, 1, 1), "the inner memo answers for its own member 1");
         assertFalse(s.memoNoneBefore(outer, 1, 6), "the outer memo answers first with its own entry");
