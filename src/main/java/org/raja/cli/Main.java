@@ -132,13 +132,12 @@ public final class Main {
      */
     static CommandLine commandLine(String first) {
         CommandLine cl = new CommandLine(new RajaCommand());
-        boolean named = false;
+        // "help NAME", an unknown name and no name need every subcommand
+        Class<?> only = RajaCommand.SUBCOMMANDS.stream()
+                .filter(c -> c != CommandLine.HelpCommand.class && RajaCommand.nameOf(c).equals(first))
+                .findFirst().orElse(null);
         for (Class<?> c : RajaCommand.SUBCOMMANDS) {
-            // "help NAME" needs every subcommand
-            named |= c != CommandLine.HelpCommand.class && RajaCommand.nameOf(c).equals(first);
-        }
-        for (Class<?> c : RajaCommand.SUBCOMMANDS) {
-            if (!named || RajaCommand.nameOf(c).equals(first)) {
+            if (only == null || c == only) {
                 cl.addSubcommand(c);
             }
         }

@@ -190,17 +190,24 @@ public final class Aggregate implements Solid {
                 boolean found = solids[m].nearestHit(ray, limit, state, tmp);
                 state.memoPush(memo, m, found ? tmp.getT() : Double.POSITIVE_INFINITY, limit);
                 if (found) {
-                    if (best.getMember() < 0 || tmp.getT() < best.getT()
-                            || (tmp.getT() == best.getT() && tieWins(m, best.getMember()))) {
-                        tmp.setMember(m);
-                        best.copyFrom(tmp);
-                    }
+                    keepNearer(tmp, m, best);
                     // Keep members that tie with the best in play: the limit is exclusive.
                     limit = Math.nextUp(best.getT());
                 }
             }
         }
         return best.getMember() >= 0;
+    }
+
+    /**
+     * Makes member {@code m}'s hit {@code h} the best so far if it is nearer than
+     * {@code best} (or ties and wins, {@link #tieWins}), or if there is none yet.
+     */
+    private void keepNearer(Hit h, int m, Hit best) {
+        if (best.getMember() < 0 || h.getT() < best.getT() || (h.getT() == best.getT() && tieWins(m, best.getMember()))) {
+            h.setMember(m);
+            best.copyFrom(h);
+        }
     }
 
     /**
@@ -479,18 +486,13 @@ public final class Aggregate implements Solid {
             try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
                     1 / d.getY(), 1 / d.getZ())) {
                 for (int m; (m = members.next(tMax)) >= 0;) {
-                    if (!solids[m].nearestHit(ray, tMax, state, h)) {
-                        state.memoPush(memo, m, Double.POSITIVE_INFINITY, tMax);
-                        continue;
-                    }
-                    state.memoPush(memo, m, h.getT(), tMax);
-                    if (decides(h, m, o, d)) {
-                        return true;
-                    }
-                    if (best.getMember() < 0 || h.getT() < best.getT()
-                            || (h.getT() == best.getT() && tieWins(m, best.getMember()))) {
-                        h.setMember(m);
-                        best.copyFrom(h);
+                    boolean found = solids[m].nearestHit(ray, tMax, state, h);
+                    state.memoPush(memo, m, found ? h.getT() : Double.POSITIVE_INFINITY, tMax);
+                    if (found) {
+                        if (decides(h, m, o, d)) {
+                            return true;
+                        }
+                        keepNearer(h, m, best);
                     }
                 }
             }
