@@ -44,7 +44,7 @@ public final class Main {
     }
 
     /** @return milliseconds since the latest entry of {@link #run}, or -1 when not stamped */
-    static long sinceEntryMillis() {
+    static long sinceRunMillis() {
         long r = runMillis;
         return r == 0 ? -1 : System.currentTimeMillis() - r;
     }

@@ -271,7 +271,7 @@ final class RenderCommand implements Callable<Integer> {
         Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(),
                 scene != null ? java.util.List.of(scene) : java.util.List.of(), "scene file");
         long t0 = System.nanoTime();
-        long setup = Main.sinceEntryMillis();
+        long setup = Main.sinceRunMillis();
         RenderStatistics renderStats = new RenderStatistics();
         Scene s = readScene();
         long t1 = System.nanoTime();

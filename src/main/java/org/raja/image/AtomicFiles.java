@@ -8,7 +8,7 @@ import java.nio.file.Path;
  * Writes files so that the target is never half-written: the content goes to a hidden
  * temporary file beside the target, which is then moved into place (atomically where the
  * file system can). The rules, for links, devices, modes, owners and temporary files, are
- * {@link OutputFile}'s: this is {@code OutputFile.of(file).write(writer)}.
+ * {@link OutputFile}'s: this is {@link OutputFile#write(Path, FileWriter)}.
  */
 public final class AtomicFiles {
     private AtomicFiles() {
@@ -35,6 +35,6 @@ public final class AtomicFiles {
      *     written (its directory does not exist, the writer fails, or the move fails)
      */
     public static void write(Path file, FileWriter writer) {
-        OutputFile.of(file).write(writer);
+        OutputFile.write(file, writer);
     }
 }

@@ -256,7 +256,7 @@ public final class ImageOutput {
     public static void write(FloatRaster raster, Path file, Format format, boolean alpha, Gamma gamma,
             Map<String, String> text) {
         checkFormat(format, alpha, gamma);
-        OutputFile.of(file).writeStream(out -> write(raster, out, format, alpha, gamma, text));
+        OutputFile.writeStream(file, out -> write(raster, out, format, alpha, gamma, text));
     }
 
     /**
@@ -402,7 +402,7 @@ public final class ImageOutput {
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePng(BufferedImage image, Path file, Map<String, String> text) {
-        OutputFile.of(file).writeStream(out -> out.write(encodePng(image, text)));
+        OutputFile.writeStream(file, out -> out.write(encodePng(image, text)));
     }
 
     /**
@@ -449,17 +449,6 @@ public final class ImageOutput {
     }
 
     /**
-     * Writes encoded bytes (of {@link #encodePng}) by the rules of {@link OutputFile}.
-     *
-     * @param png the bytes
-     * @param file the target
-     * @throws UncheckedIOException when the file cannot be written
-     */
-    public static void writePngBytes(byte[] png, Path file) {
-        OutputFile.of(file).writeStream(out -> out.write(png));
-    }
-
-    /**
      * Writes a PFM by the rules of {@link OutputFile}: as {@link #writePfm(FloatRaster, OutputStream)}.
      *
      * @param raster the raster
@@ -467,7 +456,7 @@ public final class ImageOutput {
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePfm(FloatRaster raster, Path file) {
-        OutputFile.of(file).writeStream(out -> writePfm(raster, out));
+        OutputFile.writeStream(file, out -> writePfm(raster, out));
     }
 
     /**

@@ -159,12 +159,39 @@ public final class OutputFile {
      * @throws UncheckedIOException {@code cannot write FILE: REASON} on failure
      */
     public void writeStream(StreamWriter writer) {
-        write(path -> {
+        write(buffered(writer));
+    }
+
+    /**
+     * Checks a file and writes it at once, as {@code of(file).write(writer)} does without
+     * checking it twice (the check creates the temporary file).
+     *
+     * @param file the file, as the user named it
+     * @param writer writes the content to the path it is given
+     * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be written
+     */
+    public static void write(Path file, AtomicFiles.FileWriter writer) {
+        plan(file, true).execute(writer);
+    }
+
+    /**
+     * {@link #write(Path, AtomicFiles.FileWriter)} through a buffered stream.
+     *
+     * @param file the file, as the user named it
+     * @param writer writes the content
+     * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be written
+     */
+    public static void writeStream(Path file, StreamWriter writer) {
+        write(file, buffered(writer));
+    }
+
+    private static AtomicFiles.FileWriter buffered(StreamWriter writer) {
+        return path -> {
             try (OutputStream out = new BufferedOutputStream(
                     Files.newOutputStream(path, StandardOpenOption.WRITE, StandardOpenOption.TRUNCATE_EXISTING), 1 << 16)) {
                 writer.write(out);
             }
-        });
+        };
     }
 
     private void execute(AtomicFiles.FileWriter writer) {
@@ -278,8 +305,7 @@ public final class OutputFile {
         try {
             a.copyTo(tmp);
         } catch (IOException | UnsupportedOperationException e) {
-            delete(tmp);
-            LIVE.remove(tmp);
+            discard(tmp);
             return new OutputFile(file, target, Method.IN_PLACE, "its owner or group cannot be kept", null);
         }
         return new OutputFile(file, target, Method.REPLACE, null, kept(tmp, keep));
@@ -287,11 +313,16 @@ public final class OutputFile {
 
     private static Path kept(Path tmp, boolean keep) {
         if (!keep) {
-            delete(tmp);
-            LIVE.remove(tmp);
+            discard(tmp);
             return null;
         }
         return tmp;
+    }
+
+    /** Removes a temporary file made by {@link #plan} and forgets it. */
+    private static void discard(Path tmp) {
+        delete(tmp);
+        LIVE.remove(tmp);
     }
 
     /** Fails unless the directory of a new file exists. */

@@ -615,11 +615,11 @@ public final class TradeoffStudy {
             }
         }
         // by the rules of every output of Raja (OutputFile), not BitmapEncoder.saveBitmap's own write
-        OutputFile.of(file).writeStream(out -> out.write(BitmapEncoder.getBitmapBytes(chart, BitmapEncoder.BitmapFormat.PNG)));
+        OutputFile.writeStream(file, out -> out.write(BitmapEncoder.getBitmapBytes(chart, BitmapEncoder.BitmapFormat.PNG)));
     }
 
     private static void write(Path file, String text) {
-        OutputFile.of(file).writeStream(out -> out.write(text.getBytes(StandardCharsets.UTF_8)));
+        OutputFile.writeStream(file, out -> out.write(text.getBytes(StandardCharsets.UTF_8)));
     }
 
     static String psnr(double v) {
