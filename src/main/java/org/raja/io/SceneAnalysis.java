@@ -494,15 +494,11 @@ public final class SceneAnalysis {
         if (!(transmits[i] || transmits[j]) || p.hasEdge(a, b) || p.hasEdge(b, a)) {
             return true;
         }
+        if (!meet(r[i], r[j])) {
+            return true;
+        }
         Point3D at = null;
-        if (r[i].exact() && r[j].exact()) {
-            if (!meet(r[i], r[j])) {
-                return true;
-            }
-        } else {
-            if (!meet(r[i], r[j])) {
-                return true;
-            }
+        if (!(r[i].exact() && r[j].exact())) {
             if (--budget[1] < 0) {
                 searchIncomplete = true;
                 return false;

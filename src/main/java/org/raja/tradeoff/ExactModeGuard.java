@@ -163,11 +163,11 @@ public final class ExactModeGuard {
         }
         int threads = ReferenceGuard.renderThreads(options.getThreads(), pixels);
         double perProbeRay = (double) pixels / ((long) pw * ph) / threads;
-        double secondsPerRay = last.seconds / Math.max(1, last.rays);
+        double secondsPerRay = last.secondsPerRay();
         if (rays[depth] * perProbeRay * secondsPerRay > budget) {
             // timed again, warm: the first probes of a process run while the JIT compiler is still at work
             Probe again = Probe.run(scene, probeOptions(options, pw, ph, probed));
-            secondsPerRay = Math.min(secondsPerRay, again.seconds / Math.max(1, again.rays));
+            secondsPerRay = Math.min(secondsPerRay, again.secondsPerRay());
         }
         int w = pw;
         int h = ph;
@@ -177,7 +177,7 @@ public final class ExactModeGuard {
             w = Math.min(options.getWidth(), 2 * w);
             h = Math.min(options.getHeight(), 2 * h);
             timed = Probe.run(scene, probeOptions(options, w, h, probed));
-            secondsPerRay = timed.seconds / Math.max(1, timed.rays);
+            secondsPerRay = timed.secondsPerRay();
         }
         int fitting = 0;
         for (int d = 1; d <= depth; d++) {

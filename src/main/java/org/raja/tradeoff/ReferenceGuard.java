@@ -124,6 +124,11 @@ final class ReferenceGuard {
             this.seconds = seconds;
         }
 
+        /** @return the probe's time per ray traced */
+        double secondsPerRay() {
+            return seconds / Math.max(1, rays);
+        }
+
         /**
          * @param scene the scene
          * @param options the probe's settings (on one thread: small renders split unevenly among
@@ -206,7 +211,7 @@ final class ReferenceGuard {
         // (timing each depth, not reusing the last seconds per ray: deep rays cost more each)
         double perRayPrimary = referencePrimary / referenceThreads();
         Probe timed = timed(scene, last, pw, ph, lastDepth, true);
-        double secondsPerRay = timed.seconds / Math.max(1, timed.rays);
+        double secondsPerRay = timed.secondsPerRay();
         double requestedSeconds = secondsPerRay * perRayPrimary * raysPerPrimary[probed];
         int depth = probed;
         double seconds = requestedSeconds;
@@ -221,7 +226,7 @@ final class ReferenceGuard {
                 }
             }
             timed = timed(scene, null, pw, ph, depth, false);
-            secondsPerRay = timed.seconds / Math.max(1, timed.rays);
+            secondsPerRay = timed.secondsPerRay();
             seconds = secondsPerRay * perRayPrimary * raysPerPrimary[depth];
         }
         return new Decision(requestedDepth, depth, requestedSeconds, probed < requestedDepth, probed, seconds,
