@@ -257,4 +257,24 @@ class OnePassReaderTest {
         SceneException g = assertThrows(SceneException.class, () -> general.read(missing));
         assertEquals(g.getMessage(), e.getMessage());
     }
+
+    /**
+     * The launcher keeps C2 from inlining the reader's recursion into itself with a
+     * {@code -XX:CompileCommand=dontinline,CLASS::METHOD} (the JVM ignores a name that matches
+     * nothing, silently): every method it names must be one of this package's.
+     */
+    @Test
+    void theLaunchersCompileCommandsNameMethodsThatExist() throws IOException, ReflectiveOperationException {
+        String launcher = Files.readString(Path.of("raja"));
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile("dontinline,([\\w.$]+)::(\\w+)").matcher(launcher);
+        int named = 0;
+        while (m.find()) {
+            Class<?> c = Class.forName(m.group(1));
+            String method = m.group(2);
+            assertTrue(java.util.Arrays.stream(c.getDeclaredMethods()).anyMatch(x -> x.getName().equals(method)),
+                    m.group(0) + " names no method of " + c.getName());
+            named++;
+        }
+        assertTrue(named > 0, "the launcher names no method to keep from inlining");
+    }
 }
