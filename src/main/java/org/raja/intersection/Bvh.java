@@ -29,7 +29,7 @@ public final class Bvh {
     private static final int MAX_LEAF = 4;
     private static final double WIDEN = 1 + 2 * (3 * 0x1p-53 / (1 - 3 * 0x1p-53));
     // Cursor layout: [sp, then the stack]. Entries >= 0 are nodes,
-    // entries < 0 are items (-item - 1) of a leaf whose box the ray met.
+    // entries < 0 are item slots (-slot - 1) of a leaf whose box the ray met.
     private static final int HEADER = 1;
 
     private final double[] box;     // 6 per node
@@ -38,7 +38,7 @@ public final class Bvh {
     private final byte[] axis;      // split axis of an interior node
     private final int[] items;
     private final int depth;
-    private final double[] itemBoxes; // 6 per item, in item order
+    private final double[] slotBoxes; // 6 per item slot: the box of items[slot], in leaf order
     // escape[e]: the node a depth-first walk visiting right children first goes to once
     // the subtree of e is done (-1 after the root's).
     private final int[] escape;
@@ -69,9 +69,12 @@ public final class Bvh {
                 c[3 * i + k] = 0.5 * (b[6 * i + k] + b[6 * i + 3 + k]);
             }
         }
-        this.itemBoxes = b;
         Builder builder = new Builder(b, c, n);
         this.items = builder.order;
+        this.slotBoxes = new double[6 * n];
+        for (int slot = 0; slot < n; slot++) {
+            System.arraycopy(b, 6 * items[slot], slotBoxes, 6 * slot, 6);
+        }
         this.box = Arrays.copyOf(builder.box, 6 * builder.nodes);
         this.first = Arrays.copyOf(builder.first, builder.nodes);
         this.count = Arrays.copyOf(builder.count, builder.nodes);
@@ -125,6 +128,10 @@ public final class Bvh {
     }
 
     /**
+     * The next item of the traversal: one whose own box (not only its leaf's) the ray meets
+     * before {@code tMax}, tested when it is returned, so that a bound lowered since its leaf
+     * was met is used. Each item is returned at most once per traversal.
+     *
      * @param s the traversal stack passed to {@link #open}
      * @param ox ray origin x
      * @param oy ray origin y
@@ -141,17 +148,23 @@ public final class Bvh {
         while (sp > 0) {
             int e = s[cursor + HEADER + --sp];
             if (e < 0) {
-                s[cursor] = sp;
-                return -e - 1;
+                // An item of a leaf whose box the ray met: its own box, at the bound of now
+                // (which the caller may have lowered since the leaf), before the item itself.
+                int slot = -e - 1;
+                if (meets(slotBoxes, 6 * slot, ox, oy, oz, ix, iy, iz, tMax)) {
+                    s[cursor] = sp;
+                    return items[slot];
+                }
+                continue;
             }
-            if (!hits(e, ox, oy, oz, ix, iy, iz, tMax)) {
+            if (!meets(box, 6 * e, ox, oy, oz, ix, iy, iz, tMax)) {
                 continue;
             }
             int cnt = count[e];
             if (cnt > 0) {
                 int f = first[e];
                 for (int k = cnt - 1; k >= 0; k--) {
-                    s[cursor + HEADER + sp++] = -items[f + k] - 1;
+                    s[cursor + HEADER + sp++] = -(f + k) - 1;
                 }
             } else {
                 // Visit the near child first: push it last.
@@ -167,13 +180,13 @@ public final class Bvh {
     }
 
     /**
-     * The slab test of a node's box: the parameter interval of the ray within each axis's
+     * The slab test of a box (a node's or an item's, six numbers from {@code o}): the parameter interval of the ray within each axis's
      * slab, intersected over the three axes. The three axes are unrolled on purpose (the
      * blocks repeat but for the axis): this is the innermost loop of every traversal, and
      * the unrolled form keeps it free of array indexing by axis and of calls.
      */
-    private boolean hits(int node, double ox, double oy, double oz, double ix, double iy, double iz, double tMax) {
-        int o = 6 * node;
+    private static boolean meets(double[] box, int o, double ox, double oy, double oz, double ix, double iy, double iz,
+            double tMax) {
         double tn = 0;
         double tf = tMax;
         double t0 = (box[o] - ox) * ix;
@@ -284,11 +297,11 @@ public final class Bvh {
      */
     boolean[] overlapping(long[] visits) {
         int n = items.length;
-        double[] own = itemBoxes;
+        double[] own = slotBoxes;
         boolean[] result = new boolean[n];
         int[] stack = new int[depth + 2];
         long visited = 0;
-        for (int i = 0; i < n; i++) {
+        for (int i = 0; i < n; i++) { // item slots
             int sp = 0;
             stack[sp++] = 0;
             int o = 6 * i;
@@ -301,9 +314,9 @@ public final class Bvh {
                 }
                 if (count[e] > 0) {
                     for (int k = 0; k < count[e]; k++) {
-                        int j = items[first[e] + k];
+                        int j = first[e] + k;
                         if (j != i && !disjoint(own, 6 * j, own, o)) {
-                            result[i] = true;
+                            result[items[i]] = true;
                             break search;
                         }
                     }

@@ -82,6 +82,43 @@ class BvhTest {
     }
 
     @Test
+    void traversalReturnsNoItemWhoseOwnBoxTheRayMisses() {
+        // A leaf holds up to four items: the ray meeting the leaf's box is not enough.
+        Random rnd = new Random(14003);
+        int returned = 0;
+        for (int trial = 0; trial < 200; trial++) {
+            Bounds[] boxes = randomBoxes(rnd, 5 + rnd.nextInt(200));
+            Bvh bvh = new Bvh(boxes);
+            int[] cursor = new int[bvh.cursorSize()];
+            for (int r = 0; r < 60; r++) {
+                double[] o = {30 * rnd.nextDouble() - 15, 30 * rnd.nextDouble() - 15, 30 * rnd.nextDouble() - 15};
+                Vector3D u = TestGeometry.randomUnit(rnd);
+                double[] d = {u.getX(), u.getY(), u.getZ()};
+                double tMax = r % 2 == 0 ? Double.POSITIVE_INFINITY : 30 * rnd.nextDouble();
+                bvh.open(cursor);
+                for (int item; (item = bvh.next(cursor, o[0], o[1], o[2], 1 / d[0], 1 / d[1], 1 / d[2], tMax)) >= 0;) {
+                    double[] s = slab(boxes[item], o, d);
+                    Bounds b = boxes[item];
+                    // met, or missed by no more than the test's rounding allowance
+                    assertTrue(s != null ? s[0] <= tMax * (1 + 1e-12) : nearlyMet(b, o, d),
+                            () -> "box " + b + " returned though the ray misses it");
+                    returned++;
+                }
+            }
+        }
+        assertTrue(returned > 200, "too few items returned to tell: " + returned);
+    }
+
+    /** Whether the ray meets the box grown by a relative 1e-9 (the slab test widens by rounding). */
+    private static boolean nearlyMet(Bounds b, double[] o, double[] d) {
+        double g = 1e-9 * (1 + Math.abs(b.getMaxX()) + Math.abs(b.getMaxY()) + Math.abs(b.getMaxZ())
+                + Math.abs(b.getMinX()) + Math.abs(b.getMinY()) + Math.abs(b.getMinZ()));
+        Bounds grown = new Bounds(b.getMinX() - g, b.getMinY() - g, b.getMinZ() - g, b.getMaxX() + g, b.getMaxY() + g,
+                b.getMaxZ() + g);
+        return slab(grown, o, d) != null;
+    }
+
+    @Test
     void shrinkingTheBoundNeverHidesANearerBox() {
         Random rnd = new Random(14002);
         for (int trial = 0; trial < 200; trial++) {
