@@ -40,7 +40,7 @@ public final class Aggregate implements Solid {
         this.priorities = priorities;
         this.label = label;
         int n = this.solids.length;
-        Map<Solid, Integer> position = new IdentityHashMap<>();
+        Map<Solid, Integer> position = new IdentityHashMap<>(n); // sized to the members: no rehashing
         for (int i = 0; i < n; i++) {
             if (this.solids[i] == null) {
                 throw new IllegalArgumentException("aggregate member " + (i + 1) + " is null");
