@@ -39,6 +39,7 @@ public final class Bvh {
     private final int[] items;
     private final int depth;
     private final double[] slotBoxes; // 6 per item slot: the box of items[slot], in leaf order
+    private final int[] slotOf;       // the slot of each item
     // escape[e]: the node a depth-first walk visiting right children first goes to once
     // the subtree of e is done (-1 after the root's).
     private final int[] escape;
@@ -72,8 +73,10 @@ public final class Bvh {
         Builder builder = new Builder(b, c, n);
         this.items = builder.order;
         this.slotBoxes = new double[6 * n];
+        this.slotOf = new int[n];
         for (int slot = 0; slot < n; slot++) {
             System.arraycopy(b, 6 * items[slot], slotBoxes, 6 * slot, 6);
+            slotOf[items[slot]] = slot;
         }
         this.box = Arrays.copyOf(builder.box, 6 * builder.nodes);
         this.first = Arrays.copyOf(builder.first, builder.nodes);
@@ -297,37 +300,54 @@ public final class Bvh {
      */
     boolean[] overlapping(long[] visits) {
         int n = items.length;
-        double[] own = slotBoxes;
         boolean[] result = new boolean[n];
         int[] stack = new int[depth + 2];
+        for (int i = 0; i < n; i++) {
+            result[items[i]] = overlapsAt(i, stack, visits);
+        }
+        return result;
+    }
+
+    /**
+     * Whether another item's box meets this item's own (closed boxes: touching counts): one
+     * item's answer of {@link #overlapping()}, for callers that need few of them.
+     *
+     * @param item an item, in {@code 0..size()-1}
+     * @return whether another item's box meets its box
+     */
+    public boolean overlapsAnother(int item) {
+        return overlapsAt(slotOf[item], new int[depth + 2], new long[1]);
+    }
+
+    private boolean overlapsAt(int i, int[] stack, long[] visits) {
+        double[] own = slotBoxes;
+        int sp = 0;
+        stack[sp++] = 0;
+        int o = 6 * i;
         long visited = 0;
-        for (int i = 0; i < n; i++) { // item slots
-            int sp = 0;
-            stack[sp++] = 0;
-            int o = 6 * i;
-            search:
-            while (sp > 0) {
-                int e = stack[--sp];
-                visited++;
-                if (disjoint(box, 6 * e, own, o)) {
-                    continue;
-                }
-                if (count[e] > 0) {
-                    for (int k = 0; k < count[e]; k++) {
-                        int j = first[e] + k;
-                        if (j != i && !disjoint(own, 6 * j, own, o)) {
-                            result[items[i]] = true;
-                            break search;
-                        }
+        boolean found = false;
+        search:
+        while (sp > 0) {
+            int e = stack[--sp];
+            visited++;
+            if (disjoint(box, 6 * e, own, o)) {
+                continue;
+            }
+            if (count[e] > 0) {
+                for (int k = 0; k < count[e]; k++) {
+                    int j = first[e] + k;
+                    if (j != i && !disjoint(own, 6 * j, own, o)) {
+                        found = true;
+                        break search;
                     }
-                } else {
-                    stack[sp++] = e + 1;
-                    stack[sp++] = first[e];
                 }
+            } else {
+                stack[sp++] = e + 1;
+                stack[sp++] = first[e];
             }
         }
         visits[0] += visited;
-        return result;
+        return found;
     }
 
     private static boolean disjoint(double[] a, int i, double[] b, int j) {

@@ -1,7 +1,5 @@
 package org.raja.intersection;
 
-import java.util.ArrayList;
-import java.util.List;
 import org.raja.shape.Bounds;
 
 /**
@@ -38,10 +36,15 @@ public final class MemberIndex {
     private final int[] unbounded;
     private final Bvh bvh;
     private final int[] bvhMember;
-    // isolated[m]: no other bounded member's box meets m's box, so a point on m's boundary
-    // can only be inside unbounded members (or m itself).
-    private final boolean[] isolated;
+    private final int[] bvhItem;     // each member's item in the BVH, or -1
+    // isolation[m]: 0 not asked yet, ISOLATED when no other bounded member's box meets m's box
+    // (so that a point on m's boundary can only be inside unbounded members, or m itself),
+    // OVERLAPPED otherwise. Asked of the members a ray hits only (few of a big scene's), and
+    // written racily: every thread computes the same value, and a byte is never torn.
+    private final byte[] isolation;
     private final Bounds bounds;
+    private static final byte ISOLATED = 1;
+    private static final byte OVERLAPPED = 2;
 
     /**
      * @param bounds the bounds of each member
@@ -49,33 +52,32 @@ public final class MemberIndex {
     public MemberIndex(Bounds[] bounds) {
         int n = bounds.length;
         Bounds all = Bounds.EMPTY;
-        List<Integer> free = new ArrayList<>();
-        List<Integer> boxed = new ArrayList<>();
-        List<Bounds> boxes = new ArrayList<>();
+        int[] free = new int[n];
+        int nf = 0;
+        int[] boxed = new int[n];
+        Bounds[] boxes = new Bounds[n];
+        int nb = 0;
+        this.bvhItem = new int[n];
         for (int i = 0; i < n; i++) {
             Bounds b = bounds[i];
             all = all.union(b);
+            bvhItem[i] = -1;
             if (b.isEmpty()) {
                 continue;
             }
             if (b.isFinite()) {
-                boxed.add(i);
-                boxes.add(b);
+                bvhItem[i] = nb;
+                boxed[nb] = i;
+                boxes[nb++] = b;
             } else {
-                free.add(i);
+                free[nf++] = i;
             }
         }
         this.bounds = all;
-        this.unbounded = free.stream().mapToInt(Integer::intValue).toArray();
-        this.bvhMember = boxed.stream().mapToInt(Integer::intValue).toArray();
-        this.bvh = boxed.isEmpty() ? null : new Bvh(boxes.toArray(new Bounds[0]));
-        this.isolated = new boolean[n];
-        if (bvh != null) {
-            boolean[] overlapping = bvh.overlapping();
-            for (int k = 0; k < bvhMember.length; k++) {
-                isolated[bvhMember[k]] = !overlapping[k];
-            }
-        }
+        this.unbounded = java.util.Arrays.copyOf(free, nf);
+        this.bvhMember = java.util.Arrays.copyOf(boxed, nb);
+        this.bvh = nb == 0 ? null : new Bvh(java.util.Arrays.copyOf(boxes, nb));
+        this.isolation = new byte[n];
     }
 
     /** @return the union of the members' bounds */
@@ -88,7 +90,13 @@ public final class MemberIndex {
      * @return whether no other bounded member's box meets its own
      */
     public boolean isIsolated(int m) {
-        return isolated[m];
+        byte known = isolation[m];
+        if (known == 0) {
+            int item = bvhItem[m];
+            known = item >= 0 && !bvh.overlapsAnother(item) ? ISOLATED : OVERLAPPED;
+            isolation[m] = known;
+        }
+        return known == ISOLATED;
     }
 
     /**
