@@ -183,8 +183,9 @@ public final class Bvh {
     }
 
     /**
-     * The slab test of a box (a node's or an item's, six numbers from {@code o}): the parameter interval of the ray within each axis's
-     * slab, intersected over the three axes. The three axes are unrolled on purpose (the
+     * The slab test of a box (a node's or an item's: six numbers of {@code box} from
+     * {@code o}): the parameter interval of the ray within each axis's slab, intersected over
+     * the three axes. The three axes are unrolled on purpose (the
      * blocks repeat but for the axis): this is the innermost loop of every traversal, and
      * the unrolled form keeps it free of array indexing by axis and of calls.
      */

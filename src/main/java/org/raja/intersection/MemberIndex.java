@@ -86,6 +86,10 @@ public final class MemberIndex {
     }
 
     /**
+     * Whether no other bounded member's box meets this member's own. Found by a query of the
+     * hierarchy the first time a member is asked (a render asks it of the members its rays hit
+     * only), then kept; safe from any thread.
+     *
      * @param m a member
      * @return whether no other bounded member's box meets its own
      */
