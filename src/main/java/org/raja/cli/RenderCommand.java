@@ -338,7 +338,10 @@ final class RenderCommand implements Callable<Integer> {
         }
         Sampler sampler = selectSampler();
         try {
-            RenderOptions.Builder b = RenderOptions.recommended().toBuilder().size(size[0], size[1]).depth(depth)
+            // builder(), not recommended().toBuilder(): the depth and the sampler are set here, and
+            // the recommended adaptive sampler would be built for nothing (its Sobol table loads
+            // Commons Math's generator: ~30 ms of a process that renders with -a 1)
+            RenderOptions.Builder b = RenderOptions.builder().size(size[0], size[1]).depth(depth)
                     .accuracy(exact ? 0 : accuracy).sampler(sampler);
             if (threads != null) {
                 b.threads(threads);
