@@ -23,6 +23,10 @@ public final class Aggregate implements Solid {
     private final DirectedGraph<Solid> priorities;
     // The edges a >> b as keys a * n + b: priorities are few, members may be millions.
     private final java.util.Set<Long> over;
+    // Whether step 1 and the shadow loop put what members answered on the memo: it only saves
+    // the priority walk from asking them again, and without priorities the walk answers on the
+    // main member or fails, so such an aggregate keeps nothing (a store per member asked).
+    private final boolean memoizes;
     private final String label;
     private final MemberIndex index;
     private final long leaves;
@@ -59,6 +63,7 @@ public final class Aggregate implements Solid {
             }
             over.add((long) a * n + b);
         }
+        this.memoizes = !over.isEmpty();
         Bounds[] bounds = new Bounds[n];
         long l = 0;
         int deepest = 0;
@@ -188,7 +193,9 @@ public final class Aggregate implements Solid {
                 1 / d.getY(), 1 / d.getZ())) {
             for (int m; (m = members.next(limit)) >= 0;) {
                 boolean found = solids[m].nearestHit(ray, limit, state, tmp);
-                state.memoPush(memo, m, found ? tmp.getT() : Double.POSITIVE_INFINITY, limit);
+                if (memoizes) {
+                    state.memoPush(memo, m, found ? tmp.getT() : Double.POSITIVE_INFINITY, limit);
+                }
                 if (found) {
                     keepNearer(tmp, m, best);
                     // Keep members that tie with the best in play: the limit is exclusive.
@@ -487,7 +494,9 @@ public final class Aggregate implements Solid {
                     1 / d.getY(), 1 / d.getZ())) {
                 for (int m; (m = members.next(tMax)) >= 0;) {
                     boolean found = solids[m].nearestHit(ray, tMax, state, h);
-                    state.memoPush(memo, m, found ? h.getT() : Double.POSITIVE_INFINITY, tMax);
+                    if (memoizes) {
+                        state.memoPush(memo, m, found ? h.getT() : Double.POSITIVE_INFINITY, tMax);
+                    }
                     if (found) {
                         if (decides(h, m, o, d)) {
                             return true;
