@@ -55,6 +55,34 @@ time_cmd "raja transparency 1920x1440 threads2" "${raja[@]}" "$tr" -r 1920x1440 
 # The README's first render, through the launcher (its AOT cache or AppCDS archive, the
 # defaults), and the adaptive sampler against the grid at the same level (ratio below).
 time_cmd "readme first render (launcher, defaults)" "$here/raja" render "$here/scenes/nested-glass.raj" -q -o "$work/n.png"
+
+# The launcher on each Java against the jar alone on the same Java, alternated run by run
+# (a slow minute of the machine then hits all three alike): the README's scene (CSG,
+# nested dielectrics), the CSG showcase and spheres. The Java 17 launcher (RAJA_JDKS=none:
+# its AppCDS archive) once made the README's render 4x slower than `java -jar` (issue 29).
+# Ratios below: launcher / java -jar on Java 17, at most 1.
+java17="$(command -v java)"
+launch17=(env RAJA_JDKS=none JAVA_HOME= "$here/raja" render -q)
+launch25=(env JAVA_HOME= "$here/raja" render -q)
+jar17=("$java17" $RAJA_JAVA_OPTS -jar "$jar" render -q)
+RAJA_JDKS=none JAVA_HOME= "$here/raja" --version >/dev/null    # builds the Java 17 archive once
+alt_scenes=("readme:$here/scenes/nested-glass.raj:" "csg-showcase:$here/scenes/csg-showcase.raj:" "transparency 960x720:$tr:-r 960x720")
+for _ in $(seq "$repeats"); do
+  for entry in "${alt_scenes[@]}"; do
+    name="${entry%%:*}"; rest="${entry#*:}"; file="${rest%%:*}"; extra="${rest#*:}"
+    for who in "launcher java17" "java -jar java17" "launcher java25"; do
+      case "$who" in
+        "launcher java17") cmd=("${launch17[@]}") ;;
+        "java -jar java17") cmd=("${jar17[@]}") ;;
+        *) cmd=("${launch25[@]}") ;;
+      esac
+      saved="$repeats"; repeats=1
+      # shellcheck disable=SC2086
+      time_cmd "$name: $who" "${cmd[@]}" "$file" $extra -o "$work/l.png"
+      repeats="$saved"
+    done
+  done
+done
 csg="$shared/scenes/original/csg.raj"
 time_cmd "csg 640x480 adaptive -a 4" "${raja[@]}" "$csg" -r 640x480 --sampler adaptive -a 4 -o "$work/c.png"
 time_cmd "csg 640x480 grid -a 4" "${raja[@]}" "$csg" -r 640x480 --sampler grid -a 4 -o "$work/c.png"
@@ -130,6 +158,12 @@ if reads:
     rates = [int(b) / 1e6 / float(t) for b, t in reads if float(t) > 0]
     print(f"read of the 300x300 grid file ({int(reads[0][0]) / 1e6:.1f} MB, --stats 'read'): median "
           f"{statistics.median(rates):.1f} MB/s (min {min(rates):.1f}, max {max(rates):.1f})")
+for scene in ("readme", "csg-showcase", "transparency 960x720"):
+    l17 = med.get(f"{scene}: launcher java17"); j17 = med.get(f"{scene}: java -jar java17")
+    l25 = med.get(f"{scene}: launcher java25")
+    if l17 and j17:
+        extra = f", launcher on Java 25 / java -jar on 17: {l25 / j17:.2f}" if l25 else ""
+        print(f"{scene}: launcher / java -jar on Java 17: {l17 / j17:.2f} (at most 1 wanted){extra}")
 ad = med.get("csg 640x480 adaptive -a 4"); gr = med.get("csg 640x480 grid -a 4")
 if ad and gr:
     print(f"csg 640x480, adaptive -a 4 / grid -a 4 time ratio (whole processes): {ad / gr:.2f}")
