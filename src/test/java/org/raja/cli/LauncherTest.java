@@ -1,0 +1,90 @@
+package org.raja.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.PosixFilePermissions;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The launcher's class-data archive on a Java 17 alone, run on a copy of the launcher with a
+ * stand-in JDK whose {@code java} logs its arguments (and writes the archive it is asked for).
+ */
+class LauncherTest {
+
+    @TempDir
+    Path dir;
+
+    private Path home;
+    private Path log;
+    private Path jdk;
+
+    private void setUp() throws Exception {
+        home = Files.createDirectories(dir.resolve("raja"));
+        Files.copy(Path.of("raja"), home.resolve("raja"));
+        Files.createDirectories(home.resolve("target"));
+        Files.writeString(home.resolve("target").resolve("raja-0-cli.jar"), ""); // no sources: not stale
+        jdk = Files.createDirectories(dir.resolve("jdk17").resolve("bin")).getParent();
+        Files.writeString(jdk.resolve("release"), "JAVA_VERSION=\"17.0.15\"\nJAVA_RUNTIME_VERSION=\"17.0.15+6\"\n");
+        log = dir.resolve("java.log");
+        Path java = Files.writeString(jdk.resolve("bin").resolve("java"), "#!/bin/sh\n"
+                + "echo \"$*\" >> '" + log + "'\n"
+                + "for a in \"$@\"; do case \"$a\" in -XX:ArchiveClassesAtExit=*) echo archive > \"${a#*=}\";; esac; done\n");
+        Files.setPosixFilePermissions(java, PosixFilePermissions.fromString("rwxr-xr-x"));
+    }
+
+    private void run() throws Exception {
+        ProcessBuilder pb = new ProcessBuilder("bash", home.resolve("raja").toString(), "--version");
+        pb.environment().put("RAJA_JDKS", "none");
+        pb.environment().remove("JAVA_HOME");
+        pb.environment().remove("RAJA_JAVA");
+        pb.environment().put("PATH", jdk.resolve("bin") + ":" + System.getenv("PATH"));
+        pb.redirectErrorStream(true);
+        Process p = pb.start();
+        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        assertTrue(p.waitFor(60, TimeUnit.SECONDS));
+        assertEquals(0, p.exitValue(), out);
+    }
+
+    /**
+     * JDK 17's dynamic dump keeps a method's "queued for compilation" flag (JDK-8306460): an
+     * archive trained with the JIT on leaves the methods queued at exit interpreted for ever.
+     * The launcher trains interpreted, and then uses that archive.
+     */
+    @Test
+    void onJava17TheArchiveIsTrainedInterpretedAndThenUsed() throws Exception {
+        setUp();
+        run();
+        List<String> calls = Files.readAllLines(log);
+        assertEquals(2, calls.size(), calls::toString);
+        String training = calls.get(0);
+        assertTrue(training.matches("-Xint -XX:ArchiveClassesAtExit=\\S+ .*-jar \\S+raja-0-cli\\.jar render .*"),
+                training);
+        String use = calls.get(1);
+        assertTrue(use.matches("-XX:SharedArchiveFile=\\S+\\.int\\.jsa .*-jar \\S+raja-0-cli\\.jar --version"), use);
+        run(); // the archive is built once
+        assertEquals(3, Files.readAllLines(log).size());
+    }
+
+    /** An archive of the same jar trained by an earlier launcher (with the JIT on) is deleted, never read. */
+    @Test
+    void aJitTrainedArchiveOfAnEarlierLauncherIsDeleted() throws Exception {
+        setUp();
+        Path jar = home.resolve("target").resolve("raja-0-cli.jar");
+        long size = Files.size(jar);
+        long mtime = Files.getLastModifiedTime(jar).toMillis() / 1000;
+        Path old = Files.writeString(home.resolve("target").resolve(
+                "raja-0-cli-" + size + "-" + mtime + "-17.0.15_6.jsa"), "old");
+        run();
+        assertFalse(Files.exists(old), "the JIT-trained archive is gone");
+        String use = Files.readAllLines(log).get(1);
+        assertFalse(use.contains(old.getFileName().toString()), use);
+    }
+}
