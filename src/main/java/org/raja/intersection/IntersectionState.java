@@ -226,11 +226,14 @@ public final class IntersectionState {
     }
 
     // What an aggregate learnt of its members' nearest hits along the current ray: member,
-    // its nearest hit's distance (infinite: none before the bound) and the bound it was
-    // asked with. A stack, like the others, so that nested aggregates keep their own.
+    // its nearest hit's distance (infinite: none before the bound), the bound it was asked
+    // with and, when it had one, a copy of the hit record itself (so that the priority walk
+    // reuses it instead of asking the member again: asked twice per level, nested aggregates
+    // cost 2^depth). A stack, like the others, so that nested aggregates keep their own.
     private int[] memoMember = new int[16];
     private double[] memoT = new double[16];
     private double[] memoBound = new double[16];
+    private Hit[] memoHit = new Hit[16];
     private int memoTop;
     /** The most entries one aggregate's call keeps in the memo. */
     public static final int MEMO_LIMIT = 32;
@@ -252,6 +255,23 @@ public final class IntersectionState {
      * @param bound the exclusive bound it was asked with
      */
     public void memoPush(int mark, int member, double t, double bound) {
+        memoPush(mark, member, t, bound, null);
+    }
+
+    /**
+     * Records a member's answer as {@link #memoPush(int, int, double, double)} does, with a
+     * copy of its nearest hit for {@link #memoHit}.
+     *
+     * @param mark the value of {@link #memoMark} the caller's lookups will use
+     * @param member the member
+     * @param hit its nearest hit before {@code bound} (copied), or null when it has none
+     * @param bound the exclusive bound it was asked with
+     */
+    public void memoPush(int mark, int member, Hit hit, double bound) {
+        memoPush(mark, member, hit == null ? Double.POSITIVE_INFINITY : hit.getT(), bound, hit);
+    }
+
+    private void memoPush(int mark, int member, double t, double bound, Hit hit) {
         if (memoTop - mark >= MEMO_LIMIT) {
             return;
         }
@@ -259,11 +279,32 @@ public final class IntersectionState {
             memoMember = Arrays.copyOf(memoMember, 2 * memoTop);
             memoT = Arrays.copyOf(memoT, 2 * memoTop);
             memoBound = Arrays.copyOf(memoBound, 2 * memoTop);
+            memoHit = Arrays.copyOf(memoHit, 2 * memoTop);
         }
         memoMember[memoTop] = member;
         memoT[memoTop] = t;
         memoBound[memoTop] = bound;
+        if (hit != null) {
+            Hit h = memoHit[memoTop];
+            if (h == null) {
+                h = new Hit();
+                memoHit[memoTop] = h;
+            }
+            h.copyFrom(hit);
+            memoT[memoTop] = hit.getT();
+        } else if (memoHit[memoTop] != null) {
+            memoHit[memoTop].setT(Double.NaN); // no record: see memoHit
+        }
         memoTop++;
+    }
+
+    private int memoIndex(int mark, int member) {
+        for (int i = mark; i < memoTop; i++) {
+            if (memoMember[i] == member) {
+                return i;
+            }
+        }
+        return -1;
     }
 
     /**
@@ -277,13 +318,30 @@ public final class IntersectionState {
      * @return true when the member is known to have no hit before {@code limit}
      */
     public boolean memoNoneBefore(int mark, int member, double limit) {
-        for (int i = mark; i < memoTop; i++) {
-            if (memoMember[i] == member) {
-                double t = memoT[i];
-                return t == Double.POSITIVE_INFINITY ? memoBound[i] >= limit : t >= limit;
-            }
+        int i = memoIndex(mark, member);
+        if (i < 0) {
+            return false;
         }
-        return false;
+        double t = memoT[i];
+        return t == Double.POSITIVE_INFINITY ? memoBound[i] >= limit : t >= limit;
+    }
+
+    /**
+     * The copy of a member's nearest hit that the memo above {@code mark} holds: its
+     * nearest hit along the ray whatever the bound (a nearest hit before one bound is the
+     * nearest before any larger one).
+     *
+     * @param mark a value of {@link #memoMark}
+     * @param member a member
+     * @return the record (not to be changed), or null when the memo holds none for the member
+     */
+    public Hit memoHit(int mark, int member) {
+        int i = memoIndex(mark, member);
+        if (i < 0 || memoT[i] == Double.POSITIVE_INFINITY) {
+            return null;
+        }
+        Hit h = memoHit[i];
+        return h != null && h.getT() == memoT[i] ? h : null;
     }
 
     /**

@@ -194,7 +194,7 @@ public final class Aggregate implements Solid {
             for (int m; (m = members.next(limit)) >= 0;) {
                 boolean found = solids[m].nearestHit(ray, limit, state, tmp);
                 if (memoizes) {
-                    state.memoPush(memo, m, found ? tmp.getT() : Double.POSITIVE_INFINITY, limit);
+                    state.memoPush(memo, m, found ? tmp : null, limit);
                 }
                 if (found) {
                     keepNearer(tmp, m, best);
@@ -374,7 +374,7 @@ public final class Aggregate implements Solid {
         int wb = state.pushHits(1);
         try {
             Hit mainHit = state.hit(wb);
-            boolean mainFound = solids[main].nearestHit(ray, tMax, state, mainHit);
+            boolean mainFound = memberHit(ray, tMax, state, main, mainHit, memo);
             mainHit.setMember(main);
             double limit = mainFound ? mainHit.getT() : tMax;
             int lb = state.pushHits(0);
@@ -438,13 +438,35 @@ public final class Aggregate implements Solid {
                     } else {
                         state.releaseHits(slot);
                     }
-                } else if (solids[m].nearestHit(ray, limit, state, h)) {
+                } else if (memberHit(ray, limit, state, m, h, memo)) {
                     h.setMember(m);
                 } else {
                     state.releaseHits(slot);
                 }
             }
         }
+    }
+
+    /**
+     * Member {@code m}'s nearest hit before {@code limit} into {@code out}: from the memo
+     * above {@code memo} when step 1 (or the shadow loop) kept it or showed there is none,
+     * else asked of the member. Each level of nested aggregates then asks its members once
+     * per ray, not once in step 1 and again in the walk (which made 30 nested levels cost
+     * 2^30 inner calls).
+     */
+    private boolean memberHit(Ray ray, double limit, IntersectionState state, int m, Hit out, int memo) {
+        Hit saved = state.memoHit(memo, m);
+        if (saved != null) {
+            if (saved.getT() >= limit) {
+                return false;
+            }
+            out.copyFrom(saved);
+            return true;
+        }
+        if (state.memoNoneBefore(memo, m, limit)) {
+            return false;
+        }
+        return solids[m].nearestHit(ray, limit, state, out);
     }
 
     /** The order of the walk: by distance, then by member. */
@@ -495,7 +517,7 @@ public final class Aggregate implements Solid {
                 for (int m; (m = members.next(tMax)) >= 0;) {
                     boolean found = solids[m].nearestHit(ray, tMax, state, h);
                     if (memoizes) {
-                        state.memoPush(memo, m, found ? h.getT() : Double.POSITIVE_INFINITY, tMax);
+                        state.memoPush(memo, m, found ? h : null, tMax);
                     }
                     if (found) {
                         if (decides(h, m, o, d)) {

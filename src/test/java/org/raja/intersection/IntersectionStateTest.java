@@ -51,4 +51,27 @@ class IntersectionStateTest {
         s.releaseMemo(outer);
         assertEquals(0, s.memoMark());
     }
+
+    @Test
+    void theMemoKeepsACopyOfAHitAndNoneForAMissOrAnEntryWithoutOne() {
+        IntersectionState s = new IntersectionState();
+        int mark = s.memoMark();
+        Hit h = new Hit();
+        h.setT(2.5);
+        h.setMember(9);
+        s.memoPush(mark, 3, h, 10);
+        h.setT(7); // the memo holds a copy
+        s.memoPush(mark, 4, (Hit) null, 10);
+        s.memoPush(mark, 5, 1.5, 10); // a distance, no record
+        assertEquals(2.5, s.memoHit(mark, 3).getT());
+        assertEquals(9, s.memoHit(mark, 3).getMember());
+        assertTrue(s.memoNoneBefore(mark, 3, 2.5));
+        assertEquals(null, s.memoHit(mark, 4), "a miss has no record");
+        assertTrue(s.memoNoneBefore(mark, 4, 10));
+        assertEquals(null, s.memoHit(mark, 5), "an entry pushed without a record has none");
+        assertEquals(null, s.memoHit(mark, 6), "a member never asked has none");
+        s.releaseMemo(mark);
+        s.memoPush(mark, 7, 1.5, 10); // reuses the slot that held member 3's copy
+        assertEquals(null, s.memoHit(mark, 7), "a reused slot's old record is not returned");
+    }
 }
