@@ -189,6 +189,29 @@ public final class Bvh {
      * blocks repeat but for the axis): this is the innermost loop of every traversal, and
      * the unrolled form keeps it free of array indexing by axis and of calls.
      */
+    /**
+     * Whether a ray meets a box before {@code tMax}, by the same conservative slab test as
+     * the hierarchy's own nodes (the far distance widened by a few ulps), so that a shape
+     * inside the box is never skipped for a hit it would report. For the boxes of
+     * constructive geometry's members: a ray that misses a member's box meets none of its
+     * boundary.
+     *
+     * @param box six numbers from {@code o}: min x, y, z, then max x, y, z
+     * @param o the offset of the box in {@code box}
+     * @param ox ray origin x
+     * @param oy ray origin y
+     * @param oz ray origin z
+     * @param ix 1 / direction x
+     * @param iy 1 / direction y
+     * @param iz 1 / direction z
+     * @param tMax the exclusive bound on the distance
+     * @return whether the ray may meet the box at a distance in [0, tMax]
+     */
+    public static boolean meetsBox(double[] box, int o, double ox, double oy, double oz, double ix, double iy,
+            double iz, double tMax) {
+        return meets(box, o, ox, oy, oz, ix, iy, iz, tMax);
+    }
+
     private static boolean meets(double[] box, int o, double ox, double oy, double oz, double ix, double iy, double iz,
             double tMax) {
         double tn = 0;

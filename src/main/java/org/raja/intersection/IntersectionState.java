@@ -353,6 +353,23 @@ public final class IntersectionState {
         memoTop = mark;
     }
 
+    // Where the last containment scan of a large intersection stopped (see scanHint).
+    private int scanHint;
+
+    /**
+     * @return where the calling thread's last scan of a large intersection's members found
+     *         one that does not contain the point: a place to start the next scan, which
+     *         changes its cost and never its answer
+     */
+    public int scanHint() {
+        return scanHint;
+    }
+
+    /** @param hint the member at which the scan ended, for {@link #scanHint()} */
+    public void scanHint(int hint) {
+        scanHint = hint;
+    }
+
     /** @return how many member traversals are open (0 between rays) */
     public int openTraversals() {
         return openTraversals;

@@ -6,6 +6,7 @@ import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.form.FormSet;
 import org.raja.form.ShapeDepth;
+import org.raja.intersection.Bvh;
 import org.raja.intersection.CoincidentForms;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
@@ -25,6 +26,13 @@ public abstract class CompositeForm implements TexturedForm {
     private final long leaves;
     private final int depth;
     private Bounds bounds;
+    // The members' boxes, 6 numbers each, and the indices of the members whose box is not
+    // all of space: a ray that misses such a box meets none of that member's boundary, so
+    // its leaves are not intersected (POV-Ray's bounded CSG children).
+    private final double[] boxes;
+    private final int[] boxed;
+    // For an intersection, its own box (that of its members' boxes), when not all of space.
+    private double[] ownBox;
 
     /**
      * @param members the members, possibly none
@@ -55,7 +63,42 @@ public abstract class CompositeForm implements TexturedForm {
         }
         this.leaves = l;
         this.depth = ShapeDepth.above(deepest, getClass().getSimpleName());
+        this.boxes = new double[6 * this.members.length];
+        int[] b = new int[this.members.length];
+        int nb = 0;
+        for (int i = 0; i < this.members.length; i++) {
+            Bounds mb = this.members[i].bounds();
+            putBox(boxes, 6 * i, mb);
+            if (!isAllSpace(mb)) {
+                b[nb++] = i;
+            }
+        }
+        this.boxed = java.util.Arrays.copyOf(b, nb);
     }
+
+    private static void putBox(double[] to, int o, Bounds b) {
+        to[o] = b.getMinX();
+        to[o + 1] = b.getMinY();
+        to[o + 2] = b.getMinZ();
+        to[o + 3] = b.getMaxX();
+        to[o + 4] = b.getMaxY();
+        to[o + 5] = b.getMaxZ();
+    }
+
+    private static boolean isAllSpace(Bounds b) {
+        return b.getMinX() == Double.NEGATIVE_INFINITY && b.getMinY() == Double.NEGATIVE_INFINITY
+                && b.getMinZ() == Double.NEGATIVE_INFINITY && b.getMaxX() == Double.POSITIVE_INFINITY
+                && b.getMaxY() == Double.POSITIVE_INFINITY && b.getMaxZ() == Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * Whether a ray that misses one member's box misses the boundary of the whole shape (an
+     * intersection: its boundary lies inside every member), rather than that member's
+     * boundary only (a union).
+     *
+     * @return true when every member's box bounds the whole boundary
+     */
+    protected abstract boolean eachBoxBoundsAll();
 
     /**
      * @param f a textured form
@@ -110,6 +153,15 @@ public abstract class CompositeForm implements TexturedForm {
     /** @return the bounds of the set operation of the members' bounds */
     protected abstract Bounds computeBounds();
 
+    /** Whether member {@code i}'s box is not all of space. */
+    private boolean isBoxed(int i) {
+        double[] b = boxes;
+        int o = 6 * i;
+        return b[o] != Double.NEGATIVE_INFINITY || b[o + 1] != Double.NEGATIVE_INFINITY
+                || b[o + 2] != Double.NEGATIVE_INFINITY || b[o + 3] != Double.POSITIVE_INFINITY
+                || b[o + 4] != Double.POSITIVE_INFINITY || b[o + 5] != Double.POSITIVE_INFINITY;
+    }
+
     /** @return the members, in order */
     public final List<TexturedForm> getTexturedForms() {
         return List.of(members);
@@ -128,8 +180,33 @@ public abstract class CompositeForm implements TexturedForm {
         return members[i];
     }
 
+    /**
+     * Whether the boundary point of member {@code on} at the point is on this shape's
+     * boundary, as {@link #boundary(double, double, double, FormSet, Hit)}, for the
+     * candidates of {@link #nearestHit}: a subclass may use the thread's scratch state to
+     * order its work, the answer being the same.
+     *
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param on the basic form the point lies on
+     * @param out receives leaf and flip
+     * @param state the calling thread's scratch space
+     * @return whether the point is on this boundary
+     */
+    protected boolean boundary(double x, double y, double z, FormSet on, Hit out, IntersectionState state) {
+        return boundary(x, y, z, on, out);
+    }
+
     @Override
     public final boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
+        if (ownBox != null) {
+            Point3D o = ray.getOrigin();
+            Vector3D d = ray.getDirection();
+            if (!meetsOwnBox(o.getX(), o.getY(), o.getZ(), 1 / d.getX(), 1 / d.getY(), 1 / d.getZ(), tMax)) {
+                return false;
+            }
+        }
         int mark = state.candidateMark();
         collectCandidates(ray, tMax, state);
         state.sortCandidates(mark);
@@ -156,7 +233,7 @@ public abstract class CompositeForm implements TexturedForm {
                     }
                     on = group;
                 }
-                if (boundary(x, y, z, on, out)) {
+                if (boundary(x, y, z, on, out, state)) {
                     out.setT(t);
                     return true;
                 }
@@ -168,19 +245,55 @@ public abstract class CompositeForm implements TexturedForm {
         }
     }
 
+    /**
+     * For an intersection (see {@link #eachBoxBoundsAll}), to be called by its constructor
+     * once {@link #bounds()} is known: keeps that box for the rays' box test.
+     */
+    protected final void keepOwnBox() {
+        Bounds b = bounds();
+        if (!isAllSpace(b)) {
+            double[] box = new double[6];
+            putBox(box, 0, b);
+            ownBox = box;
+        }
+    }
+
+    /**
+     * Whether the ray may meet an intersection's boundary as far as its box tells (always
+     * true for a union, whose members' boxes are tested one by one).
+     */
+    private boolean meetsOwnBox(double ox, double oy, double oz, double ix, double iy, double iz, double tMax) {
+        double[] b = ownBox;
+        return b == null || Bvh.meetsBox(b, 0, ox, oy, oz, ix, iy, iz, tMax);
+    }
+
     @Override
     public final void collectCandidates(Ray ray, double tMax, IntersectionState state) {
-        if (index == null) {
-            for (TexturedForm m : members) {
-                m.collectCandidates(ray, tMax, state);
-            }
-            return;
-        }
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
         double ix = 1 / d.getX();
         double iy = 1 / d.getY();
         double iz = 1 / d.getZ();
+        if (index == null) {
+            if (eachBoxBoundsAll() || boxed.length == 0) {
+                // The boundary of an intersection lies inside its box: a ray that misses it
+                // meets none of it, and none of its leaves' crossings is needed.
+                if (meetsOwnBox(o.getX(), o.getY(), o.getZ(), ix, iy, iz, tMax)) {
+                    for (TexturedForm m : members) {
+                        m.collectCandidates(ray, tMax, state);
+                    }
+                }
+            } else {
+                // A union: a member whose box the ray misses has no boundary along it.
+                for (int i = 0; i < members.length; i++) {
+                    if (isBoxed(i) && !Bvh.meetsBox(boxes, 6 * i, o.getX(), o.getY(), o.getZ(), ix, iy, iz, tMax)) {
+                        continue;
+                    }
+                    members[i].collectCandidates(ray, tMax, state);
+                }
+            }
+            return;
+        }
         try (MemberIndex.Traversal t = index.open(state, o.getX(), o.getY(), o.getZ(), ix, iy, iz)) {
             for (int m; (m = t.next(tMax)) >= 0;) {
                 members[m].collectCandidates(ray, tMax, state);

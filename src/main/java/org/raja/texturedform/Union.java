@@ -22,6 +22,11 @@ public final class Union extends CompositeForm {
     }
 
     @Override
+    protected boolean eachBoxBoundsAll() {
+        return false;
+    }
+
+    @Override
     protected Bounds computeBounds() {
         Bounds b = Bounds.EMPTY;
         for (int i = 0; i < size(); i++) {
