@@ -31,6 +31,10 @@ public abstract class CompositeForm implements TexturedForm {
     // its leaves are not intersected (POV-Ray's bounded CSG children).
     private final double[] boxes;
     private final int[] boxed;
+    // When a member object occurs more than once: the index of its first occurrence, and
+    // for a first occurrence whether others follow (both null when every member is distinct).
+    private final int[] first;
+    private final boolean[] repeated;
     // For an intersection, its own box (that of its members' boxes), when not all of space.
     private double[] ownBox;
 
@@ -74,6 +78,49 @@ public abstract class CompositeForm implements TexturedForm {
             }
         }
         this.boxed = java.util.Arrays.copyOf(b, nb);
+        java.util.IdentityHashMap<TexturedForm, Integer> seen = new java.util.IdentityHashMap<>(this.members.length);
+        int[] firstOf = new int[this.members.length];
+        boolean repeats = false;
+        for (int i = 0; i < this.members.length; i++) {
+            Integer f = seen.putIfAbsent(this.members[i], i);
+            firstOf[i] = f == null ? i : f;
+            repeats |= f != null;
+        }
+        if (repeats) {
+            this.first = firstOf;
+            this.repeated = new boolean[firstOf.length];
+            for (int i = 0; i < firstOf.length; i++) {
+                repeated[firstOf[i]] |= firstOf[i] != i;
+            }
+        } else {
+            this.first = null;
+            this.repeated = null;
+        }
+    }
+
+    /**
+     * @return whether a member object occurs more than once in the list (a shared
+     *         sub-shape: {@code Union [@a, @a]}); its later occurrences then answer as its
+     *         first, and the set operations ask it once
+     */
+    protected final boolean hasRepeats() {
+        return first != null;
+    }
+
+    /**
+     * @param i a member index
+     * @return whether it is the first occurrence of its member object
+     */
+    protected final boolean isFirstOccurrence(int i) {
+        return first == null || first[i] == i;
+    }
+
+    /**
+     * @param i a member index (a first occurrence)
+     * @return whether its member object occurs again later in the list
+     */
+    protected final boolean isRepeated(int i) {
+        return repeated != null && repeated[i];
     }
 
     private static void putBox(double[] to, int o, Bounds b) {
@@ -279,14 +326,20 @@ public abstract class CompositeForm implements TexturedForm {
                 // The boundary of an intersection lies inside its box: a ray that misses it
                 // meets none of it, and none of its leaves' crossings is needed.
                 if (meetsOwnBox(o.getX(), o.getY(), o.getZ(), ix, iy, iz, tMax)) {
-                    for (TexturedForm m : members) {
-                        m.collectCandidates(ray, tMax, state);
+                    for (int i = 0; i < members.length; i++) {
+                        // a shared member's crossings once: the same again would only be
+                        // sorted and tested again (2^k for k levels of Union [@a, @a])
+                        if (first == null || first[i] == i) {
+                            members[i].collectCandidates(ray, tMax, state);
+                        }
                     }
                 }
             } else {
                 // A union: a member whose box the ray misses has no boundary along it.
                 for (int i = 0; i < members.length; i++) {
-                    if (isBoxed(i) && !Bvh.meetsBox(boxes, 6 * i, o.getX(), o.getY(), o.getZ(), ix, iy, iz, tMax)) {
+                    if ((first != null && first[i] != i)
+                            || (isBoxed(i) && !Bvh.meetsBox(boxes, 6 * i, o.getX(), o.getY(), o.getZ(), ix, iy, iz,
+                                    tMax))) {
                         continue;
                     }
                     members[i].collectCandidates(ray, tMax, state);
@@ -296,7 +349,9 @@ public abstract class CompositeForm implements TexturedForm {
         }
         try (MemberIndex.Traversal t = index.open(state, o.getX(), o.getY(), o.getZ(), ix, iy, iz)) {
             for (int m; (m = t.next(tMax)) >= 0;) {
-                members[m].collectCandidates(ray, tMax, state);
+                if (first == null || first[m] == m) {
+                    members[m].collectCandidates(ray, tMax, state);
+                }
             }
         }
     }

@@ -74,7 +74,7 @@ public final class Intersection extends CompositeForm {
     @Override
     public boolean contains(double x, double y, double z, FormSet on) {
         for (int i = 0; i < size(); i++) {
-            if (!member(i).contains(x, y, z, on)) {
+            if (isFirstOccurrence(i) && !member(i).contains(x, y, z, on)) {
                 return false;
             }
         }
@@ -84,7 +84,7 @@ public final class Intersection extends CompositeForm {
     @Override
     public boolean strictlyContains(double x, double y, double z, FormSet on) {
         for (int i = 0; i < size(); i++) {
-            if (!member(i).strictlyContains(x, y, z, on)) {
+            if (isFirstOccurrence(i) && !member(i).strictlyContains(x, y, z, on)) {
                 return false;
             }
         }
@@ -94,7 +94,8 @@ public final class Intersection extends CompositeForm {
     @Override
     public boolean boundary(double x, double y, double z, FormSet on, Hit out) {
         for (int i = 0; i < size(); i++) {
-            if (member(i).boundary(x, y, z, on, out) && othersContain(i, x, y, z, on)) {
+            // a later occurrence of a shared member gives the answer its first one gave
+            if (isFirstOccurrence(i) && member(i).boundary(x, y, z, on, out) && othersContain(i, x, y, z, on)) {
                 return true;
             }
         }
@@ -122,7 +123,7 @@ public final class Intersection extends CompositeForm {
         int b = 0;
         while (a < nl || b < others.length) {
             int i = b >= others.length || (a < nl && leaves[a] < others[b]) ? leaves[a++] : others[b++];
-            if (member(i).boundary(x, y, z, on, out) && othersContain(i, x, y, z, on, state)) {
+            if (isFirstOccurrence(i) && member(i).boundary(x, y, z, on, out) && othersContain(i, x, y, z, on, state)) {
                 return true;
             }
         }
@@ -130,13 +131,16 @@ public final class Intersection extends CompositeForm {
     }
 
     private boolean othersContain(int i, double x, double y, double z, FormSet on, IntersectionState state) {
+        if (isRepeated(i) && !member(i).contains(x, y, z, on)) {
+            return false;
+        }
         int n = size();
         int start = state.scanHint();
         if (start < 0 || start >= n) {
             start = 0;
         }
         for (int k = 0, j = start; k < n; k++, j = j + 1 == n ? 0 : j + 1) {
-            if (j != i && !member(j).contains(x, y, z, on)) {
+            if (j != i && isFirstOccurrence(j) && !member(j).contains(x, y, z, on)) {
                 state.scanHint(j);
                 return false;
             }
@@ -144,9 +148,17 @@ public final class Intersection extends CompositeForm {
         return true;
     }
 
+    /**
+     * Whether every member but the {@code i}-th (a first occurrence) contains the point:
+     * each other member object asked once, and the {@code i}-th's own object too when it
+     * occurs again in the list.
+     */
     private boolean othersContain(int i, double x, double y, double z, FormSet on) {
+        if (isRepeated(i) && !member(i).contains(x, y, z, on)) {
+            return false;
+        }
         for (int j = 0; j < size(); j++) {
-            if (j != i && !member(j).contains(x, y, z, on)) {
+            if (j != i && isFirstOccurrence(j) && !member(j).contains(x, y, z, on)) {
                 return false;
             }
         }

@@ -41,7 +41,7 @@ public final class Union extends CompositeForm {
             return indexed(x, y, z, on, null, false);
         }
         for (int i = 0; i < size(); i++) {
-            if (member(i).contains(x, y, z, on)) {
+            if (isFirstOccurrence(i) && member(i).contains(x, y, z, on)) {
                 return true;
             }
         }
@@ -54,7 +54,7 @@ public final class Union extends CompositeForm {
             return indexed(x, y, z, on, null, true);
         }
         for (int i = 0; i < size(); i++) {
-            if (member(i).strictlyContains(x, y, z, on)) {
+            if (isFirstOccurrence(i) && member(i).strictlyContains(x, y, z, on)) {
                 return true;
             }
         }
@@ -67,16 +67,26 @@ public final class Union extends CompositeForm {
             return indexed(x, y, z, on, out, false);
         }
         for (int i = 0; i < size(); i++) {
-            if (member(i).boundary(x, y, z, on, out) && noOtherStrictlyContains(i, x, y, z, on)) {
+            // a later occurrence of a shared member gives the answer its first one gave
+            if (isFirstOccurrence(i) && member(i).boundary(x, y, z, on, out)
+                    && noOtherStrictlyContains(i, x, y, z, on)) {
                 return true;
             }
         }
         return false;
     }
 
+    /**
+     * Whether no member but the {@code i}-th (a first occurrence) strictly contains the
+     * point: each other member object asked once, and the {@code i}-th's own object too
+     * when it occurs again in the list.
+     */
     private boolean noOtherStrictlyContains(int i, double x, double y, double z, FormSet on) {
+        if (isRepeated(i) && member(i).strictlyContains(x, y, z, on)) {
+            return false;
+        }
         for (int j = 0; j < size(); j++) {
-            if (j != i && member(j).strictlyContains(x, y, z, on)) {
+            if (j != i && isFirstOccurrence(j) && member(j).strictlyContains(x, y, z, on)) {
                 return false;
             }
         }
@@ -92,6 +102,9 @@ public final class Union extends CompositeForm {
         MemberIndex index = index();
         for (int p = index.firstAt(x, y, z, true); p >= 0; p = index.nextAt(p, x, y, z, true)) {
             int i = index.memberAt(p);
+            if (!isFirstOccurrence(i)) {
+                continue; // a shared member answers as its first occurrence
+            }
             if (out == null) {
                 if (strict ? member(i).strictlyContains(x, y, z, on) : member(i).contains(x, y, z, on)) {
                     return true;
@@ -105,9 +118,12 @@ public final class Union extends CompositeForm {
 
     /** Whether a member other than {@code i} among those at the point strictly contains it. */
     private boolean coveredByAnother(MemberIndex index, int i, double x, double y, double z, FormSet on) {
+        if (isRepeated(i) && member(i).strictlyContains(x, y, z, on)) {
+            return true;
+        }
         for (int q = index.firstAt(x, y, z, true); q >= 0; q = index.nextAt(q, x, y, z, true)) {
             int j = index.memberAt(q);
-            if (j != i && member(j).strictlyContains(x, y, z, on)) {
+            if (j != i && isFirstOccurrence(j) && member(j).strictlyContains(x, y, z, on)) {
                 return true;
             }
         }

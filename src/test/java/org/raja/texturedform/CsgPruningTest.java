@@ -153,4 +153,114 @@ class CsgPruningTest {
         assertSameHits(new Intersection(List.of(new Union(parts), leaf(new Sphere(new Point3D(0, 0, 0), 5)))), rnd,
                 3000, 7);
     }
+
+    /** The same shape with every node made anew: no member object occurs twice. */
+    private static TexturedForm expanded(TexturedForm f) {
+        if (f instanceof Union) {
+            return new Union(((Union) f).getTexturedForms().stream().map(CsgPruningTest::expanded).toList());
+        } else if (f instanceof Intersection) {
+            return new Intersection(((Intersection) f).getTexturedForms().stream().map(CsgPruningTest::expanded)
+                    .toList());
+        } else if (f instanceof Complement) {
+            return new Complement(expanded(((Complement) f).getTexturedForm()));
+        }
+        BasicTexturedForm b = (BasicTexturedForm) f;
+        return new BasicTexturedForm(b.getForm(), b.getTextureIn(), b.getTextureOut());
+    }
+
+    @Test
+    void sharedMembersGiveTheHitsOfTheExpandedTree() {
+        Random rnd = new Random(24);
+        List<TexturedForm> pool = new ArrayList<>();
+        for (int k = 0; k < 6; k++) {
+            pool.add(leaf(new Sphere(TestGeometry.randomPoint(rnd, 2), 0.6 + rnd.nextDouble())));
+            pool.add(leaf(new Plane(TestGeometry.randomPoint(rnd, 1), TestGeometry.randomUnit(rnd))));
+        }
+        for (int level = 0; level < 24; level++) {
+            TexturedForm a = pool.get(rnd.nextInt(pool.size()));
+            TexturedForm b = rnd.nextBoolean() ? a : pool.get(rnd.nextInt(pool.size()));
+            TexturedForm c = pool.get(pool.size() - 1); // the newest: deep sharing, as Union [@u, @u]
+            TexturedForm node = switch (rnd.nextInt(4)) {
+                case 0 -> new Union(List.of(a, b, c));
+                case 1 -> new Intersection(List.of(c, a, c));
+                case 2 -> new Union(List.of(c, c));
+                default -> new Intersection(List.of(a, new Complement(b), a));
+            };
+            pool.add(node);
+        }
+        IntersectionState state = new IntersectionState();
+        int hits = 0;
+        for (int k = pool.size() - 8; k < pool.size(); k++) {
+            TexturedForm shared = pool.get(k);
+            TexturedForm tree = expanded(shared);
+            for (int r = 0; r < 300; r++) {
+                Ray ray = new Ray(TestGeometry.randomPoint(rnd, 5), TestGeometry.randomUnit(rnd));
+                Hit a = new Hit();
+                Hit b = new Hit();
+                boolean fa = shared.nearestHit(ray, Double.POSITIVE_INFINITY, state, a);
+                assertEquals(tree.nearestHit(ray, Double.POSITIVE_INFINITY, state, b), fa, "shape " + k + " ray " + r);
+                if (fa) {
+                    hits++;
+                    assertEquals(b.getT(), a.getT());
+                    assertSame(b.getForm(), a.getForm());
+                    assertEquals(b.isFlipped(), a.isFlipped());
+                }
+                Point3D p = TestGeometry.randomPoint(rnd, 3);
+                assertEquals(tree.contains(p), shared.contains(p));
+                assertEquals(tree.strictlyContains(p), shared.strictlyContains(p));
+            }
+        }
+        assertTrue(hits > 100, "hits: " + hits);
+    }
+
+    /** A unit ball at the origin that counts the rays asked of it and its containment tests. */
+    private static final class CountingBall extends BasicForm {
+        int rays;
+        int tests;
+
+        @Override
+        public int roots(double ox, double oy, double oz, double dx, double dy, double dz, double[] out) {
+            rays++;
+            return org.raja.math.Quadratic.halfB(1, ox * dx + oy * dy + oz * dz, ox * ox + oy * oy + oz * oz - 1, out);
+        }
+
+        @Override
+        public Vector3D normal(double x, double y, double z) {
+            return new Vector3D(x, y, z).normalize();
+        }
+
+        @Override
+        protected boolean closedContains(double x, double y, double z) {
+            tests++;
+            return x * x + y * y + z * z <= 1;
+        }
+
+        @Override
+        protected boolean openContains(double x, double y, double z) {
+            tests++;
+            return x * x + y * y + z * z < 1;
+        }
+    }
+
+    /**
+     * Forty levels of {@code Union [@u, @u]} (2^40 uses of one ball): a ray asks the ball once,
+     * and the tests at its crossing grow with the levels, not with the uses.
+     */
+    @Test
+    void aSharedMemberIsAskedOncePerNodeNotOncePerUse() {
+        CountingBall ball = new CountingBall();
+        TexturedForm u = leaf(ball);
+        TexturedForm v = leaf(ball);
+        for (int k = 0; k < 40; k++) {
+            u = k % 2 == 0 ? new Union(List.of(u, u)) : new Intersection(List.of(u, u));
+        }
+        Hit h = new Hit();
+        assertTrue(u.nearestHit(new Ray(new Point3D(-3, 0.1, 0), new Vector3D(1, 0, 0)), Double.POSITIVE_INFINITY,
+                new IntersectionState(), h));
+        assertTrue(v.nearestHit(new Ray(new Point3D(-3, 0.1, 0), new Vector3D(1, 0, 0)), Double.POSITIVE_INFINITY,
+                new IntersectionState(), new Hit()));
+        assertEquals(2, ball.rays, "the ball is asked once for the shape and once alone");
+        assertTrue(ball.tests <= 40 * 40, "containment tests at one crossing: " + ball.tests);
+        assertSame(ball, h.getForm());
+    }
 }
