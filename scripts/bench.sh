@@ -87,6 +87,15 @@ csg="$shared/scenes/original/csg.raj"
 time_cmd "csg 640x480 adaptive -a 4" "${raja[@]}" "$csg" -r 640x480 --sampler adaptive -a 4 -o "$work/c.png"
 time_cmd "csg 640x480 grid -a 4" "${raja[@]}" "$csg" -r 640x480 --sampler grid -a 4 -o "$work/c.png"
 
+# The scenes users write: CSG and nested dielectrics with priorities, 640x480, one ray per
+# pixel, Raja's default depth 8, beside their POV-Ray twins (scripts/twins/*.pov: same
+# geometry, camera, lights, indices and depth; textures approximated, priorities modelled;
+# each file's header says what matches). Times and ray counts are compared, not pixels.
+for scene in nested-glass csg-showcase; do
+  time_cmd "raja $scene 640x480 d8" "$here/raja" render -q -d 8 --sampler basic "$here/scenes/$scene.raj" \
+    -r 640x480 -o "$work/u.png"
+done
+
 sizes="10 32 100 300 1000"
 [ "$quick" = 1 ] && sizes="10 100"
 for n in $sizes; do
@@ -114,6 +123,10 @@ if command -v povray >/dev/null 2>&1; then
   cp "$shared/bench/transparency.pov" "$work/"
   time_cmd "povray transparency 1920x1440" "${pov[@]}" "+I$work/transparency.pov" "+O$work/p.png" +W1920 +H1440
   time_cmd "povray transparency 1920x1440 a2" "${pov[@]}" "+I$work/transparency.pov" "+O$work/p.png" +W1920 +H1440 +A0.0 +AM1 +R2
+  for scene in nested-glass csg-showcase; do
+    cp "$here/scripts/twins/$scene.pov" "$work/"
+    time_cmd "povray $scene 640x480 d8" "${pov[@]}" "+I$work/$scene.pov" "+O$work/p.png" +W640 +H480 -A
+  done
   for n in $sizes; do
     [ "$n" -gt "$gridmax" ] && continue
     [ "$n" -gt 300 ] && continue
