@@ -22,14 +22,17 @@ import picocli.CommandLine.Parameters;
  * {@link ImageOutput#SIZE_KEY}) and a fingerprint of its scene file, options and Raja version
  * ({@link ImageOutput#FINGERPRINT_KEYS}); the tiles must agree on it and cover the image
  * without overlapping. Every bad tile is a usage error (exit 2) naming it; OUT is checked
- * before a tile is read.
+ * before a tile is read, its format too: PNG (in the tiles' layout) for a {@code .png} suffix,
+ * none, or standard output; JPEG for {@code .jpg} and {@code .jpeg} (8-bit tiles without alpha).
  */
 @Command(versionProvider = RajaCommand.Version.class, name = "merge", mixinStandardHelpOptions = true,
         description = {"Assembles PNG tiles written by `raja render --tile I/N` (or --region) into the full image.",
             "The tiles must come from the same scene file, options and Raja version, share a format (png or png16,",
-            "alpha or not), and cover the image without overlapping; the result is bit-identical to the full render."})
+            "alpha or not), and cover the image without overlapping; the result is bit-identical to the full render.",
+            "OUT's suffix chooses its format: .png (or none, or -) PNG, .jpg or .jpeg JPEG (8-bit tiles without alpha)."})
 final class MergeCommand implements Callable<Integer> {
-    @Parameters(index = "0", paramLabel = "OUT", description = "the PNG to write, or - for standard output")
+    @Parameters(index = "0", paramLabel = "OUT", description = "the image to write (.png or .jpg/.jpeg), or - for "
+            + "standard output (PNG)")
     private String output;
 
     @Parameters(index = "1..*", arity = "1..*", paramLabel = "TILE", description = "the tile PNGs")
@@ -37,6 +40,11 @@ final class MergeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        ImageOutput.Format format = RenderCommand.formatOfOutput(output, tiles, "tile");
+        if (format != ImageOutput.Format.PNG && format != ImageOutput.Format.JPEG) {
+            throw new UsageException("cannot write " + output + ": merge writes PNG (.png) or JPEG (.jpg, .jpeg), "
+                    + "not " + format.name() + " (the tiles are PNGs)");
+        }
         Output out = Output.of(output, tiles, "tile");
         List<ImageOutput.Tile> read = new ArrayList<>();
         for (Path t : tiles) {
@@ -60,6 +68,14 @@ final class MergeCommand implements Callable<Integer> {
             }
             read.add(tile);
         }
+        if (format == ImageOutput.Format.JPEG && !read.isEmpty()) {
+            try {
+                ImageOutput.checkJpeg(read.get(0).getImage()); // merge checks that the tiles agree on it
+            } catch (IllegalArgumentException e) {
+                throw new UsageException("cannot write " + output + ": " + e.getMessage() + ", and the tiles are "
+                        + describe(read.get(0).getImage()) + "; write a .png");
+            }
+        }
         java.awt.image.BufferedImage merged;
         try {
             merged = ImageOutput.merge(read);
@@ -67,8 +83,14 @@ final class MergeCommand implements Callable<Integer> {
             throw new UsageException(e.getMessage());
         }
         // encoded while the temporary file exists: a Ctrl-C then removes it (OutputFile)
-        out.write(stream -> stream.write(ImageOutput.encodePng(merged, Map.of())));
+        out.write(stream -> stream.write(format == ImageOutput.Format.JPEG ? ImageOutput.encodeJpeg(merged)
+                : ImageOutput.encodePng(merged, Map.of())));
         return Main.OK;
+    }
+
+    /** @return "16-bit", "8-bit with alpha"...: the layout of a merged image, for messages */
+    private static String describe(java.awt.image.BufferedImage image) {
+        return image.getColorModel().getComponentSize(0) + "-bit" + (image.getColorModel().hasAlpha() ? " with alpha" : "");
     }
 
     /** A tile must be an existing regular file, in PNG. */

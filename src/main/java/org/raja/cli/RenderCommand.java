@@ -26,11 +26,12 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
- * {@code raja render}: renders a scene file to a PNG. Without options it renders with
+ * {@code raja render}: renders a scene file to an image, in the format of {@code --format} or
+ * else of the output's suffix ({@link #outputFormat}). Without options it renders with
  * {@link RenderOptions#recommended()}; the samplers are {@link Samplers#parse}'s.
  */
 @Command(versionProvider = RajaCommand.Version.class, name = "render", mixinStandardHelpOptions = true,
-        description = {"Renders a scene file (.raj) to a PNG image.",
+        description = {"Renders a scene file (.raj) to an image: PNG, 16-bit PNG, PFM or JPEG.",
             "Without SCENE, renders the embedded default scene."})
 final class RenderCommand implements Callable<Integer> {
     static final String DEFAULT_SCENE = "default.raj";
@@ -39,8 +40,10 @@ final class RenderCommand implements Callable<Integer> {
     private Path scene;
 
     @Option(names = {"-o", "--output"}, paramLabel = "FILE",
-            description = "the PNG to write, or - for standard output (default: the scene's base name with .png, in "
-                    + "the current directory)")
+            description = "the image to write, or - for standard output (default: the scene's base name with the "
+                    + "format's suffix, .png unless --format says otherwise, in the current directory); its suffix "
+                    + "chooses the format without --format: .png, .pfm, .jpg or .jpeg (any case), none: png; "
+                    + "another suffix is an error")
     private String output;
 
     @Option(names = {"-r", "--resolution"}, paramLabel = "WxH", defaultValue = "256x192",
@@ -148,9 +151,10 @@ final class RenderCommand implements Callable<Integer> {
             description = "render band I (0..N-1) of N horizontal bands of the image, for `raja merge`")
     private String tile;
 
-    @Option(names = "--format", paramLabel = "png|png16|pfm",
-            description = "output format: 8-bit PNG, 16-bit PNG (clamped, no gamma) or PFM (linear floats); "
-                    + "default: pfm for a .pfm output, png otherwise")
+    @Option(names = "--format", paramLabel = "png|png16|pfm|jpeg",
+            description = "output format, whatever the suffix of -o: 8-bit PNG, 16-bit PNG (clamped), PFM (linear "
+                    + "floats) or JPEG (jpg too: the 8-bit PNG's pixels, no alpha, quality "
+                    + org.raja.image.ImageOutput.JPEG_QUALITY + ", lossy) (default: by the suffix of -o, png without one)")
     private String format;
 
     @Option(names = "--alpha", description = "add an alpha channel: the fraction of a pixel's camera rays that hit a solid")
@@ -163,15 +167,50 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = "--stats", description = "print parse, build and render times, rays by kind, rays/s and peak memory on stderr")
     private boolean printStats;
 
+    /**
+     * The output format: {@code --format} when given, else that of the output's suffix
+     * ({@link org.raja.image.ImageOutput.Format#ofOutput}: PNG without a suffix, for standard
+     * output and without {@code -o}).
+     *
+     * @throws UsageException for an unknown --format or an unknown suffix, naming the formats
+     */
     private org.raja.image.ImageOutput.Format outputFormat() {
         if (format == null) {
-            return output != null ? org.raja.image.ImageOutput.Format.ofFile(Main.path(output))
-                    : org.raja.image.ImageOutput.Format.PNG;
+            return output != null ? formatOfOutput(output, inputs(), "scene file") : org.raja.image.ImageOutput.Format.PNG;
         }
         try {
             return org.raja.image.ImageOutput.Format.ofName(format);
         } catch (IllegalArgumentException e) {
             throw new UsageException("invalid value for --format: " + e.getMessage());
+        }
+    }
+
+    /** @return the files the command reads, which it must not write over */
+    private java.util.List<Path> inputs() {
+        return scene != null ? java.util.List.of(scene) : java.util.List.of();
+    }
+
+    /**
+     * @param name an output's name, or {@code -}
+     * @param inputs the files the command reads
+     * @param role what an input is, for the message ({@link Output#of})
+     * @return the format its suffix names (PNG without one)
+     * @throws UsageException for an unknown suffix, naming the formats and --format, or for an
+     *     output that cannot be written at all ({@link Output#of}'s errors, which say more)
+     */
+    static org.raja.image.ImageOutput.Format formatOfOutput(String name, java.util.List<Path> inputs, String role) {
+        if (Output.STANDARD_OUTPUT.equals(name)) {
+            return org.raja.image.ImageOutput.Format.PNG;
+        }
+        try {
+            return org.raja.image.ImageOutput.Format.ofOutput(Main.path(name));
+        } catch (IllegalArgumentException e) {
+            if (e instanceof UsageException) {
+                throw e;
+            }
+            Output.of(name, inputs, role); // "refusing to write the image over the scene file", "is a directory"...
+            throw new UsageException("cannot write " + name + ": " + e.getMessage()
+                    + "; or choose the format with --format png|png16|pfm|jpeg");
         }
     }
 
@@ -192,6 +231,9 @@ final class RenderCommand implements Callable<Integer> {
         org.raja.image.ImageOutput.Gamma g = outputGamma();
         if (f == org.raja.image.ImageOutput.Format.PFM && (alpha || g != org.raja.image.ImageOutput.Gamma.LINEAR)) {
             throw new UsageException("PFM holds linear RGB only: --alpha and --gamma srgb need a PNG format");
+        }
+        if (f == org.raja.image.ImageOutput.Format.JPEG && alpha) {
+            throw new UsageException("JPEG has no alpha channel: --alpha needs a PNG format (png or png16)");
         }
         org.raja.image.Region r = null;
         try {
@@ -231,13 +273,15 @@ final class RenderCommand implements Callable<Integer> {
         org.raja.image.ImageOutput.Format f = outputFormat();
         org.raja.image.ImageOutput.Gamma g = outputGamma();
         RenderOptions o = renderer.getOptions();
-        if (f == org.raja.image.ImageOutput.Format.PNG && !alpha && g == org.raja.image.ImageOutput.Gamma.LINEAR) {
+        boolean eightBit = f == org.raja.image.ImageOutput.Format.PNG || f == org.raja.image.ImageOutput.Format.JPEG;
+        if (eightBit && !alpha && g == org.raja.image.ImageOutput.Gamma.LINEAR) {
             // the original's 8-bit output, with no float raster in memory
             java.awt.image.BufferedImage image = renderer.render(s, rs, progress);
             long e0 = System.nanoTime();
-            byte[] png = org.raja.image.ImageOutput.encodePng(image, text);
+            byte[] encoded = f == org.raja.image.ImageOutput.Format.JPEG ? org.raja.image.ImageOutput.encodeJpeg(image)
+                    : org.raja.image.ImageOutput.encodePng(image, text);
             long e1 = System.nanoTime();
-            out.write(stream -> stream.write(png));
+            out.write(stream -> stream.write(encoded));
             rs.setOutputNanos(e1 - e0, System.nanoTime() - e1);
         } else {
             try {
@@ -268,8 +312,8 @@ final class RenderCommand implements Callable<Integer> {
         }
         String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
         // checked before the scene is read and rendered, so that a render does not fail at its end
-        Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(),
-                scene != null ? java.util.List.of(scene) : java.util.List.of(), "scene file");
+        Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(), inputs(),
+                "scene file");
         long t0 = System.nanoTime();
         long setup = Main.sinceRunMillis();
         RenderStatistics renderStats = new RenderStatistics();

@@ -25,6 +25,7 @@ import javax.imageio.IIOImage;
 import javax.imageio.ImageIO;
 import javax.imageio.ImageReader;
 import javax.imageio.ImageTypeSpecifier;
+import javax.imageio.ImageWriteParam;
 import javax.imageio.ImageWriter;
 import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
@@ -35,7 +36,7 @@ import org.w3c.dom.Node;
 
 /**
  * Writes rendered images: 8-bit PNG (the original's single-precision quantisation), 16-bit
- * PNG, and PFM (linear, unclamped floats); reads back and merges the tiles of a split
+ * PNG, PFM (linear, unclamped floats) and JPEG (the 8-bit PNG's pixels, lossy); reads back and merges the tiles of a split
  * render. Every writer to a path goes through {@link OutputFile}, so the target is never
  * half-written (and links, devices and modes are as its rules say); each has a twin writing to
  * a stream. Quantisation is {@link Quantization}'s.
@@ -62,6 +63,9 @@ public final class ImageOutput {
 
     private static final String PNG_FORMAT = "javax_imageio_png_1.0";
 
+    /** The quality of JPEG outputs, 0 to 1 ({@link ImageWriteParam#setCompressionQuality}). */
+    public static final float JPEG_QUALITY = 0.95f;
+
     /** The file formats. */
     public enum Format {
         /** 8-bit PNG, quantised as the original did (the default). */
@@ -69,10 +73,15 @@ public final class ImageOutput {
         /** 16-bit PNG: clamped to [0, 1], {@code round(v·65535)}. */
         PNG16,
         /** Portable float map: linear, unclamped 32-bit floats, little-endian, rows bottom to top. */
-        PFM;
+        PFM,
+        /**
+         * JPEG through ImageIO: the pixels of the 8-bit PNG (same quantisation and gamma), 8-bit
+         * RGB taken as sRGB, no alpha, quality {@value ImageOutput#JPEG_QUALITY}; lossy.
+         */
+        JPEG;
 
         /**
-         * @param name {@code png}, {@code png16} or {@code pfm}, in any case
+         * @param name {@code png}, {@code png16}, {@code pfm}, {@code jpeg} or {@code jpg}, in any case
          * @return the format
          * @throws IllegalArgumentException on another name
          */
@@ -84,23 +93,81 @@ public final class ImageOutput {
                     return PNG16;
                 case "pfm":
                     return PFM;
+                case "jpeg":
+                case "jpg":
+                    return JPEG;
                 default:
-                    throw new IllegalArgumentException("expected png, png16 or pfm, found '" + name + "'");
+                    throw new IllegalArgumentException("expected png, png16, pfm or jpeg, found '" + name + "'");
             }
         }
 
         /**
+         * The format a file name suggests, leniently.
+         *
          * @param file a file name
-         * @return PFM for a {@code .pfm} suffix, PNG otherwise
+         * @return PFM for a {@code .pfm} suffix, JPEG for {@code .jpg} or {@code .jpeg} (in any
+         *     case), PNG otherwise
+         * @see #ofOutput(Path)
          */
         public static Format ofFile(Path file) {
+            String suffix = suffixOf(file);
+            return suffix == null ? PNG : ofSuffix(suffix).orElse(PNG);
+        }
+
+        /**
+         * The format of an output file by its suffix, strictly: {@code .png} PNG, {@code .pfm}
+         * PFM, {@code .jpg} and {@code .jpeg} JPEG, in any case; a name without a suffix
+         * ({@code out}, {@code -}, {@code /dev/stdout}, a hidden {@code .name}) is PNG.
+         *
+         * @param file a file name
+         * @return its format
+         * @throws IllegalArgumentException for another suffix ({@code .webp}, {@code .tif}...),
+         *     naming it and the suffixes known
+         */
+        public static Format ofOutput(Path file) {
+            String suffix = suffixOf(file);
+            if (suffix == null) {
+                return PNG;
+            }
+            return ofSuffix(suffix).orElseThrow(() -> new IllegalArgumentException("unknown image suffix '." + suffix
+                    + "' (expected .png, .pfm, .jpg or .jpeg)"));
+        }
+
+        private static java.util.Optional<Format> ofSuffix(String suffix) {
+            switch (suffix.toLowerCase(Locale.ROOT)) {
+                case "png":
+                    return java.util.Optional.of(PNG);
+                case "pfm":
+                    return java.util.Optional.of(PFM);
+                case "jpg":
+                case "jpeg":
+                    return java.util.Optional.of(JPEG);
+                default:
+                    return java.util.Optional.empty();
+            }
+        }
+
+        /** The suffix of a file's name, without its dot: null when there is none (or only a leading dot). */
+        private static String suffixOf(Path file) {
             Path name = file.getFileName(); // none for the root directory
-            return name != null && name.toString().toLowerCase(Locale.ROOT).endsWith(".pfm") ? PFM : PNG;
+            if (name == null) {
+                return null;
+            }
+            String n = name.toString();
+            int dot = n.lastIndexOf('.');
+            return dot > 0 && dot < n.length() - 1 ? n.substring(dot + 1) : null;
         }
 
         /** @return the usual file suffix, with its dot */
         public String suffix() {
-            return this == PFM ? ".pfm" : ".png";
+            switch (this) {
+                case PFM:
+                    return ".pfm";
+                case JPEG:
+                    return ".jpg";
+                default:
+                    return ".png";
+            }
         }
     }
 
@@ -231,9 +298,9 @@ public final class ImageOutput {
      * @param raster the raster
      * @param file the target
      * @param format the format
-     * @param alpha whether PNGs get an alpha channel (the coverage); PFM has none
-     * @param gamma the transfer function of PNGs (PFM stays linear)
-     * @throws IllegalArgumentException when alpha or sRGB is asked of PFM
+     * @param alpha whether PNGs get an alpha channel (the coverage); PFM and JPEG have none
+     * @param gamma the transfer function of PNGs and JPEG (PFM stays linear)
+     * @throws IllegalArgumentException when alpha or sRGB is asked of PFM, or alpha of JPEG
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void write(FloatRaster raster, Path file, Format format, boolean alpha, Gamma gamma) {
@@ -247,10 +314,10 @@ public final class ImageOutput {
      * @param raster the raster
      * @param file the target
      * @param format the format
-     * @param alpha whether PNGs get an alpha channel (the coverage); PFM has none
-     * @param gamma the transfer function of PNGs (PFM stays linear)
-     * @param text {@code tEXt} entries of a PNG (keyword to value), possibly none; PFM has none
-     * @throws IllegalArgumentException when alpha or sRGB is asked of PFM
+     * @param alpha whether PNGs get an alpha channel (the coverage); PFM and JPEG have none
+     * @param gamma the transfer function of PNGs and JPEG (PFM stays linear)
+     * @param text {@code tEXt} entries of a PNG (keyword to value), possibly none; PFM and JPEG have none
+     * @throws IllegalArgumentException when alpha or sRGB is asked of PFM, or alpha of JPEG
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void write(FloatRaster raster, Path file, Format format, boolean alpha, Gamma gamma,
@@ -265,10 +332,10 @@ public final class ImageOutput {
      * @param raster the raster
      * @param out the stream
      * @param format the format
-     * @param alpha whether PNGs get an alpha channel (the coverage); PFM has none
-     * @param gamma the transfer function of PNGs (PFM stays linear)
-     * @param text {@code tEXt} entries of a PNG (keyword to value), possibly none; PFM has none
-     * @throws IllegalArgumentException when alpha or sRGB is asked of PFM
+     * @param alpha whether PNGs get an alpha channel (the coverage); PFM and JPEG have none
+     * @param gamma the transfer function of PNGs and JPEG (PFM stays linear)
+     * @param text {@code tEXt} entries of a PNG (keyword to value), possibly none; PFM and JPEG have none
+     * @throws IllegalArgumentException when alpha or sRGB is asked of PFM, or alpha of JPEG
      * @throws IOException when the stream fails
      */
     public static void write(FloatRaster raster, OutputStream out, Format format, boolean alpha, Gamma gamma,
@@ -284,6 +351,9 @@ public final class ImageOutput {
             case PFM:
                 writePfm(raster, out);
                 break;
+            case JPEG:
+                out.write(encodeJpeg(toImage8(raster, false, gamma)));
+                break;
             default:
                 throw new AssertionError(format);
         }
@@ -292,6 +362,9 @@ public final class ImageOutput {
     private static void checkFormat(Format format, boolean alpha, Gamma gamma) {
         if (format == Format.PFM && (alpha || gamma != Gamma.LINEAR)) {
             throw new IllegalArgumentException("PFM holds linear RGB only: no alpha and no sRGB gamma");
+        }
+        if (format == Format.JPEG && alpha) {
+            throw new IllegalArgumentException("JPEG has no alpha channel");
         }
     }
 
@@ -439,6 +512,56 @@ public final class ImageOutput {
                 }
                 writer.setOutput(out);
                 writer.write(null, new IIOImage(image, null, meta), null);
+            } finally {
+                writer.dispose();
+            }
+            return bytes.toByteArray();
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /**
+     * Checks that an image can be written as JPEG without losing a channel or bits.
+     *
+     * @param image an image
+     * @throws IllegalArgumentException when it has alpha or samples of more than 8 bits, saying which
+     */
+    public static void checkJpeg(BufferedImage image) {
+        if (image.getColorModel().hasAlpha()) {
+            throw new IllegalArgumentException("JPEG has no alpha channel");
+        }
+        int bits = image.getColorModel().getComponentSize(0);
+        if (bits > 8) {
+            throw new IllegalArgumentException("JPEG holds 8-bit samples, not " + bits + "-bit ones");
+        }
+    }
+
+    /**
+     * Encodes a JPEG in memory through ImageIO, at quality {@value #JPEG_QUALITY} (its
+     * default chroma subsampling, JFIF, 8-bit RGB taken as sRGB).
+     *
+     * @param image an image of 8-bit samples without alpha (an RGB image of {@link #toImage8})
+     * @return the JPEG file's bytes
+     * @throws IllegalArgumentException when the image has alpha or samples of more than 8 bits
+     * @throws UncheckedIOException when the image cannot be encoded
+     */
+    public static byte[] encodeJpeg(BufferedImage image) {
+        checkJpeg(image);
+        try {
+            Iterator<ImageWriter> it = ImageIO.getImageWritersByFormatName("jpeg");
+            if (!it.hasNext()) {
+                throw new IOException("no JPEG writer available");
+            }
+            ImageWriter writer = it.next();
+            java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream(
+                    Math.max(1024, image.getWidth() * image.getHeight() / 4));
+            try (ImageOutputStream out = new javax.imageio.stream.MemoryCacheImageOutputStream(bytes)) {
+                ImageWriteParam param = writer.getDefaultWriteParam();
+                param.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
+                param.setCompressionQuality(JPEG_QUALITY);
+                writer.setOutput(out);
+                writer.write(null, new IIOImage(image, null, null), param);
             } finally {
                 writer.dispose();
             }

@@ -211,7 +211,7 @@ class OutputFormatTest {
             ImageOutput.write(raster, dir.resolve("o" + fm.suffix()), fm, false, Gamma.LINEAR);
         }
         try (var s = Files.list(dir)) {
-            assertEquals(2, s.count()); // o.png (written twice) and o.pfm
+            assertEquals(3, s.count()); // o.png (written twice), o.pfm and o.jpg
         }
     }
 
