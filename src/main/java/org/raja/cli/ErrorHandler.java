@@ -10,9 +10,22 @@ final class ErrorHandler implements CommandLine.IExecutionExceptionHandler {
 
     @Override
     public int handleExecutionException(Exception ex, CommandLine cl, CommandLine.ParseResult parsed) {
-        PrintWriter err = cl.getErr();
         boolean debug = parsed.hasMatchedOption("--debug")
                 || (parsed.subcommand() != null && parsed.subcommand().hasMatchedOption("--debug"));
+        return report(ex, cl.getErr(), debug);
+    }
+
+    /**
+     * Reports an exception as a command's error: its message on one line, a stack trace only
+     * with {@code --debug}.
+     *
+     * @param ex the exception
+     * @param err where to print
+     * @param debug whether to print the stack trace too
+     * @return the exit code it means: {@link Main#USAGE} for a bad scene or a usage error,
+     *     {@link Main#FAILURE} otherwise
+     */
+    static int report(Exception ex, PrintWriter err, boolean debug) {
         int code;
         if (ex instanceof SceneException) {
             err.println(ex.getMessage());

@@ -215,4 +215,86 @@ class CheckCommandTest {
                 + " deep through labels (a scene graph may be " + org.raja.form.ShapeDepth.MAX + " deep)", m);
         r.assertNoStackTrace();
     }
+
+    // ------------------------------------------------------------------ several files (issue 30)
+
+    private static final Path TORUS = Path.of("scenes", "torus.raj");
+
+    @Test
+    void oneFilesReportIsAsItWas() {
+        // the output of raja check scenes/torus.raj before check took several files, byte for byte
+        Run r = run("check", TORUS.toString());
+        assertEquals(0, r.code(), r::toString);
+        String n = System.lineSeparator();
+        assertEquals(TORUS + ": OK" + n
+                + "  solids: 5 in 1 aggregate, 0 priorities" + n
+                + "  forms: 6 (2 Plane, 1 Sphere, 3 Torus)" + n
+                + "  lights: 2 (1 point, 1 directional)" + n
+                + "  camera: HorizontalCamera at (-7.5, -4.2, 3.4) looking along [8.0, 4.0, -2.9], focal 2.2, screen 2.0"
+                + " x 1.5" + n
+                + "  depth: 4 levels of solids and textured forms (at most 50000)" + n, r.out());
+        assertEquals("", r.err());
+    }
+
+    @Test
+    void severalFilesGetOneReportEachInOrder() throws IOException {
+        // raja check scenes/*.raj: "Unmatched arguments from index 2" before
+        List<Path> shipped;
+        try (Stream<Path> s = Files.list(Path.of("scenes"))) {
+            shipped = s.filter(p -> p.toString().endsWith(".raj")).sorted().toList();
+        }
+        assertTrue(shipped.size() >= 5, shipped::toString);
+        List<String> args = new ArrayList<>(List.of("check"));
+        StringBuilder expected = new StringBuilder();
+        for (Path p : shipped) {
+            args.add(p.toString());
+            Run one = run("check", p.toString());
+            assertEquals(0, one.code(), one::toString);
+            expected.append(one.out());
+        }
+        Run r = run(args.toArray(new String[0]));
+        assertEquals(0, r.code(), r::toString);
+        assertEquals(expected.toString(), r.out(), "each file's report, as check alone prints it, in order");
+        assertEquals(shipped.size(), lines(r.out()).stream().filter(l -> l.endsWith(": OK")).count());
+        assertEquals("", r.err());
+    }
+
+    @Test
+    void aBadFileDoesNotStopTheOthersAndTheWorstCodeWins() throws IOException {
+        Path syntax = Files.writeString(dir.resolve("syntax.raj"), "raja.renderer.Scene {\n  world = raja.renderer.World {\n");
+        Path missing = dir.resolve("missing.raj");
+        Run r = run("check", TORUS.toString(), syntax.toString(), missing.toString(), TORUS.toString());
+        assertEquals(Main.USAGE, r.code(), r::toString);
+        Run good = run("check", TORUS.toString());
+        assertEquals(good.out() + good.out(), r.out(), "both good files are reported");
+        List<String> err = lines(r.err());
+        assertEquals(2, err.size(), r::toString);
+        assertEquals(run("check", syntax.toString()).err().strip(), err.get(0));
+        assertEquals(run("check", missing.toString()).err().strip(), err.get(1));
+        assertTrue(err.get(0).startsWith(syntax + ":3:1: unterminated"), r::toString);
+        assertTrue(err.get(1).startsWith(missing + ": cannot read file"), r::toString);
+        r.assertNoStackTrace();
+        // all bad: still every file, still 2
+        Run bad = run("check", missing.toString(), syntax.toString());
+        assertEquals(Main.USAGE, bad.code(), bad::toString);
+        assertEquals("", bad.out());
+        assertEquals(2, lines(bad.err()).size(), bad::toString);
+    }
+
+    @Test
+    void theWorstCodeIsAFailureThenABadFileThenSuccess() {
+        assertEquals(Main.OK, CheckCommand.worse(Main.OK, Main.OK));
+        assertEquals(Main.USAGE, CheckCommand.worse(Main.OK, Main.USAGE));
+        assertEquals(Main.USAGE, CheckCommand.worse(Main.USAGE, Main.OK));
+        assertEquals(Main.FAILURE, CheckCommand.worse(Main.USAGE, Main.FAILURE));
+        assertEquals(Main.FAILURE, CheckCommand.worse(Main.FAILURE, Main.USAGE));
+        assertEquals(Main.FAILURE, CheckCommand.worse(Main.OK, Main.FAILURE));
+    }
+
+    @Test
+    void helpOfCheckSaysItTakesSeveralFiles() {
+        Run r = run("check", "--help");
+        assertEquals(0, r.code(), r::toString);
+        assertTrue(r.out().contains("Usage: raja check [-hvV] SCENE..."), r::toString);
+    }
 }
