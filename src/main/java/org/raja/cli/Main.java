@@ -150,9 +150,33 @@ public final class Main {
             }
         });
         cl.setExecutionExceptionHandler(new ErrorHandler());
+        cl.setExecutionStrategy(parsed -> {
+            // picocli prints the help of "raja preview --help" and leaves 'preview' unmatched
+            if (parsed.subcommand() == null && unknownCommand(parsed.unmatched()) != null) {
+                throw new CommandLine.UnmatchedArgumentException(cl, parsed.unmatched());
+            }
+            // and "help preview" says "Unknown subcommand 'preview'." without the commands
+            if (parsed.subcommand() != null
+                    && parsed.subcommand().commandSpec().userObject() instanceof CommandLine.HelpCommand) {
+                java.util.List<String> args = parsed.subcommand().originalArgs();
+                int at = args.indexOf(RajaCommand.nameOf(CommandLine.HelpCommand.class)) + 1;
+                String name = at > 0 && at < args.size() && !args.get(at).startsWith("-") ? args.get(at) : null;
+                if (name != null && !cl.getSubcommands().containsKey(name)) {
+                    throw new CommandLine.UnmatchedArgumentException(cl, java.util.List.of(name));
+                }
+            }
+            return new CommandLine.RunLast().execute(parsed);
+        });
         cl.setParameterExceptionHandler((ex, a) -> {
-            ex.getCommandLine().getErr().println("raja: " + ex.getMessage());
-            ex.getCommandLine().getErr().println("Try 'raja " + subcommandName(ex.getCommandLine()) + "--help' for more.");
+            java.io.PrintWriter err = ex.getCommandLine().getErr();
+            String unknown = ex instanceof CommandLine.UnmatchedArgumentException && ex.getCommandLine().getParent() == null
+                    ? unknownCommand(((CommandLine.UnmatchedArgumentException) ex).getUnmatched()) : null;
+            if (unknown != null) {
+                err.println("raja: " + unknownCommandMessage(unknown, ex.getCommandLine().getSubcommands().keySet()));
+            } else {
+                err.println("raja: " + ex.getMessage());
+            }
+            err.println("Try 'raja " + subcommandName(ex.getCommandLine()) + "--help' for more.");
             return USAGE;
         });
         cl.setExitCodeExceptionMapper(ex -> USAGE);
@@ -182,6 +206,47 @@ public final class Main {
                             + "(the ./raja launcher does so when the locale is C or POSIX)"
                     : e.getReason()));
         }
+    }
+
+    /**
+     * @param unmatched the arguments the top-level command did not match
+     * @return the first, when it is not an option: a name that is no command; else null
+     */
+    private static String unknownCommand(java.util.List<String> unmatched) {
+        return unmatched.isEmpty() || unmatched.get(0).startsWith("-") ? null : unmatched.get(0);
+    }
+
+    /**
+     * @param name a name that is no command
+     * @param commands the commands
+     * @return {@code Unknown command 'NAME'; the commands are ...}, with the command meant when
+     *     one is close (a prefix, or within two edits)
+     */
+    static String unknownCommandMessage(String name, java.util.Collection<String> commands) {
+        String close = commands.stream().filter(c -> c.startsWith(name) || editDistance(name, c) <= 2)
+                .min(java.util.Comparator.comparingInt(c -> editDistance(name, c))).orElse(null);
+        return "Unknown command '" + name + "'" + (close != null ? " (did you mean '" + close + "'?)" : "")
+                + "; the commands are " + String.join(", ", commands);
+    }
+
+    /** The Levenshtein distance of two short strings. */
+    private static int editDistance(String a, String b) {
+        int[] prev = new int[b.length() + 1];
+        int[] cur = new int[b.length() + 1];
+        for (int j = 0; j <= b.length(); j++) {
+            prev[j] = j;
+        }
+        for (int i = 1; i <= a.length(); i++) {
+            cur[0] = i;
+            for (int j = 1; j <= b.length(); j++) {
+                int sub = prev[j - 1] + (a.charAt(i - 1) == b.charAt(j - 1) ? 0 : 1);
+                cur[j] = Math.min(sub, Math.min(prev[j], cur[j - 1]) + 1);
+            }
+            int[] t = prev;
+            prev = cur;
+            cur = t;
+        }
+        return prev[b.length()];
     }
 
     private static String subcommandName(CommandLine cl) {

@@ -150,6 +150,46 @@ class MainTest {
     }
 
     @Test
+    void anUnknownCommandFollowedByHelpIsAUsageErrorNotTheHelp() {
+        // "raja preview --help" printed the top-level help and exited 0, hiding the typo
+        String expected = "raja: Unknown command 'preview'; the commands are render, check, merge, tradeoff, help"
+                + System.lineSeparator() + "Try 'raja --help' for more." + System.lineSeparator();
+        for (String[] args : new String[][] {{"preview", "--help"}, {"preview", "-h"}, {"preview", "-V"},
+            {"--help", "preview"}, {"preview"}, {"preview", "scene.raj", "--help"}, {"help", "preview"}}) {
+            Run r = run(args);
+            String what = String.join(" ", args) + ": " + r;
+            assertEquals(2, r.code(), what);
+            assertEquals("", r.out(), what);
+            assertEquals(expected, r.err(), what);
+            r.assertNoStackTrace();
+        }
+    }
+
+    @Test
+    void anUnknownCommandCloseToOneNamesIt() {
+        String[][] cases = {{"rendre", "render"}, {"chek", "check"}, {"merg", "merge"}, {"trade", "tradeoff"}};
+        for (String[] c : cases) {
+            Run r = run(c[0], "--help");
+            assertEquals(2, r.code(), r::toString);
+            assertTrue(r.err().startsWith("raja: Unknown command '" + c[0] + "' (did you mean '" + c[1] + "'?); the commands"
+                    + " are render, check, merge, tradeoff, help"), r::toString);
+        }
+        assertFalse(run("preview").err().contains("did you mean"), "nothing is close to preview");
+    }
+
+    @Test
+    void knownCommandsStillHelpAndASubcommandsArgumentIsNoCommand() {
+        for (String[] args : new String[][] {{"render", "--help"}, {"check", "-h"}, {"help", "merge"}, {"help"}}) {
+            Run r = run(args);
+            assertEquals(0, r.code(), r::toString);
+            assertTrue(r.out().startsWith("Usage: raja"), r::toString);
+        }
+        Run c = run("check", "preview", "--help");
+        assertEquals(0, c.code(), "a subcommand's argument is no command: " + c);
+        assertTrue(c.out().startsWith("Usage: raja check"), c::toString);
+    }
+
+    @Test
     void unknownTopLevelOptionIsAUsageError() {
         Run r = run("--frobnicate");
         assertEquals(2, r.code(), r::toString);
