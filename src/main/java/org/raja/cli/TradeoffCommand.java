@@ -92,8 +92,12 @@ final class TradeoffCommand implements Callable<Integer> {
                     + "chooses the depth and that depth's file is read, or rendered")
     private boolean reuseReference;
 
-    @Option(names = "--redraw", description = "render nothing: redraw the charts from DIR/tradeoff.csv")
+    @Option(names = "--redraw", description = "render nothing: redraw the charts from DIR/tradeoff.csv (with -r, "
+            + "the titles give that size: the CSV does not hold it)")
     private boolean redraw;
+
+    @picocli.CommandLine.Spec
+    private picocli.CommandLine.Model.CommandSpec spec;
 
     @Option(names = "--threads", paramLabel = "N", description = "render threads (default: the available processors)")
     private Integer threads;
@@ -118,6 +122,9 @@ final class TradeoffCommand implements Callable<Integer> {
             } catch (IllegalArgumentException | UncheckedIOException e) {
                 throw new UsageException(e.getMessage());
             }
+            // the CSV has no image size: the titles have one when -r gives it
+            int[] size = spec.commandLine().getParseResult().hasMatchedOption("-r")
+                    ? RenderCommand.parseResolution(resolution) : null;
             System.setProperty("java.awt.headless", "true");
             List<String> names = new ArrayList<>();
             all.forEach(r -> {
@@ -128,7 +135,9 @@ final class TradeoffCommand implements Callable<Integer> {
             for (String name : names) {
                 List<TradeoffStudy.Result> results = new ArrayList<>();
                 all.stream().filter(r -> r.getScene().equals(name)).forEach(results::add);
-                String title = name + ": filtered PSNR against time";
+                String title = size != null
+                        ? String.format(Locale.ROOT, "%s, %dx%d: filtered PSNR against time", name, size[0], size[1])
+                        : name + ": filtered PSNR against time";
                 TradeoffStudy.writeChart(out.resolve("tradeoff-" + name + ".png"), results, title);
                 if (name.equals(names.get(0))) {
                     TradeoffStudy.writeChart(out.resolve("tradeoff.png"), results, title);

@@ -14,12 +14,6 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import org.knowm.xchart.AnnotationText;
-import org.knowm.xchart.BitmapEncoder;
-import org.knowm.xchart.XYChart;
-import org.knowm.xchart.XYChartBuilder;
-import org.knowm.xchart.XYSeries;
-import org.knowm.xchart.style.markers.SeriesMarkers;
 import org.raja.image.ImageComparison;
 import org.raja.image.ImageOutput;
 import org.raja.image.OutputFile;
@@ -564,8 +558,8 @@ public final class TradeoffStudy {
     }
 
     /**
-     * Draws filtered PSNR against time (logarithmic) for one scene, the Pareto front as a line,
-     * as a PNG.
+     * Draws filtered PSNR against time (logarithmic, ticks at 1-2-5) for one scene, the Pareto
+     * front as a line with its settings labelled, as a PNG ({@link TradeoffChart}).
      *
      * @param file the target
      * @param results the results of the scene
@@ -573,49 +567,9 @@ public final class TradeoffStudy {
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writeChart(Path file, List<Result> results, String title) {
-        XYChart chart = new XYChartBuilder().width(900).height(600).title(title).xAxisTitle("median render time (s)")
-                .yAxisTitle("filtered PSNR against the reference (dB)").build();
-        double lo = results.stream().mapToDouble(r -> r.medianSeconds).min().orElse(1);
-        double hi = results.stream().mapToDouble(r -> r.medianSeconds).max().orElse(1);
-        chart.getStyler().setXAxisLogarithmic(lo > 0 && hi / lo > 10); // a log axis needs a decade for its ticks
-        chart.getStyler().setMarkerSize(9);
-        chart.getStyler().setLegendPosition(org.knowm.xchart.style.Styler.LegendPosition.InsideSE);
-        for (String family : new String[] {"depth", "accuracy", "grid", "adaptive", "sobol", "default"}) {
-            List<Double> x = new ArrayList<>();
-            List<Double> y = new ArrayList<>();
-            for (Result r : results) {
-                if (r.setting.family.equals(family)) {
-                    x.add(r.medianSeconds);
-                    y.add(r.plottedPsnr());
-                }
-            }
-            if (!x.isEmpty()) {
-                XYSeries s = chart.addSeries(family.equals("depth") ? "basic, depth sweep"
-                        : family.equals("accuracy") ? "basic, accuracy sweep"
-                        : family.equals("default") ? "adaptive 4, depth and accuracy sweep" : family, x, y);
-                s.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
-            }
-        }
-        List<Result> front = new ArrayList<>();
-        for (Result r : results) {
-            if (r.pareto) {
-                front.add(r);
-            }
-        }
-        front.sort((a, b) -> Double.compare(a.medianSeconds, b.medianSeconds));
-        if (!front.isEmpty()) {
-            XYSeries s = chart.addSeries("Pareto front", front.stream().mapToDouble(r -> r.medianSeconds).toArray(),
-                    front.stream().mapToDouble(Result::plottedPsnr).toArray());
-            s.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Line);
-            s.setMarker(SeriesMarkers.NONE);
-            for (Result r : front) {
-                chart.addAnnotation(new AnnotationText(r.setting.label().replace(" d5 acc 1", ""), r.medianSeconds,
-                        r.plottedPsnr() + 0.015 * (front.get(front.size() - 1).plottedPsnr() - front.get(0).plottedPsnr() + 1),
-                        false));
-            }
-        }
+        BufferedImage image = TradeoffChart.draw(results, title).image();
         // by the rules of every output of Raja (OutputFile), not BitmapEncoder.saveBitmap's own write
-        OutputFile.writeStream(file, out -> out.write(BitmapEncoder.getBitmapBytes(chart, BitmapEncoder.BitmapFormat.PNG)));
+        OutputFile.writeStream(file, out -> out.write(ImageOutput.encodePng(image, Map.of())));
     }
 
     private static void write(Path file, String text) {

@@ -283,4 +283,28 @@ class TradeoffCommandTest {
         }
         assertEquals("mine", Files.readString(file));
     }
+
+    @Test
+    void redrawOfTheGoalCsvDrawsItsChartTitledWithTheSizeOfMinusR() throws Exception {
+        // how docs/tradeoff/goal-csg-640x480.png is made again without the study's renders (docs/tradeoff.md)
+        Path out = Files.createDirectories(dir.resolve("goal"));
+        Files.copy(Path.of("docs", "tradeoff", "goal-csg-640x480.csv"), out.resolve("tradeoff.csv"));
+        MainTest.Run r = run("tradeoff", "--redraw", "--out", out.toString(), "-r", "640x480");
+        assertEquals(0, r.code(), r::toString);
+        assertEquals("", r.err(), r::toString);
+        for (String png : new String[] {"tradeoff.png", "tradeoff-csg.png"}) {
+            byte[] b = Files.readAllBytes(out.resolve(png));
+            assertEquals("89504e47", String.format("%02x%02x%02x%02x", b[0], b[1], b[2], b[3]), png);
+            BufferedImage img = ImageIO.read(out.resolve(png).toFile());
+            assertEquals(960, img.getWidth(), png);
+            assertEquals(640, img.getHeight(), png);
+        }
+        try (var files = Files.list(out)) {
+            assertEquals(2, files.filter(p -> p.toString().endsWith(".png")).count());
+        }
+        MainTest.Run bad = run("tradeoff", "--redraw", "--out", out.toString(), "-r", "640");
+        assertEquals(2, bad.code(), bad::toString);
+        assertTrue(bad.err().startsWith("raja: invalid value for -r: expected WxH"), bad::toString);
+        bad.assertNoStackTrace();
+    }
 }
