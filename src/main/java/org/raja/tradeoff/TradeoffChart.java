@@ -252,8 +252,10 @@ final class TradeoffChart {
     /**
      * Places a label beside each point of a line so that no two labels overlap, and no label
      * covers a marker, crosses another's leader line or leaves the plot. Each point is tried at
-     * 16 directions and growing distances (4 to 120 pixels); the nearest free place wins, one
-     * off the line first. A point with no free place within reach gets the least crowded one.
+     * 24 directions and growing distances (4 to 190 pixels); the nearest free place wins, one
+     * off the line first; the points are placed in the line's order and in reverse, and the
+     * placing with fewer conflicts wins. A point with no free place within reach gets the least
+     * crowded one.
      *
      * @param points the points of the line, in pixels, in order
      * @param sizes the size of each label (only its width and height count)
@@ -263,70 +265,146 @@ final class TradeoffChart {
      */
     static List<Rectangle2D> placeLabels(List<Point2D> points, List<Rectangle2D> sizes, List<Rectangle2D> markers,
             Rectangle2D plot) {
+        // greedy in the order of the line, then in reverse (the last points of a front are often
+        // the crowded ones): the placing that costs less wins
+        List<Integer> forward = new ArrayList<>();
+        for (int i = 0; i < points.size(); i++) {
+            forward.add(i);
+        }
+        List<Integer> backward = new ArrayList<>(forward);
+        java.util.Collections.reverse(backward);
+        Rectangle2D[] a = new Rectangle2D[points.size()];
+        Rectangle2D[] b = new Rectangle2D[points.size()];
+        double ca = place(points, sizes, markers, plot, forward, a);
+        double cb = place(points, sizes, markers, plot, backward, b);
+        return List.of(cb < ca ? b : a);
+    }
+
+    /**
+     * Places the labels greedily in an order, into boxes, then moves each label that a better
+     * place awaits, knowing all the others, for a few rounds.
+     *
+     * @return the total cost
+     */
+    private static double place(List<Point2D> points, List<Rectangle2D> sizes, List<Rectangle2D> markers,
+            Rectangle2D plot, List<Integer> order, Rectangle2D[] boxes) {
+        int n = points.size();
         List<Line2D> line = new ArrayList<>();
-        for (int i = 1; i < points.size(); i++) {
+        for (int i = 1; i < n; i++) {
             line.add(new Line2D.Double(points.get(i - 1), points.get(i)));
         }
-        List<Rectangle2D> placed = new ArrayList<>();
-        List<Line2D> leaders = new ArrayList<>();
-        for (int i = 0; i < points.size(); i++) {
-            Point2D p = points.get(i);
-            double w = sizes.get(i).getWidth();
-            double h = sizes.get(i).getHeight();
-            Rectangle2D best = null;
-            double bestCost = Double.POSITIVE_INFINITY;
-            Line2D bestLeader = null;
-            for (double r : new double[] {4, 10, 18, 28, 40, 55, 75, 95, 120}) {
-                for (int k = 0; k < 16; k++) {
-                    double a = -Math.PI / 2 + k * Math.PI / 8; // from straight up, clockwise
-                    Rectangle2D box = boxAt(p, r, Math.cos(a), Math.sin(a), w, h);
-                    Point2D near = nearest(box, p);
-                    Line2D leader = p.distance(near) > MARKER ? new Line2D.Double(p, near) : null;
-                    double cost = r + k * 0.01;
-                    if (!plot.contains(box)) {
-                        cost += 1e6;
-                    }
-                    for (Rectangle2D o : placed) {
-                        if (o.intersects(grow(box, 2))) {
-                            cost += 1e5;
-                        }
-                    }
-                    for (Rectangle2D m : markers) {
-                        if (m.intersects(box)) {
-                            cost += 1e4;
-                        }
-                        if (leader != null && !m.contains(p) && leader.intersects(m)) {
-                            cost += 1e3;
-                        }
-                    }
-                    for (Line2D l : leaders) {
-                        if (l.intersects(box) || leader != null && l.intersectsLine(leader)) {
-                            cost += 1e3;
-                        }
-                    }
-                    for (int j = 0; j < placed.size(); j++) {
-                        if (leader != null && leader.intersects(placed.get(j))) {
-                            cost += 1e3;
-                        }
-                    }
-                    for (Line2D l : line) {
-                        if (l.intersects(box)) {
-                            cost += 60; // off the line when the place is at most 60 pixels farther
-                        }
-                    }
-                    if (cost < bestCost) {
-                        bestCost = cost;
-                        best = box;
-                        bestLeader = leader;
-                    }
+        Line2D[] leaders = new Line2D[n];
+        double[] costs = new double[n];
+        for (int i : order) {
+            costs[i] = best(i, points, sizes, markers, plot, line, boxes, leaders);
+        }
+        for (int round = 0; round < 5; round++) {
+            boolean moved = false;
+            for (int i : order) {
+                Rectangle2D box = boxes[i];
+                Line2D leader = leaders[i];
+                double base = costs[i] - conflicts(i, box, leader, points, markers, plot, line, boxes, leaders);
+                double now = base + conflicts(i, box, leader, points, markers, plot, line, boxes, leaders);
+                boxes[i] = null;
+                leaders[i] = null;
+                double c = best(i, points, sizes, markers, plot, line, boxes, leaders);
+                if (c < now - 1e-9) {
+                    costs[i] = c;
+                    moved = true;
+                } else {
+                    boxes[i] = box;
+                    leaders[i] = leader;
                 }
             }
-            placed.add(best);
-            if (bestLeader != null) {
-                leaders.add(bestLeader);
+            if (!moved) {
+                break;
             }
         }
-        return placed;
+        double total = 0;
+        for (int i = 0; i < n; i++) {
+            total += conflicts(i, boxes[i], leaders[i], points, markers, plot, line, boxes, leaders);
+        }
+        return total;
+    }
+
+    /**
+     * Puts label i at its cheapest place among 24 directions and 11 distances, given the labels
+     * placed so far (non-null boxes), into boxes and leaders.
+     *
+     * @return its cost: its distance r, plus r²/200 (a far label is hard to read back to its
+     *     point), plus its conflicts
+     */
+    private static double best(int i, List<Point2D> points, List<Rectangle2D> sizes, List<Rectangle2D> markers,
+            Rectangle2D plot, List<Line2D> line, Rectangle2D[] boxes, Line2D[] leaders) {
+        Point2D p = points.get(i);
+        double w = sizes.get(i).getWidth();
+        double h = sizes.get(i).getHeight();
+        double bestCost = Double.POSITIVE_INFINITY;
+        for (double r : new double[] {4, 10, 18, 28, 40, 55, 75, 95, 120, 150, 190}) {
+            for (int k = 0; k < 24; k++) {
+                double a = -Math.PI / 2 + k * Math.PI / 12; // from straight up, clockwise
+                Rectangle2D box = boxAt(p, r, Math.cos(a), Math.sin(a), w, h);
+                Point2D near = nearest(box, p);
+                Line2D leader = p.distance(near) > MARKER ? new Line2D.Double(p, near) : null;
+                double cost = r + r * r / 200 + k * 0.01
+                        + conflicts(i, box, leader, points, markers, plot, line, boxes, leaders);
+                if (cost < bestCost) {
+                    bestCost = cost;
+                    boxes[i] = box;
+                    leaders[i] = leader;
+                }
+            }
+        }
+        return bestCost;
+    }
+
+    /**
+     * The conflicts of label i at a box with a leader (or none), against the other labels
+     * placed: outside the plot 10^6, over another label 10^5, over a marker 10^4; its leader
+     * over another label 400, over a marker or another leader 200; the label or its leader over
+     * a segment of the front's line 60.
+     */
+    private static double conflicts(int i, Rectangle2D box, Line2D leader, List<Point2D> points,
+            List<Rectangle2D> markers, Rectangle2D plot, List<Line2D> line, Rectangle2D[] boxes, Line2D[] leaders) {
+        double cost = 0;
+        if (!plot.contains(box)) {
+            cost += 1e6;
+        }
+        Point2D p = points.get(i);
+        for (int j = 0; j < boxes.length; j++) {
+            if (j == i || boxes[j] == null) {
+                continue;
+            }
+            if (boxes[j].intersects(grow(box, 2))) {
+                cost += 1e5;
+            }
+            if (leader != null && leader.intersects(boxes[j])) {
+                cost += 400;
+            }
+            if (leaders[j] != null && leaders[j].intersects(box)) {
+                cost += 400;
+            }
+            if (leaders[j] != null && leader != null && leaders[j].intersectsLine(leader)) {
+                cost += 200;
+            }
+        }
+        for (Rectangle2D m : markers) {
+            if (m.intersects(box)) {
+                cost += 1e4;
+            }
+            if (leader != null && !m.contains(p) && leader.intersects(m)) {
+                cost += 200;
+            }
+        }
+        for (Line2D l : line) {
+            if (l.intersects(box)) {
+                cost += 60;
+            }
+            if (leader != null && !l.getP1().equals(p) && !l.getP2().equals(p) && l.intersectsLine(leader)) {
+                cost += 60;
+            }
+        }
+        return cost;
     }
 
     /** A w×h box whose side or corner facing a point lies r pixels from it along (dx, dy). */

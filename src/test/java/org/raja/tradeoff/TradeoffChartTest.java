@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.awt.geom.Line2D;
 import java.awt.geom.Point2D;
 import java.awt.geom.Rectangle2D;
 import java.nio.file.Path;
@@ -49,7 +50,7 @@ class TradeoffChartTest {
         assertEquals(List.of("0.2", "0.5", "1", "2"), d.ticks().stream().map(TradeoffChart.Tick::text).toList());
         assertEquals(List.of("basic", "adaptive 3 t0.1", "adaptive 4 t0.2", "adaptive 4 t0.1", "adaptive 4 t0.05",
                 "adaptive 8 t0.1"), d.labels().stream().map(TradeoffChart.Label::text).toList());
-        assertApart(d);
+        assertApart(d, true);
     }
 
     @Test
@@ -63,12 +64,15 @@ class TradeoffChartTest {
                 assertTrue(Math.abs(m - 1) < 1e-9 || Math.abs(m - 2) < 1e-9 || Math.abs(m - 5) < 1e-9
                         || d.ticks().size() < 4, c[0] + ": " + t);
             }
-            assertApart(d);
+            assertApart(d, false); // crowded: a leader line may cross a label there
         }
     }
 
-    /** Tick labels in order and apart; one label per front point, none over another, a marker or the plot's edge. */
-    private static void assertApart(TradeoffChart.Drawing d) {
+    /**
+     * Tick labels in order and apart; one label per front point, none over another, a marker or
+     * the plot's edge; with {@code leaders}, no leader line over another label either.
+     */
+    private static void assertApart(TradeoffChart.Drawing d, boolean leaders) {
         for (int i = 1; i < d.ticks().size(); i++) {
             assertTrue(d.ticks().get(i - 1).box().getMaxX() < d.ticks().get(i).box().getMinX(), d.ticks()::toString);
         }
@@ -81,6 +85,14 @@ class TradeoffChartTest {
             }
             for (Rectangle2D m : d.markers()) {
                 assertFalse(a.intersects(m), labels.get(i) + " over the marker " + m);
+            }
+            // a label off its point has a leader line to it, which crosses no other label
+            Point2D p = labels.get(i).point();
+            Point2D near = new Point2D.Double(Math.max(a.getMinX(), Math.min(p.getX(), a.getMaxX())),
+                    Math.max(a.getMinY(), Math.min(p.getY(), a.getMaxY())));
+            for (int j = 0; j < labels.size() && leaders; j++) {
+                assertFalse(j != i && new Line2D.Double(p, near).intersects(labels.get(j).box()),
+                        "the leader of " + labels.get(i) + " crosses " + labels.get(j));
             }
         }
     }
