@@ -116,6 +116,13 @@ final class FuzzCase {
         Arbitrary<Integer> copies = sized(64, 500, c -> 2001 + (int) ((c * 7919L) % 48_000));
         Arbitrary<Mutation> shareForm = Combinators.combine(small, copies, small).as(Mutation.ShareForm::new);
         Arbitrary<Mutation> hugeColour = Combinators.combine(small, small, small).as(Mutation.HugeColour::new);
+        // Nested aggregates, whose cost once grew as 2^levels (issue 24, item 1): now linear, so
+        // that 40 levels render at once; beyond the depth limit a clean refusal.
+        Arbitrary<Integer> levels = Arbitraries.frequencyOf(
+                Tuple.of(6, Arbitraries.integers().between(1, 12)),
+                Tuple.of(3, Arbitraries.integers().between(13, 40)),
+                Tuple.of(1, Arbitraries.integers().between(41, 300)));
+        Arbitrary<Mutation> nestAggregates = Combinators.combine(small, levels, small).as(Mutation.NestAggregates::new);
         return Arbitraries.frequencyOf(
                 Tuple.of(3, delete),
                 Tuple.of(3, copy),
@@ -133,6 +140,7 @@ final class FuzzCase {
                 Tuple.of(1, share),
                 Tuple.of(1, labelChain),
                 Tuple.of(1, shareForm),
-                Tuple.of(2, hugeColour));
+                Tuple.of(2, hugeColour),
+                Tuple.of(1, nestAggregates));
     }
 }

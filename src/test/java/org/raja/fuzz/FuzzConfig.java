@@ -84,7 +84,7 @@ final class FuzzConfig {
 
     static int shareLevels() {
         String v = get("raja.fuzz.shareLevels");
-        return v == null ? 6 : Integer.parseInt(v);
+        return v == null ? 40 : Integer.parseInt(v);
     }
 
     /** @return the directory of the reports */

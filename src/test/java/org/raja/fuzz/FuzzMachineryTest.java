@@ -2,6 +2,7 @@ package org.raja.fuzz;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -146,6 +147,13 @@ class FuzzMachineryTest {
                 .startsWith("A { solids = [ raja.shape.BasicSolid { texturedForm = raja.shape.BasicTexturedForm { form"
                         + " = @f texture = raja.shape.PlainTexture { localTexture = raja.shape.LocalTexture { kd = 0.1"
                         + " ktg = 0.8 } } } volume = raja.shape.IsotropicVolume { 1.5 } } ]"));
+        String nested = new Mutation.NestAggregates(0, 2, 0).apply(w);
+        assertTrue(nested.startsWith("W { solid = raja.shape.Aggregate (@nest0_2) { solids = [ raja.shape.Aggregate"
+                + " (@nest0_1) { solids = [ raja.shape.Aggregate (@nest0_0) { solids = [ A { } ] }, raja.shape.BasicSolid"
+                + " (@nestball0_1) "), nested);
+        assertTrue(nested.contains("priorities = [[ @nest0_0 >> @nestball0_1 ]]"), nested);
+        assertTrue(nested.endsWith("priorities = [[ @nest0_1 >> @nestball0_2 ]] } } B { texture = X { } }"), nested);
+        assertFalse(new Mutation.NestAggregates(0, 1, 1).apply(w).contains("priorities"), "style odd: no priority");
         String t = "L { kd = 0.5 light = raja.RGB { 1 ; 2 ; 3 } }";
         assertEquals("L { kd = 0.5 light = raja.RGB { 1 ; 1e50 ; 3 } }", new Mutation.HugeColour(0, 8, 1).apply(t));
         assertEquals("L { kd = 0.5 light = raja.RGB { 1e7 ; 1e7 ; 1e7 } }", new Mutation.HugeColour(0, 4, 3).apply(t));

@@ -555,4 +555,43 @@ sealed interface Mutation {
         }
         return out;
     }
+
+    /**
+     * Aggregates nested {@code levels} deep around the {@code which}-th {@code solid} value V,
+     * as in {@code ../shared/repro/03-nested-aggregates}: each level is
+     * {@code Aggregate { solids = [ inner, ball ] priorities = [[ inner >> ball ]] }} with a
+     * small ball, the priority given (style even) or left out (odd, so that an overlap is an
+     * unknown priority). Before the memo kept member hits, each level asked its inner
+     * aggregate twice per ray: 2^levels.
+     */
+    record NestAggregates(int which, int levels, int style) implements Mutation {
+        @Override
+        public String apply(String s) {
+            List<Token> ts = SceneText.tokens(s);
+            List<Integer> fs = new java.util.ArrayList<>();
+            for (int f : SceneText.fieldNames(s, ts)) {
+                if (ts.get(f).in(s).equals("solid") && f + 2 < ts.size()) {
+                    fs.add(f);
+                }
+            }
+            if (fs.isEmpty() || levels < 1) {
+                return s;
+            }
+            int f = fs.get(which % fs.size());
+            int start = ts.get(f + 2).start();
+            int end = SceneText.valueEnd(s, ts, f + 2)[0];
+            String inner = "raja.shape.Aggregate (@nest" + which + "_0) { solids = [ " + s.substring(start, end) + " ] }";
+            for (int k = 1; k <= levels; k++) {
+                String ball = "raja.shape.BasicSolid (@nestball" + which + "_" + k + ") { texturedForm ="
+                        + " raja.shape.BasicTexturedForm { form = raja.shape.Sphere { center = raja.Point3D { 0.1 ; 0 ; 0 }"
+                        + " radius = 0.3 } texture = raja.shape.PlainTexture { localTexture = raja.shape.LocalTexture {"
+                        + " kd = 0.5 } } } }";
+                String edge = style % 2 == 0 ? " priorities = [[ @nest" + which + "_" + (k - 1) + " >> @nestball" + which
+                        + "_" + k + " ]]" : "";
+                inner = "raja.shape.Aggregate (@nest" + which + "_" + k + ") { solids = [ " + inner + ", " + ball + " ]"
+                        + edge + " }";
+            }
+            return SceneText.replace(s, start, end, inner);
+        }
+    }
 }
