@@ -117,12 +117,17 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      */
     public final int intersections(Ray ray, double tMax, double[] out) {
         int n;
-        if (ray.getOriginSurface() == this) {
+        Surface start = ray.getOriginSurface();
+        if (start == this) {
             n = rootsFromOwnSurface(ray, out);
         } else {
             Point3D o = ray.getOrigin();
             Vector3D d = ray.getDirection();
             n = roots(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(), out);
+            if (start != null && start.getClass() == getClass() && isSameSurface((BasicForm) start)) {
+                n = rootsFromCoincidentSurface(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(),
+                        ray.getOriginDot(), n, out);
+            }
         }
         if (CHECK_FORMS) {
             FormCheck.check(this, ray, n, out, tMax);
@@ -134,6 +139,68 @@ public abstract class BasicForm implements Form, Surface, FormSet {
                 continue;
             }
             out[k++] = t;
+        }
+        return k;
+    }
+
+    /**
+     * Whether another basic form is the same surface as this one: the same point set as
+     * boundary, whatever the orientation of its normal, as far as their fields tell it
+     * exactly (see the package documentation, "Coincident surfaces"). Two such forms are one
+     * boundary: a point on either is on both ({@link #isOn}), and a ray that starts on one
+     * sees the other as its own starting surface ({@link #intersections}). The default
+     * knows only the form itself; {@link Plane}, {@link Sphere} and {@link Cylinder} compare
+     * their canonical equations.
+     *
+     * @param other a basic form, of this form's class
+     * @return whether it is the same surface
+     */
+    public boolean isSameSurface(BasicForm other) {
+        return other == this;
+    }
+
+    /**
+     * The crossings of a ray that starts on a point of a form that {@link #isSameSurface is
+     * the same surface} as this one, from the roots of {@link #roots}: the starting point is
+     * removed as the acne correction removes it from a ray starting on this form itself (with
+     * this form's own normal at the start), and, when the ray goes into this form's region
+     * there ({@code normal · direction < 0}) out of the coincident form's, the starting point
+     * is a crossing into it, at the smallest positive distance. So two solids that touch
+     * along a face behave as the limit of a gap closing between them: a ray leaving one
+     * through the face meets the other at once, and a ray turning back meets nothing there.
+     *
+     * <p>The crossing into this form at the start is added only where the two forms face
+     * each other (their normals opposite at the start, as a floor's and the bottom face of
+     * a block standing on it): their regions lie on the two sides of the surface. Where the
+     * normals agree, the regions lie on the same side (two solids sharing a volume there, or
+     * a solid in a hole shaped by a complement): only the start is removed.
+     *
+     * @param ox origin x, a point of the coincident form
+     * @param oy origin y
+     * @param oz origin z
+     * @param dx unit direction x
+     * @param dy unit direction y
+     * @param dz unit direction z
+     * @param originDot the coincident form's own normal at the start dotted with the direction
+     * @param n the number of roots {@link #roots} wrote to {@code out}
+     * @param out the roots, rewritten in place
+     * @return the number of crossings written to {@code out}
+     */
+    private int rootsFromCoincidentSurface(double ox, double oy, double oz, double dx, double dy, double dz,
+            double originDot, int n, double[] out) {
+        double startDot = normalDot(ox, oy, oz, dx, dy, dz);
+        int k = 0;
+        for (int i = 0; i < n; i++) {
+            double t = out[i];
+            if (!(t > 0) || startDot * normalDot(ox + t * dx, oy + t * dy, oz + t * dz, dx, dy, dz) > 0) {
+                continue; // the starting point found again, or behind the start
+            }
+            out[k++] = t;
+        }
+        if (startDot < 0 && originDot > 0 && k < out.length) {
+            System.arraycopy(out, 0, out, 1, k);
+            out[0] = Double.MIN_VALUE;
+            k++;
         }
         return k;
     }
@@ -228,7 +295,14 @@ public abstract class BasicForm implements Form, Surface, FormSet {
     public static boolean isOn(BasicForm form, FormSet on) {
         // A single form is the set of itself: only a set of several forms is asked (an
         // interface call on every candidate would be megamorphic across the form classes).
-        return on == form || (on != null && !(on instanceof BasicForm) && on.includes(form));
+        if (on == form || on == null) {
+            return on != null;
+        }
+        if (on instanceof BasicForm) {
+            // a point of a coincident form is a point of this one (see isSameSurface)
+            return on.getClass() == form.getClass() && form.isSameSurface((BasicForm) on);
+        }
+        return on.includes(form);
     }
 
     /**

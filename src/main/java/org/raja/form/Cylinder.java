@@ -35,6 +35,39 @@ public final class Cylinder extends BasicForm {
         this.az = this.direction.getZ();
     }
 
+    /**
+     * The same cylinder: equal radii, unit axes equal or opposite, and the same point where
+     * the axis is nearest the origin of coordinates (exactly, as each computes it: exact for
+     * axes along the coordinate axes).
+     */
+    @Override
+    public boolean isSameSurface(BasicForm other) {
+        if (other == this) {
+            return true;
+        }
+        if (!(other instanceof Cylinder)) {
+            return false;
+        }
+        Cylinder c = (Cylinder) other;
+        boolean same = ax == c.ax && ay == c.ay && az == c.az;
+        boolean opposite = ax == -c.ax && ay == -c.ay && az == -c.az;
+        if (radius != c.radius || !(same || opposite)) {
+            return false;
+        }
+        double[] a = foot();
+        double[] b = c.foot();
+        return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+    }
+
+    /** The point of the axis nearest the origin of coordinates. */
+    private double[] foot() {
+        double ox = origin.getX();
+        double oy = origin.getY();
+        double oz = origin.getZ();
+        double f = ox * ax + oy * ay + oz * az;
+        return new double[] {ox - f * ax, oy - f * ay, oz - f * az};
+    }
+
     /** @return the point of the axis given at construction */
     public Point3D getOrigin() {
         return origin;

@@ -12,6 +12,12 @@ public final class Plane extends BasicForm {
     private final double nx;
     private final double ny;
     private final double nz;
+    // The plane's equation in a canonical form, for isSameSurface: the unit normal turned so
+    // that its first non-zero component is positive, and that normal dotted with the origin.
+    private final double cx;
+    private final double cy;
+    private final double cz;
+    private final double offset;
 
     /**
      * @param origin a point of the boundary plane
@@ -25,6 +31,31 @@ public final class Plane extends BasicForm {
         this.nx = this.normal.getX();
         this.ny = this.normal.getY();
         this.nz = this.normal.getZ();
+        double sign = nx != 0 ? Math.signum(nx) : ny != 0 ? Math.signum(ny) : Math.signum(nz);
+        this.cx = sign * nx;
+        this.cy = sign * ny;
+        this.cz = sign * nz;
+        this.offset = sign * (nx * origin.getX() + ny * origin.getY() + nz * origin.getZ());
+    }
+
+
+    /**
+     * The same plane: unit normals equal or opposite, and the same offset along the normal,
+     * both exactly (as this plane's own normal and origin compute them). Exact for planes
+     * along the axes, and for planes given by the same origin with equal or opposite normals;
+     * two descriptions of one tilted plane whose normals or offsets round differently are not
+     * detected.
+     */
+    @Override
+    public boolean isSameSurface(BasicForm other) {
+        if (other == this) {
+            return true;
+        }
+        if (!(other instanceof Plane)) {
+            return false;
+        }
+        Plane p = (Plane) other;
+        return cx == p.cx && cy == p.cy && cz == p.cz && offset == p.offset;
     }
 
     /** @return the point of the plane given at construction */

@@ -26,6 +26,16 @@ public final class Sphere extends BasicForm {
         this.cz = center.getZ();
     }
 
+    /** The same sphere: centre and radius exactly equal. */
+    @Override
+    public boolean isSameSurface(BasicForm other) {
+        if (other == this) {
+            return true;
+        }
+        return other instanceof Sphere && ((Sphere) other).cx == cx && ((Sphere) other).cy == cy
+                && ((Sphere) other).cz == cz && ((Sphere) other).radius == radius;
+    }
+
     /** @return the centre */
     public Point3D getCenter() {
         return center;

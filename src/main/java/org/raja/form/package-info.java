@@ -60,6 +60,36 @@
  * {@code contains} is true and {@code strictlyContains} false for a
  * {@link org.raja.geometry.LocalGeometry} that lies on this form.
  *
+ * <h2>Coincident surfaces</h2>
+ * Two forms that are the same surface ({@link org.raja.form.BasicForm#isSameSurface}) are one
+ * boundary, as one form shared through a label is: a point found on either is on both
+ * ({@code contains} true, {@code strictlyContains} false, whatever rounding says), and a ray
+ * that starts on one has that start removed from the other's roots by the acne rule, with the
+ * other form's own normal. Where the two face each other at the start (normals opposite: a
+ * block standing on the floor, its bottom face's normal down, the floor's up), a ray going
+ * into the other form's region meets it at once, at the smallest positive distance
+ * ({@link java.lang.Double#MIN_VALUE}), and a ray turning back does not: the limit of a gap
+ * between the two closing to nothing, which a scene renders the same, pixel for pixel, as
+ * with the gap at 1e-9 or 1e-12 (the aggregate orders two hits at exactly the same distance on
+ * one shared surface the same way: the solid left before the solid entered). Detected exactly,
+ * from the forms' fields, without any tolerance:
+ * <ul>
+ * <li>{@link org.raja.form.Plane}: unit normals equal or opposite, and the same offset
+ *     {@code n · origin} (after turning the normal so that its first non-zero component is
+ *     positive). Always detected for planes along the axes, and for planes given by the
+ *     same origin; two descriptions of one tilted plane whose normals or offsets round
+ *     differently are two planes, as before;</li>
+ * <li>{@link org.raja.form.Sphere}: the same centre and radius;</li>
+ * <li>{@link org.raja.form.Cylinder}: the same radius, unit axes equal or opposite, and the
+ *     same point of the axis nearest the origin of coordinates;</li>
+ * <li>not {@link org.raja.form.Cone} or {@link org.raja.form.Torus}, nor a user's form unless
+ *     it overrides {@code isSameSurface} (the default is the form itself). A sphere resting
+ *     on a plane touches it at a point, not along a surface: nothing to detect, and it
+ *     renders.</li>
+ * </ul>
+ * Where the two forms' normals agree (the same region on the same side: two solids sharing
+ * a volume, or a solid filling a hole that a complement cuts), only the start is removed.
+ *
  * <h2>Contract of a general form</h2>
  * A {@link org.raja.form.Form} need not be a basic form (a gaseous, fractal or mesh form, say).
  * {@code BasicTexturedForm(Form, Texture[, Texture])} takes any form, on these terms:

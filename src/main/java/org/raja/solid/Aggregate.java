@@ -197,7 +197,7 @@ public final class Aggregate implements Solid {
                     state.memoPush(memo, m, found ? tmp : null, limit);
                 }
                 if (found) {
-                    keepNearer(tmp, m, best);
+                    keepNearer(tmp, m, best, ray);
                     // Keep members that tie with the best in play: the limit is exclusive.
                     limit = Math.nextUp(best.getT());
                 }
@@ -210,11 +210,36 @@ public final class Aggregate implements Solid {
      * Makes member {@code m}'s hit {@code h} the best so far if it is nearer than
      * {@code best} (or ties and wins, {@link #tieWins}), or if there is none yet.
      */
-    private void keepNearer(Hit h, int m, Hit best) {
-        if (best.getMember() < 0 || h.getT() < best.getT() || (h.getT() == best.getT() && tieWins(m, best.getMember()))) {
+    private void keepNearer(Hit h, int m, Hit best, Ray ray) {
+        if (best.getMember() < 0 || h.getT() < best.getT() || (h.getT() == best.getT() && (touchOrder(h, best, ray) < 0
+                || (touchOrder(h, best, ray) == 0 && tieWins(m, best.getMember()))))) {
             h.setMember(m);
             best.copyFrom(h);
         }
+    }
+
+    /**
+     * The order of two hits at exactly the same distance on one surface shared by two members
+     * (two solids that touch along a face, {@code BasicForm.isSameSurface}): as the limit of a
+     * gap closing between them, the ray leaves one solid before it enters the other. Negative
+     * when {@code a} comes first, positive when {@code b} does, 0 when the rule does not decide
+     * (other surfaces, or both hits leave or both enter).
+     */
+    private static int touchOrder(Hit a, Hit b, Ray ray) {
+        BasicForm fa = a.getForm();
+        BasicForm fb = b.getForm();
+        if (fa == null || fb == null || fa == fb || !BasicForm.isOn(fa, fb)) {
+            return 0;
+        }
+        Point3D o = ray.getOrigin();
+        Vector3D d = ray.getDirection();
+        double t = a.getT();
+        double x = o.getX() + t * d.getX();
+        double y = o.getY() + t * d.getY();
+        double z = o.getZ() + t * d.getZ();
+        boolean la = a.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
+        boolean lb = b.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
+        return la == lb ? 0 : la ? -1 : 1;
     }
 
     /**
@@ -386,7 +411,7 @@ public final class Aggregate implements Solid {
                 count++;
             }
             for (int i = lb + 1; i < lb + count; i++) {
-                for (int j = i; j > lb && before(state.hit(j), state.hit(j - 1)); j--) {
+                for (int j = i; j > lb && before(state.hit(j), state.hit(j - 1), ray); j--) {
                     state.swapHits(j - 1, j);
                 }
             }
@@ -469,9 +494,13 @@ public final class Aggregate implements Solid {
         return solids[m].nearestHit(ray, limit, state, out);
     }
 
-    /** The order of the walk: by distance, then by member. */
-    private static boolean before(Hit a, Hit b) {
-        return a.getT() < b.getT() || (a.getT() == b.getT() && a.getMember() < b.getMember());
+    /** The order of the walk: by distance, then leaving before entering a shared surface, then by member. */
+    private static boolean before(Hit a, Hit b, Ray ray) {
+        if (a.getT() != b.getT()) {
+            return a.getT() < b.getT();
+        }
+        int touch = touchOrder(a, b, ray);
+        return touch != 0 ? touch < 0 : a.getMember() < b.getMember();
     }
 
     /**
@@ -523,7 +552,7 @@ public final class Aggregate implements Solid {
                         if (decides(h, m, o, d)) {
                             return true;
                         }
-                        keepNearer(h, m, best);
+                        keepNearer(h, m, best, ray);
                     }
                 }
             }

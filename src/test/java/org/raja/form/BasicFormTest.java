@@ -175,17 +175,19 @@ class BasicFormTest {
     }
 
     @Test
-    void theSameFormMeansTheSameObject() {
-        // Two equal spheres are two surfaces: the acne rule and the identity containment
-        // apply to the sphere a point was found on, not to its twin.
+    void equalFormsAreOneSurfaceWhetherOrNotTheyAreTheSameObject() {
+        // Two equal spheres are one surface (issue 28): the acne rule and the identity
+        // containment apply to the twin of the sphere a point was found on as to that sphere.
+        // (The original knew only the same object: rounding made the twin see the start again,
+        // and classify the point by arithmetic, in more than 100 of these 2000 cases each, as
+        // this test asserted before.)
         Random rnd = new Random(5002);
-        int twinFindsTheStart = 0;
-        int twinDisagrees = 0;
         for (int i = 0; i < 2000; i++) {
             Point3D c = randomPoint(rnd, 10);
             double r = 0.5 + 3 * rnd.nextDouble();
             Sphere a = new Sphere(c, r);
             Sphere twin = new Sphere(c, r);
+            assertTrue(a.isSameSurface(twin) && twin.isSameSurface(a));
             Point3D inside = randomInBall(rnd, c, 0.9 * r);
             LocalGeometry hit = a.intersection(new Ray(inside, randomUnit(rnd)));
             assertNotNull(hit);
@@ -193,15 +195,35 @@ class BasicFormTest {
             LocalGeometry again = a.intersection(inwards);
             assertTrue(param(hit, inwards.getDirection(), again) > 1e-9, "never the start");
             LocalGeometry t = twin.intersection(inwards);
-            if (param(hit, inwards.getDirection(), t) < 1e-9) {
-                twinFindsTheStart++;
-            }
-            if (!twin.contains(hit) || twin.strictlyContains(hit)) {
-                twinDisagrees++;
-            }
+            assertTrue(param(hit, inwards.getDirection(), t) > 1e-9, "the twin never finds the start either");
+            assertTrue(twin.contains(hit) && !twin.strictlyContains(hit), "a point of a is a point of its twin");
             assertTrue(a.contains(hit) && !a.strictlyContains(hit));
         }
-        assertTrue(twinFindsTheStart > 100, "rounding makes the twin see the start: " + twinFindsTheStart);
-        assertTrue(twinDisagrees > 100, "and classify it by arithmetic: " + twinDisagrees);
+        assertFalse(new Sphere(new Point3D(0, 0, 0), 1).isSameSurface(new Sphere(new Point3D(0, 0, 0), Math.nextUp(1.0))));
+    }
+
+    @Test
+    void aRayLeavingAFaceMeetsAPlaneFacingItAtOnceAndARayTurningBackDoesNot() {
+        // A block standing on the floor: its bottom face (normal -z) and the floor (normal +z)
+        // are one plane; the limit of a gap closing between them.
+        Plane floor = new Plane(new Point3D(3, -2, 0), new Vector3D(0, 0, 1));
+        Plane bottom = new Plane(new Point3D(0.25, 0.5, 0), new Vector3D(0, 0, -2));
+        assertTrue(floor.isSameSurface(bottom) && bottom.isSameSurface(floor));
+        assertFalse(floor.isSameSurface(new Plane(new Point3D(0, 0, 1e-300), new Vector3D(0, 0, 1))));
+        Random rnd = new Random(28);
+        for (int i = 0; i < 500; i++) {
+            Point3D p = new Point3D(rnd.nextDouble() - 0.5, rnd.nextDouble() - 0.5, 0);
+            LocalGeometry onBottom = bottom.intersection(new Ray(new Point3D(p.getX(), p.getY(), 1), new Vector3D(
+                    rnd.nextDouble() - 0.5, rnd.nextDouble() - 0.5, -1)));
+            assertNotNull(onBottom);
+            assertTrue(floor.contains(onBottom) && !floor.strictlyContains(onBottom), "on the floor, not in it");
+            Ray down = onBottom.spawnRay(new Vector3D(rnd.nextDouble() - 0.5, rnd.nextDouble() - 0.5, -1));
+            double[] roots = new double[1];
+            assertEquals(1, floor.intersections(down, Double.POSITIVE_INFINITY, roots), "leaving: the floor at once");
+            assertEquals(Double.MIN_VALUE, roots[0]);
+            assertEquals(0, bottom.intersections(down, Double.POSITIVE_INFINITY, roots), "its own start: never");
+            Ray up = onBottom.spawnRay(new Vector3D(rnd.nextDouble() - 0.5, rnd.nextDouble() - 0.5, 1));
+            assertEquals(0, floor.intersections(up, Double.POSITIVE_INFINITY, roots), "turning back: no floor");
+        }
     }
 }
