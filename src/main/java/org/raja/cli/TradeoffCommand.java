@@ -157,6 +157,17 @@ final class TradeoffCommand implements Callable<Integer> {
             throw new UsageException("invalid value for --reference-budget: must be a finite number of seconds, at "
                     + "least 0 (0: no cost guard), was " + TradeoffStudy.plain(referenceBudget));
         }
+        try {
+            // the image and the threads of every render, checked before the first (the reference)
+            RenderOptions.Builder b = RenderOptions.builder().size(size[0], size[1]);
+            if (threads != null) {
+                b.threads(threads);
+            }
+            b.build();
+        } catch (IllegalArgumentException e) {
+            throw new UsageException(e.getMessage());
+        }
+        // every setting is parsed and checked (sampler, depth, accuracy) before anything is rendered
         List<TradeoffStudy.Setting> list = new ArrayList<>();
         if (settings != null && !settings.isEmpty()) {
             for (String s : settings) {

@@ -64,7 +64,9 @@ public final class TradeoffStudy {
          * @param threshold the adaptive sampler's threshold
          * @param depth the maximum depth
          * @param accuracy the cut-level factor (0: exact)
-         * @throws IllegalArgumentException when {@link Samplers#parse} rejects the sampler
+         * @throws IllegalArgumentException when {@link Samplers#parse} rejects the sampler, or
+         *     {@link RenderOptions} the depth or the accuracy (so that a sweep fails before its
+         *     first render, not after the reference)
          */
         public Setting(String family, String sampler, int level, double threshold, int depth, double accuracy) {
             this.family = family;
@@ -73,7 +75,8 @@ public final class TradeoffStudy {
             this.threshold = threshold;
             this.depth = depth;
             this.accuracy = accuracy;
-            toSampler(); // validates
+            // validates, with the messages of a render
+            RenderOptions.builder().depth(depth).accuracy(accuracy).sampler(toSampler()).build();
         }
 
         /**
@@ -85,29 +88,53 @@ public final class TradeoffStudy {
          * @throws IllegalArgumentException when it is invalid, with a message for the user
          */
         public static Setting parse(String spec) {
-            String[] t = spec.trim().split(":");
-            String s = t[0].toLowerCase(Locale.ROOT);
-            int level = s.equals("basic") ? 1 : s.equals("adaptive") ? Samplers.DEFAULT_ADAPTIVE_LEVEL : 2;
-            double threshold = AdaptiveSampler.DEFAULT_THRESHOLD;
-            int depth = 5;
-            double accuracy = 1;
+            // -1: "basic:" has an empty last field, and ":::" four empty ones, not none at all
+            String[] t = spec.trim().split(":", -1);
+            String s = t[0].trim().toLowerCase(Locale.ROOT);
             try {
+                if (s.isEmpty()) {
+                    throw new IllegalArgumentException("no sampler name");
+                }
+                int level = s.equals("basic") ? 1 : s.equals("adaptive") ? Samplers.DEFAULT_ADAPTIVE_LEVEL : 2;
+                double threshold = AdaptiveSampler.DEFAULT_THRESHOLD;
+                int depth = 5;
+                double accuracy = 1;
                 for (int k = 1; k < t.length; k++) {
                     String x = t[k].trim();
-                    if (x.startsWith("t")) {
-                        threshold = Double.parseDouble(x.substring(1));
+                    if (x.isEmpty()) {
+                        throw new IllegalArgumentException("field " + (k + 1) + " is empty");
+                    } else if (x.startsWith("t")) {
+                        threshold = number(x, "threshold");
                     } else if (x.startsWith("d")) {
-                        depth = Integer.parseInt(x.substring(1));
+                        depth = integer(x.substring(1), x, "depth");
                     } else if (x.startsWith("a")) {
-                        accuracy = Double.parseDouble(x.substring(1));
+                        accuracy = number(x, "accuracy");
                     } else {
-                        level = Integer.parseInt(x);
+                        level = integer(x, x, "level");
                     }
                 }
                 return new Setting(s, s, level, threshold, depth, accuracy);
             } catch (IllegalArgumentException e) {
                 throw new IllegalArgumentException("invalid setting '" + spec + "': " + e.getMessage()
                         + " (expected SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY])");
+            }
+        }
+
+        /** The number after the letter of a field ({@code t0.1}, {@code a4}). */
+        private static double number(String field, String what) {
+            try {
+                return Double.parseDouble(field.substring(1));
+            } catch (NumberFormatException e) {
+                throw new IllegalArgumentException("bad " + what + " '" + field + "' (a number after '"
+                        + field.charAt(0) + "')");
+            }
+        }
+
+        private static int integer(String digits, String field, String what) {
+            try {
+                return Integer.parseInt(digits);
+            } catch (NumberFormatException e) {
+                throw new IllegalArgumentException("bad " + what + " '" + field + "' (an integer)");
             }
         }
 

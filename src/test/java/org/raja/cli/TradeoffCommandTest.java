@@ -270,6 +270,36 @@ class TradeoffCommandTest {
         assertEquals("raja: no " + csv + ": --redraw draws the charts of a study that wrote it", none.err().strip());
     }
 
+    /**
+     * Every --setting is checked before the reference is rendered: a bad one is a usage error
+     * naming it, at once, and nothing is rendered or written (the --out directory is not even
+     * created). Before, ':::' was "render failed: Index 0 out of bounds" (exit 1) and
+     * 'basic:d0' failed with exit 1 after the reference render.
+     */
+    @Test
+    void aBadSettingIsAUsageErrorBeforeAnyRender() {
+        Path out = dir.resolve("study");
+        String[][] cases = {
+            {":::", "no sampler name"},
+            {"basic:d0", "depth must lie in 1..1000, was 0"},
+            {"adaptive:a-2", "accuracy must be finite and non-negative, was -2.0"},
+        };
+        for (String[] c : cases) {
+            MainTest.Run r = run("tradeoff", "scenes/nested-glass.raj", "-r", "16x12", "--setting", "basic",
+                    "--setting", c[0], "--out", out.toString());
+            assertEquals(Main.USAGE, r.code(), r::toString);
+            assertEquals("raja: invalid setting '" + c[0] + "': " + c[1]
+                    + " (expected SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY])", r.err().strip(), r::toString);
+            r.assertNoStackTrace();
+            assertFalse(Files.exists(out), "nothing rendered, nothing written");
+        }
+        MainTest.Run t = run("tradeoff", "scenes/nested-glass.raj", "-r", "16x12", "--setting", "basic", "--threads",
+                "0", "--out", out.toString());
+        assertEquals(Main.USAGE, t.code(), t::toString);
+        assertEquals("raja: threads must be at least 1, was 0", t.err().strip(), t::toString);
+        assertFalse(Files.exists(out));
+    }
+
     @Test
     void anOutThatIsAFileIsAUsageError() throws Exception {
         Path file = Files.writeString(dir.resolve("afile"), "mine");

@@ -28,13 +28,39 @@ class TradeoffStudyTest {
 
     @Test
     void invalidSettingsAreIllegalArgumentsThatSayWhatIsExpected() {
-        for (String bad : new String[] {"nope:2", "grid:x", "adaptive:t2", "grid:-1"}) {
+        for (String bad : new String[] {"nope:2", "grid:x", "adaptive:t2", "grid:-1", ":::", "", "basic:", "basic::d3",
+            "basic:d0", "basic:d1001", "basic:dx", "basic:a-1", "basic:aNaN", "adaptive:tx"}) {
             IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                     () -> TradeoffStudy.Setting.parse(bad));
             assertTrue(e.getMessage().startsWith("invalid setting '" + bad + "': "), e.getMessage());
             assertTrue(e.getMessage().endsWith("(expected SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY])"),
                     e.getMessage());
         }
+    }
+
+    /** Every part of a setting is checked when it is parsed, with the message a render would give. */
+    @Test
+    void aSettingSaysWhichPartIsWrong() {
+        String[][] cases = {
+            {":::", "no sampler name"},
+            {"basic:", "field 2 is empty"},
+            {"grid:4::d3", "field 3 is empty"},
+            {"basic:d0", "depth must lie in 1..1000, was 0"},
+            {"basic:d1001", "depth must lie in 1..1000, was 1001"},
+            {"basic:dx", "bad depth 'dx' (an integer)"},
+            {"grid:x", "bad level 'x' (an integer)"},
+            {"basic:a-1", "accuracy must be finite and non-negative, was -1.0"},
+            {"adaptive:t", "bad threshold 't' (a number after 't')"},
+        };
+        for (String[] c : cases) {
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                    () -> TradeoffStudy.Setting.parse(c[0]));
+            assertEquals("invalid setting '" + c[0] + "': " + c[1]
+                    + " (expected SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY])", e.getMessage());
+        }
+        assertThrows(IllegalArgumentException.class, () -> new TradeoffStudy.Setting("x", "basic", 1, 0, 0, 1),
+                "the constructor checks the depth too");
+        assertEquals("basic d1000 acc 0", TradeoffStudy.Setting.parse(" basic : d1000 : a0 ").label(), "the bounds pass");
     }
 
     @Test
