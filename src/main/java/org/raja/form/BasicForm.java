@@ -1,6 +1,7 @@
 package org.raja.form;
 
 import org.raja.LightRay;
+import org.raja.Limits;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Surface;
@@ -294,13 +295,11 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      * @param p a point
      * @param what the field name, for the message
      * @return {@code p}
-     * @throws IllegalArgumentException when {@code p} is null or not finite
+     * @throws IllegalArgumentException when {@code p} is null or not finite, or a coordinate
+     *     is beyond {@link Limits#MAX_MAGNITUDE} (the bound of a scene file's numbers)
      */
     protected static Point3D requireFinite(Point3D p, String what) {
-        if (p == null || !p.isFinite()) {
-            throw new IllegalArgumentException(what + " must be a finite point, was " + p);
-        }
-        return p;
+        return Limits.requirePoint(p, what);
     }
 
     /**
@@ -327,12 +326,10 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      * @param r a length
      * @param what the field name, for the message
      * @return {@code r}
-     * @throws IllegalArgumentException when {@code r} is not positive and finite
+     * @throws IllegalArgumentException when {@code r} is not positive and finite, or is beyond
+     *     {@link Limits#MAX_MAGNITUDE} (the bound of a scene file's numbers)
      */
     protected static double requirePositive(double r, String what) {
-        if (!(r > 0) || r == Double.POSITIVE_INFINITY) {
-            throw new IllegalArgumentException(what + " must be positive and finite, was " + r);
-        }
-        return r;
+        return Limits.requirePositive(r, what);
     }
 }

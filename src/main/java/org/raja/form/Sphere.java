@@ -16,7 +16,7 @@ public final class Sphere extends BasicForm {
      * @param center the centre
      * @param radius the radius, positive
      * @throws IllegalArgumentException on a non-finite centre or a radius that is not
-     *         positive and finite
+     *         positive and finite, or either beyond {@link org.raja.Limits#MAX_MAGNITUDE}
      */
     public Sphere(Point3D center, double radius) {
         this.center = requireFinite(center, "center");

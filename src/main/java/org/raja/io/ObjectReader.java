@@ -116,9 +116,10 @@ public final class ObjectReader {
 
     /**
      * The largest magnitude of a number in a scene file: squares and products of two
-     * such numbers stay finite in double precision.
+     * such numbers stay finite in double precision. The bound of the library's constructors
+     * too: {@link org.raja.Limits#MAX_MAGNITUDE}.
      */
-    public static final double MAX_MAGNITUDE = 1e100;
+    public static final double MAX_MAGNITUDE = org.raja.Limits.MAX_MAGNITUDE;
 
     private static double checkMagnitude(NumberNode n, java.util.function.Supplier<String> what) {
         double v = n.value();

@@ -2,6 +2,7 @@ package org.raja.light;
 
 import java.util.Objects;
 import org.raja.LightRay;
+import org.raja.Limits;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Vector3D;
@@ -15,12 +16,11 @@ public final class PointLightSource implements LightSource {
     /**
      * @param origin the position of the light
      * @param light its colour
-     * @throws IllegalArgumentException on a non-finite position or an invalid colour
+     * @throws IllegalArgumentException on a non-finite position, one beyond
+     *     {@link Limits#MAX_MAGNITUDE}, or an invalid colour
      */
     public PointLightSource(Point3D origin, RGB light) {
-        if (origin == null || !origin.isFinite()) {
-            throw new IllegalArgumentException("origin must be a finite point, was " + origin);
-        }
+        Limits.requirePoint(origin, "origin");
         RGB.requireValid(light, "light");
         this.origin = origin;
         this.light = light;

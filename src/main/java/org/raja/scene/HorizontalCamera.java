@@ -1,5 +1,6 @@
 package org.raja.scene;
 
+import org.raja.Limits;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
@@ -30,13 +31,12 @@ public final class HorizontalCamera implements Camera {
      * @param focal distance from the eye to the screen, positive
      * @param screenWidth width of the screen, positive
      * @param screenHeight height of the screen, positive
-     * @throws IllegalArgumentException on invalid arguments
+     * @throws IllegalArgumentException on invalid arguments; the origin and the lengths must
+     *     lie within {@link Limits#MAX_MAGNITUDE}, as a scene file's numbers do
      */
     public HorizontalCamera(Point3D origin, Vector3D direction, double focal, double screenWidth,
             double screenHeight) {
-        if (origin == null || !origin.isFinite()) {
-            throw new IllegalArgumentException("origin must be a finite point, was " + origin);
-        }
+        Limits.requirePoint(origin, "origin");
         if (direction == null || !direction.isFinite() || direction.norm() == 0) {
             throw new IllegalArgumentException("direction must be a finite, non-zero vector, was " + direction);
         }
@@ -59,9 +59,7 @@ public final class HorizontalCamera implements Camera {
     }
 
     private static void positive(double x, String name) {
-        if (!(x > 0) || x == Double.POSITIVE_INFINITY) {
-            throw new IllegalArgumentException(name + " must be positive and finite, was " + x);
-        }
+        Limits.requirePositive(x, name);
     }
 
     /** @return the eye */

@@ -66,15 +66,13 @@ public final class StereoCamera implements Camera {
      * @param step the distance between the eyes, any finite number (negative: the eyes are
      *        swapped)
      * @throws IllegalArgumentException on arguments a {@link HorizontalCamera} refuses, or a
-     *         step that is not finite
+     *         step that is not finite or beyond {@link org.raja.Limits#MAX_MAGNITUDE}
      */
     public StereoCamera(Point3D origin, Vector3D direction, double focal, double screenWidth,
             double screenHeight, double step) {
         // the same checks, and messages, as the camera of one eye
         new HorizontalCamera(origin, direction, focal, screenWidth, screenHeight);
-        if (!Double.isFinite(step)) {
-            throw new IllegalArgumentException("step must be finite, was " + step);
-        }
+        org.raja.Limits.requireWithin(step, "step");
         Vector3D t = originalNormalise(new Vector3D(-direction.getY(), direction.getX(), 0)).scale(step / 2);
         if (!t.isFinite()) {
             throw new IllegalArgumentException("direction " + direction

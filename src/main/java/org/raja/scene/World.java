@@ -27,12 +27,23 @@ public final class World {
      * @param backgroundLight the colour of rays that meet nothing
      * @param ambiantLight the ambient light
      * @param ambiantVolume the volume around every solid
-     * @throws IllegalArgumentException on an invalid colour, or an ambient volume that carries
-     *         no light ({@link Volume#mayCarryLight}: an isotropic volume of index 0 or less)
+     * @throws IllegalArgumentException on a null light ({@code lights[2] is null}), an invalid
+     *         colour, or an ambient volume that carries no light ({@link Volume#mayCarryLight}: an
+     *         isotropic volume of index 0 or less)
+     * @throws NullPointerException when {@code solid}, {@code lights} or {@code ambiantVolume} is
+     *         null (the message names it)
      */
     public World(Solid solid, List<? extends LightSource> lights, RGB backgroundLight, RGB ambiantLight,
             Volume ambiantVolume) {
         this.solid = Objects.requireNonNull(solid, "solid");
+        int i = 0;
+        for (LightSource l : Objects.requireNonNull(lights, "lights")) {
+            if (l == null) {
+                throw new IllegalArgumentException("lights[" + i + "] is null (of " + lights.size()
+                        + " lights): a world's lights must all be light sources");
+            }
+            i++;
+        }
         this.lights = List.copyOf(lights);
         this.backgroundLight = RGB.requireValid(backgroundLight, "backgroundLight");
         this.ambiantLight = RGB.requireValid(ambiantLight, "ambiantLight");

@@ -21,17 +21,15 @@ public final class DamierTexture extends GridTexture {
      * @param step the side of a square, positive
      * @param x abscissa of a corner
      * @param y ordinate of a corner
-     * @throws IllegalArgumentException on a step that is not positive and finite, or invalid colours
+     * @throws IllegalArgumentException on a step that is not positive and finite, a step, x or y
+     *     beyond {@link org.raja.Limits#MAX_MAGNITUDE}, or invalid colours
      */
     public DamierTexture(RGB kdUn, RGB kdDeux, RGB kr, RGB kt, int ns, int nt, double step, double x, double y) {
         super(kdUn, kdDeux, kr, kt, ns, nt, positiveStep(step), x, y);
     }
 
     private static double positiveStep(double step) {
-        if (!(step > 0) || step == Double.POSITIVE_INFINITY) {
-            throw new IllegalArgumentException("step must be positive and finite, was " + step);
-        }
-        return step;
+        return org.raja.Limits.requirePositive(step, "step");
     }
 
     @Override

@@ -1,5 +1,6 @@
 package org.raja.texture;
 
+import org.raja.Limits;
 import org.raja.RGB;
 
 /**
@@ -24,13 +25,16 @@ abstract class GridTexture implements Texture {
     private final LocalTexture deux;
 
     /**
-     * @throws IllegalArgumentException when x or y is not finite, or on invalid colours or
-     *         exponents (as for {@link LocalTexture})
+     * @throws IllegalArgumentException when x or y is not finite or beyond
+     *         {@link Limits#MAX_MAGNITUDE}, or on invalid colours or exponents (as for
+     *         {@link LocalTexture})
      */
     GridTexture(RGB kdUn, RGB kdDeux, RGB kr, RGB kt, int ns, int nt, double step, double x, double y) {
         if (!Double.isFinite(x) || !Double.isFinite(y)) {
             throw new IllegalArgumentException("x and y must be finite, were " + x + ", " + y);
         }
+        Limits.requireWithin(x, "x");
+        Limits.requireWithin(y, "y");
         this.kdUn = LocalTexture.check(kdUn, "kdUn");
         this.kdDeux = LocalTexture.check(kdDeux, "kdDeux");
         this.kr = LocalTexture.check(kr, "kr");
@@ -105,9 +109,6 @@ abstract class GridTexture implements Texture {
      * @throws IllegalArgumentException when it is not
      */
     static double finiteStep(double step) {
-        if (!Double.isFinite(step)) {
-            throw new IllegalArgumentException("step must be finite, was " + step);
-        }
-        return step;
+        return Limits.requireWithin(step, "step");
     }
 }

@@ -1,5 +1,6 @@
 package org.raja.volume;
 
+import org.raja.Limits;
 import org.raja.Point3D;
 
 /** A volume with the same refractive index everywhere. */
@@ -11,14 +12,12 @@ public final class IsotropicVolume implements Volume {
 
     /**
      * @param n the refractive index; the original accepted any number (its scenes use 0
-     *        for opaque solids), so only NaN and infinities are rejected here
-     * @throws IllegalArgumentException when {@code n} is not finite
+     *        for opaque solids), so only NaN, infinities and magnitudes beyond
+     *        {@link Limits#MAX_MAGNITUDE} (which a scene file cannot hold) are rejected here
+     * @throws IllegalArgumentException when {@code n} is not finite or beyond the bound
      */
     public IsotropicVolume(double n) {
-        if (!Double.isFinite(n)) {
-            throw new IllegalArgumentException("refractive index must be finite, was " + n);
-        }
-        this.n = n;
+        this.n = Limits.requireWithin(n, "refractive index");
     }
 
     /** @return the refractive index */
