@@ -7,11 +7,14 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.raja.image.OutputFile;
+import org.raja.image.ProtectedFileException;
 
 /**
  * Where a command writes its image: a file, checked before anything is computed and written
  * by the rules of {@link OutputFile}, or standard output for {@code -} ({@code raja render
- * s.raj -o - | display}).
+ * s.raj -o - | display}). The command's inputs are never written over: the file is checked
+ * against them by identity before anything is computed, and again when it is written
+ * ({@link OutputFile#of(Path, java.util.Collection)}).
  */
 final class Output {
     /** The name of standard output. */
@@ -19,10 +22,12 @@ final class Output {
 
     private final OutputFile file;
     private final String name;
+    private final String role;
 
-    private Output(OutputFile file, String name) {
+    private Output(OutputFile file, String name, String role) {
         this.file = file;
         this.name = name;
+        this.role = role;
     }
 
     /**
@@ -34,30 +39,18 @@ final class Output {
      */
     static Output of(String name, List<Path> inputs, String role) {
         if (STANDARD_OUTPUT.equals(name)) {
-            return new Output(null, "standard output");
+            return new Output(null, "standard output", role);
         }
         Path p = Main.path(name);
-        for (Path input : inputs) {
-            if (sameFile(p, input)) {
-                throw new UsageException("refusing to write the image over the " + role + " " + input);
-            }
-        }
         if (name.length() > 1 && name.endsWith("/") && !Files.isDirectory(p)) {
             throw new UsageException("cannot write " + name + ": not a directory (the name ends with '/')");
         }
         try {
-            return new Output(OutputFile.of(p), name);
+            return new Output(OutputFile.of(p, inputs), name, role);
+        } catch (ProtectedFileException e) {
+            throw new UsageException("refusing to write the image over the " + role + " " + e.getSpared());
         } catch (UncheckedIOException e) {
             throw new UsageException(e.getMessage());
-        }
-    }
-
-    /** Whether two paths name one existing file (through links too). */
-    private static boolean sameFile(Path a, Path b) {
-        try {
-            return Files.exists(a) && Files.exists(b) && Files.isSameFile(a, b);
-        } catch (IOException e) {
-            return false;
         }
     }
 
@@ -65,11 +58,19 @@ final class Output {
      * Writes the content: through the file's rules, or to standard output (left open).
      *
      * @param writer writes the content
-     * @throws UncheckedIOException {@code cannot write NAME: REASON} on failure
+     * @throws UncheckedIOException {@code cannot write NAME: REASON} on failure, and {@code
+     *     refusing to write the image over the scene file ...} when the file has come to be an
+     *     input since it was checked (a link switched during the render): nothing is written
      */
     void write(OutputFile.StreamWriter writer) {
         if (file != null) {
-            file.writeStream(writer);
+            try {
+                file.writeStream(writer);
+            } catch (ProtectedFileException e) {
+                String m = "refusing to write the image over the " + role + " " + e.getSpared() + ": " + name
+                        + " has come to name it since it was checked; nothing was written";
+                throw new UncheckedIOException(m, new IOException(m, e));
+            }
             return;
         }
         PrintStream out = System.out;

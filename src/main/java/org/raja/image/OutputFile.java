@@ -18,6 +18,9 @@ import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.nio.file.attribute.BasicFileAttributes;
+import java.util.Collection;
+import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
@@ -48,6 +51,12 @@ import java.util.regex.Pattern;
  * ({@code /dev/stdout}, {@code /dev/fd/N}: links into {@code /proc}), whatever it is open on.</li>
  * <li>A directory, a socket, an empty name, a missing directory, a name too long for the
  * file system are refused, with the reason.</li>
+ * <li>Files to spare ({@link #of(Path, Collection)}: a command's inputs) are never written
+ * over: a target that is one of them by its identity (device and inode, {@link
+ * BasicFileAttributes#fileKey()}), through links and hard links, is refused with a {@link
+ * ProtectedFileException} when checked, when written, and just before the final rename. The
+ * rename goes into the directory the temporary file was created in (its real path), so a
+ * directory link switched during a render cannot redirect it.</li>
  * <li>Temporary files are named {@code .NAME.raja-PID.tmp} (NAME shortened, with a hash,
  * when the name would not fit the 255-byte limit of a file name). One is removed when the
  * write fails, by a shutdown hook when the JVM stops during the write (Ctrl-C), and, when
@@ -101,13 +110,22 @@ public final class OutputFile {
     private final String why;
     /** At write time, the temporary file of CREATE and REPLACE (created, attributes set); else null. */
     private final Path temporary;
+    /** The files not to write over. */
+    private final Spared spared;
+    /**
+     * What is written (moved onto, or opened): the target in the real path of its directory,
+     * resolved when the temporary file is created; the target itself for STREAM.
+     */
+    private final Path at;
 
-    private OutputFile(Path file, Path target, Method method, String why, Path temporary) {
+    private OutputFile(Path file, Path target, Method method, String why, Path temporary, Spared spared, Path at) {
         this.file = file;
         this.target = target;
         this.method = method;
         this.why = why;
         this.temporary = temporary;
+        this.spared = spared;
+        this.at = at;
     }
 
     /**
@@ -118,7 +136,25 @@ public final class OutputFile {
      * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be
      */
     public static OutputFile of(Path file) {
-        return plan(file, false);
+        return plan(file, false, Spared.NONE);
+    }
+
+    /**
+     * Checks that a file can be written, as {@link #of(Path)}, and that it is none of the files
+     * to spare: not the same file (device and inode) as any of them, whatever the names and the
+     * links. The check is made again, against the identities recorded now and those the names
+     * lead to then, when the file is written, and just before the final rename (or the opening
+     * of a file written in place).
+     *
+     * @param file the file, as the user named it (messages name it so)
+     * @param spared the files that must not be written over, e.g. a command's inputs (those
+     *     that do not exist are ignored)
+     * @return the file and how it will be written
+     * @throws ProtectedFileException when the file is one of {@code spared}
+     * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be written
+     */
+    public static OutputFile of(Path file, Collection<Path> spared) {
+        return plan(file, false, Spared.of(spared));
     }
 
     /** @return the file as it was named */
@@ -145,11 +181,13 @@ public final class OutputFile {
      * Writes the file: checks it again, then writes it by its method.
      *
      * @param writer writes the content to the path it is given (a temporary file, or the file itself)
+     * @throws ProtectedFileException when the file has become one of the files to spare
+     *     since it was checked (nothing is written)
      * @throws UncheckedIOException {@code cannot write FILE: REASON} on failure; a file
      *     written through a temporary file is then as it was, the temporary file removed
      */
     public void write(AtomicFiles.FileWriter writer) {
-        plan(file, true).execute(writer);
+        plan(file, true, spared.again()).execute(writer);
     }
 
     /**
@@ -171,7 +209,7 @@ public final class OutputFile {
      * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be written
      */
     public static void write(Path file, AtomicFiles.FileWriter writer) {
-        plan(file, true).execute(writer);
+        plan(file, true, Spared.NONE).execute(writer);
     }
 
     /**
@@ -196,8 +234,9 @@ public final class OutputFile {
 
     private void execute(AtomicFiles.FileWriter writer) {
         if (temporary == null) {
+            spared.check(file, key(at, true), true); // what opening the file would write
             try {
-                writer.write(target);
+                writer.write(at);
             } catch (IOException | UncheckedIOException e) {
                 throw failure(file, reason(e) + (method == Method.IN_PLACE ? " (written in place: the file may be incomplete)" : ""), e);
             }
@@ -206,12 +245,16 @@ public final class OutputFile {
         boolean moved = false;
         try {
             writer.write(temporary);
+            // the final check: what the rename would replace (a link itself, not what it leads to)
+            spared.check(file, key(at, false), true);
             try {
-                Files.move(temporary, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+                Files.move(temporary, at, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
             } catch (AtomicMoveNotSupportedException e) {
-                Files.move(temporary, target, StandardCopyOption.REPLACE_EXISTING);
+                Files.move(temporary, at, StandardCopyOption.REPLACE_EXISTING);
             }
             moved = true;
+        } catch (ProtectedFileException e) {
+            throw e;
         } catch (IOException | UncheckedIOException e) {
             throw failure(file, reason(e), e);
         } finally {
@@ -227,8 +270,9 @@ public final class OutputFile {
      *
      * @param keep whether to keep the temporary file of CREATE and REPLACE (to write it), or
      *     to create it only to prove that it can be, and remove it
+     * @param spared the files not to write over
      */
-    private static OutputFile plan(Path file, boolean keep) {
+    private static OutputFile plan(Path file, boolean keep, Spared spared) {
         if (file.toString().isEmpty()) {
             throw failure(file, "the file name is empty", null);
         }
@@ -255,23 +299,29 @@ public final class OutputFile {
                     if (!Files.isWritable(target)) {
                         throw failure(file, "permission denied", null);
                     }
-                    return new OutputFile(file, target, Method.STREAM, null, null);
+                    spared.check(file, key(target, true), keep); // the file the descriptor is open on
+                    return new OutputFile(file, target, Method.STREAM, null, null, spared, target);
                 }
                 target = target.resolveSibling(Files.readSymbolicLink(target));
             } catch (IOException e) {
                 throw failure(file, reason(e), e);
             }
         }
+        if (a != null) {
+            spared.check(file, a.key, keep);
+        }
         Path dir = target.getParent();
+        Path name = target.getFileName(); // null for "/", a directory
         if (a == null) {
             checkDirectory(file, target);
+            Path real = realDirectory(dir);
             Path tmp;
             try {
-                tmp = createTemporary(dir, target.getFileName().toString());
+                tmp = createTemporary(real, name.toString());
             } catch (IOException e) {
                 throw failure(file, reason(e) + " (creating a file in " + shownDirectory(file, target) + ")", e);
             }
-            return new OutputFile(file, target, Method.CREATE, null, kept(tmp, keep));
+            return new OutputFile(file, target, Method.CREATE, null, kept(tmp, keep), spared, real.resolve(name));
         }
         if (a.directory) {
             throw failure(file, "is a directory", null);
@@ -283,7 +333,7 @@ public final class OutputFile {
             if (!Files.isWritable(target)) {
                 throw failure(file, "permission denied", null);
             }
-            return new OutputFile(file, target, Method.STREAM, null, null);
+            return new OutputFile(file, target, Method.STREAM, null, null, spared, target);
         }
         if (a.mode >= 0 && (a.mode & 0222) == 0) {
             throw failure(file, "the file is not writable (mode " + Integer.toOctalString(a.mode & 07777)
@@ -292,23 +342,108 @@ public final class OutputFile {
         if (!Files.isWritable(target)) {
             throw failure(file, readOnlyFileSystem(target) ? "read-only file system" : "permission denied", null);
         }
+        Path real = realDirectory(dir);
+        Path at = real.resolve(name);
         if (a.links > 1) {
-            return new OutputFile(file, target, Method.IN_PLACE, "it has " + a.links + " hard links", null);
+            return new OutputFile(file, target, Method.IN_PLACE, "it has " + a.links + " hard links", null, spared, at);
         }
         Path tmp;
         try {
-            tmp = createTemporary(dir, target.getFileName().toString());
+            tmp = createTemporary(real, name.toString());
         } catch (IOException e) {
             return new OutputFile(file, target, Method.IN_PLACE, "no file can be created in its directory ("
-                    + reason(e) + ")", null);
+                    + reason(e) + ")", null, spared, at);
         }
         try {
             a.copyTo(tmp);
         } catch (IOException | UnsupportedOperationException e) {
             discard(tmp);
-            return new OutputFile(file, target, Method.IN_PLACE, "its owner or group cannot be kept", null);
+            return new OutputFile(file, target, Method.IN_PLACE, "its owner or group cannot be kept", null, spared, at);
         }
-        return new OutputFile(file, target, Method.REPLACE, null, kept(tmp, keep));
+        return new OutputFile(file, target, Method.REPLACE, null, kept(tmp, keep), spared, at);
+    }
+
+    /**
+     * The real path of a directory (links resolved), in which the temporary file is made and
+     * which the rename goes into: a link on the way switched later cannot redirect the write.
+     * The directory as given when it cannot be resolved (the failure is then the write's).
+     */
+    private static Path realDirectory(Path dir) {
+        try {
+            return dir.toRealPath();
+        } catch (IOException e) {
+            return dir;
+        }
+    }
+
+    /** The identity of a file (device and inode), or null when it does not exist or cannot be known. */
+    private static Object key(Path p, boolean followLinks) {
+        try {
+            return (followLinks ? Files.readAttributes(p, BasicFileAttributes.class)
+                    : Files.readAttributes(p, BasicFileAttributes.class, LinkOption.NOFOLLOW_LINKS)).fileKey();
+        } catch (IOException | RuntimeException e) {
+            return null;
+        }
+    }
+
+    /**
+     * The files an output must not be written over, by identity: those recorded when it was
+     * checked and, at write time, those their names lead to then (an input replaced since).
+     */
+    private static final class Spared {
+        static final Spared NONE = new Spared(List.of(), Map.of());
+
+        private final List<Path> paths;
+        /** Identity to the input, as named. */
+        private final Map<Object, Path> keys;
+
+        private Spared(List<Path> paths, Map<Object, Path> keys) {
+            this.paths = paths;
+            this.keys = keys;
+        }
+
+        static Spared of(Collection<Path> paths) {
+            if (paths.isEmpty()) {
+                return NONE;
+            }
+            List<Path> l = List.copyOf(paths);
+            Map<Object, Path> keys = new HashMap<>();
+            for (Path p : l) {
+                Object k = key(p, true);
+                if (k != null) {
+                    keys.putIfAbsent(k, p);
+                }
+            }
+            return new Spared(l, keys);
+        }
+
+        /** @return these identities and those the names lead to now */
+        Spared again() {
+            if (paths.isEmpty()) {
+                return this;
+            }
+            Map<Object, Path> now = new HashMap<>(keys);
+            for (Path p : paths) {
+                Object k = key(p, true);
+                if (k != null) {
+                    now.putIfAbsent(k, p);
+                }
+            }
+            return new Spared(paths, now);
+        }
+
+        /**
+         * @param file the output, as named
+         * @param key the identity of what would be written, or null
+         * @param whileWriting whether the output is being written (else checked)
+         * @throws ProtectedFileException when it is one of these files
+         */
+        void check(Path file, Object key, boolean whileWriting) {
+            Path input = key == null ? null : keys.get(key);
+            if (input != null) {
+                throw new ProtectedFileException(file, input, whileWriting);
+            }
+        }
     }
 
     private static Path kept(Path tmp, boolean keep) {
@@ -364,9 +499,11 @@ public final class OutputFile {
         final int links;
         final int uid;
         final int gid;
+        /** The identity (device and inode), or null. */
+        final Object key;
 
         private Attributes(boolean symbolicLink, boolean directory, boolean regular, int mode, int links, int uid,
-                int gid) {
+                int gid, Object key) {
             this.symbolicLink = symbolicLink;
             this.directory = directory;
             this.regular = regular;
@@ -374,6 +511,7 @@ public final class OutputFile {
             this.links = links;
             this.uid = uid;
             this.gid = gid;
+            this.key = key;
         }
 
         /** The attributes of a path itself (a link is not followed). */
@@ -383,10 +521,10 @@ public final class OutputFile {
             try {
                 u = Files.readAttributes(p, "unix:mode,nlink,uid,gid", LinkOption.NOFOLLOW_LINKS);
             } catch (UnsupportedOperationException | IllegalArgumentException e) {
-                return new Attributes(b.isSymbolicLink(), b.isDirectory(), b.isRegularFile(), -1, 1, -1, -1);
+                return new Attributes(b.isSymbolicLink(), b.isDirectory(), b.isRegularFile(), -1, 1, -1, -1, b.fileKey());
             }
             return new Attributes(b.isSymbolicLink(), b.isDirectory(), b.isRegularFile(), (Integer) u.get("mode"),
-                    (Integer) u.get("nlink"), (Integer) u.get("uid"), (Integer) u.get("gid"));
+                    (Integer) u.get("nlink"), (Integer) u.get("uid"), (Integer) u.get("gid"), b.fileKey());
         }
 
         /** Gives a new file these owner, group and permissions (in this order: a change of owner clears set-id bits). */

@@ -265,6 +265,48 @@ class OutputFilesCliTest {
         assertEquals(List.of("rc=1", "old", "fill", "x.png"), out.lines().toList(), "the old file, no temporary file");
     }
 
+    /**
+     * Issue 24, item 7 (repro 05-symlink-dir-swap): {@code -o dlink/ng.raj} with dlink switched
+     * to the scene's directory during the render. Before, the check ran by name before the
+     * render only: exit 0, and the scene was now a PNG. The switch is made once a render thread
+     * runs (after the check, before the write).
+     */
+    @Test
+    void aDirectoryLinkSwitchedDuringTheRenderCannotWriteOverTheScene() throws Exception {
+        Path scenes = Files.createDirectory(dir.resolve("scenes"));
+        Files.createDirectory(dir.resolve("other"));
+        Path scene = Files.copy(SCENE, scenes.resolve("ng.raj"));
+        byte[] text = Files.readAllBytes(scene);
+        Path dlink = Files.createSymbolicLink(dir.resolve("dlink"), Path.of("other"));
+        Path out = dlink.resolve("ng.raj");
+        java.util.concurrent.CompletableFuture<Run> run = java.util.concurrent.CompletableFuture.supplyAsync(
+                () -> MainTest.run("render", scene.toString(), "-r", "128x96", "-q", "-o", out.toString()));
+        boolean switched = false;
+        while (!run.isDone() && !switched) {
+            if (Thread.getAllStackTraces().keySet().stream().anyMatch(t -> t.getName().startsWith("raja-render-"))) {
+                Path fresh = Files.createSymbolicLink(dir.resolve("dlink.new"), Path.of("scenes"));
+                Files.move(fresh, dlink, java.nio.file.StandardCopyOption.REPLACE_EXISTING,
+                        java.nio.file.StandardCopyOption.ATOMIC_MOVE);
+                switched = !run.isDone();
+            }
+            Thread.sleep(1);
+        }
+        Run r = run.get(120, TimeUnit.SECONDS);
+        Assumptions.assumeTrue(switched, "the render ended before the link could be switched");
+        assertEquals(Main.FAILURE, r.code(), r::toString);
+        assertEquals("raja: refusing to write the image over the scene file " + scene + ": " + out + " has come to "
+                + "name it since it was checked; nothing was written", r.err().strip(), r::toString);
+        r.assertNoStackTrace();
+        assertArrayEquals(text, Files.readAllBytes(scene), "the scene is intact");
+        try (Stream<Path> s = Files.list(scenes)) {
+            assertEquals(List.of("ng.raj"), s.map(p -> p.getFileName().toString()).toList(), "no temporary file");
+        }
+        // and before the render, by identity as well: the link now leads to the scene
+        assertUsage(MainTest.run("render", scene.toString(), "-r", "8x6", "-q", "-o", out.toString()),
+                "refusing to write the image over the scene file " + scene);
+        assertArrayEquals(text, Files.readAllBytes(scene));
+    }
+
     // ------------------------------------------------------------------ permissions (as an unprivileged user)
 
     @Test

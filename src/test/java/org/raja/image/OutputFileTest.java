@@ -291,4 +291,120 @@ class OutputFileTest {
         assertEquals(0, Files.size(dev), "a null device, not a file of 11 bytes");
         assertEquals(List.of("null"), names());
     }
+
+    // ------------------------------------------------------------------ files to spare (a command's inputs)
+
+    private static final byte[] SCENE = "the scene".getBytes(StandardCharsets.UTF_8);
+
+    /** scenes/ng.raj, an empty directory other/, and dlink -> other. */
+    private Path sceneAndLink() throws IOException {
+        Files.createDirectory(dir.resolve("scenes"));
+        Files.createDirectory(dir.resolve("other"));
+        Files.createSymbolicLink(dir.resolve("dlink"), Path.of("other"));
+        return Files.write(dir.resolve("scenes").resolve("ng.raj"), SCENE);
+    }
+
+    /** Points dlink at another directory at once, as {@code ln -sfn D dlink.new && mv -T dlink.new dlink}. */
+    private void switchLink(String to) throws IOException {
+        Path fresh = Files.createSymbolicLink(dir.resolve("dlink.new"), Path.of(to));
+        Files.move(fresh, dir.resolve("dlink"), java.nio.file.StandardCopyOption.REPLACE_EXISTING,
+                java.nio.file.StandardCopyOption.ATOMIC_MOVE);
+    }
+
+    private List<String> allNames() throws IOException {
+        try (Stream<Path> s = Files.walk(dir)) {
+            return s.filter(p -> !p.equals(dir)).map(p -> dir.relativize(p).toString()).sorted()
+                    .collect(Collectors.toList());
+        }
+    }
+
+    @Test
+    void aFileToSpareIsRefusedWhenCheckedWhateverItsName() throws IOException {
+        Path scene = sceneAndLink();
+        Path hard = Files.createLink(dir.resolve("other").resolve("hard.png"), scene);
+        Path soft = Files.createSymbolicLink(dir.resolve("soft.png"), Path.of("scenes", "ng.raj"));
+        switchLink("scenes");
+        for (Path name : List.of(scene, hard, soft, dir.resolve("dlink").resolve("ng.raj"),
+                dir.resolve("other").resolve("..").resolve("scenes").resolve("ng.raj"))) {
+            ProtectedFileException e = assertThrows(ProtectedFileException.class,
+                    () -> OutputFile.of(name, List.of(scene)), name::toString);
+            assertEquals("cannot write " + name + ": it is " + scene + ", which must not be written over", e.getMessage());
+            assertEquals(scene, e.getSpared());
+            assertFalse(e.isWhileWriting());
+        }
+        assertEquals(OutputFile.Method.CREATE, OutputFile.of(dir.resolve("x.png"), List.of(scene, dir.resolve("gone")))
+                .getMethod(), "another file is written; a missing input is no obstacle");
+        assertArrayEquals(SCENE, Files.readAllBytes(scene));
+    }
+
+    /**
+     * The repro of issue 24 (item 7) without a render: checked through a directory link that led
+     * elsewhere, the link switched to the scene's directory, then written. Before, the scene
+     * was replaced: the check was by name, once, before the render.
+     */
+    @Test
+    void aDirectoryLinkSwitchedAfterTheCheckCannotWriteOverTheFileToSpare() throws IOException {
+        Path scene = sceneAndLink();
+        Path out = dir.resolve("dlink").resolve("ng.raj");
+        OutputFile f = OutputFile.of(out, List.of(scene));
+        assertEquals(OutputFile.Method.CREATE, f.getMethod(), "dlink/ng.raj does not exist yet");
+        switchLink("scenes");
+        ProtectedFileException e = assertThrows(ProtectedFileException.class, () -> f.writeStream(o -> o.write(NEW)));
+        assertTrue(e.isWhileWriting());
+        assertEquals("cannot write " + out + ": it is " + scene + ", which must not be written over (it was not "
+                + "when checked: a link or a name changed since); nothing was written", e.getMessage());
+        assertArrayEquals(SCENE, Files.readAllBytes(scene), "the scene is intact");
+        assertEquals(List.of("dlink", "other", "scenes", "scenes/ng.raj"), allNames(), "no temporary file left");
+    }
+
+    /**
+     * The link switched while the content is written (after the check at write time): the
+     * rename goes into the directory the temporary file was made in, the real one, so the file
+     * lands where the name led when the write began, and the scene is intact.
+     */
+    @Test
+    void aDirectoryLinkSwitchedDuringTheWriteCannotRedirectTheRename() throws IOException {
+        Path scene = sceneAndLink();
+        Path out = dir.resolve("dlink").resolve("ng.raj");
+        OutputFile f = OutputFile.of(out, List.of(scene));
+        f.write(tmp -> {
+            Files.write(tmp, NEW);
+            switchLink("scenes");
+        });
+        assertArrayEquals(SCENE, Files.readAllBytes(scene), "the scene is intact");
+        assertArrayEquals(NEW, Files.readAllBytes(dir.resolve("other").resolve("ng.raj")));
+        assertEquals(List.of("dlink", "other", "other/ng.raj", "scenes", "scenes/ng.raj"), allNames());
+    }
+
+    /**
+     * The input itself moved under the target's name during the write: the identity is checked
+     * again just before the rename, which would have replaced it.
+     */
+    @Test
+    void theIdentityIsCheckedAgainJustBeforeTheRename() throws IOException {
+        Path scene = sceneAndLink();
+        Path out = dir.resolve("other").resolve("ng.raj");
+        OutputFile f = OutputFile.of(out, List.of(scene));
+        ProtectedFileException e = assertThrows(ProtectedFileException.class, () -> f.write(tmp -> {
+            Files.write(tmp, NEW);
+            Files.move(scene, out);
+        }));
+        assertTrue(e.isWhileWriting());
+        assertArrayEquals(SCENE, Files.readAllBytes(out), "the scene, under its new name, is intact");
+        assertEquals(List.of("dlink", "other", "other/ng.raj", "scenes"), allNames(), "no temporary file left");
+    }
+
+    /** A name that becomes a hard link of the input after the check is not written in place into it. */
+    @Test
+    void aTargetThatBecameAHardLinkOfTheInputIsNotWrittenInPlace() throws IOException {
+        Path scene = sceneAndLink();
+        Path out = Files.write(dir.resolve("other").resolve("out.png"), "old".getBytes(StandardCharsets.UTF_8));
+        Files.createLink(dir.resolve("other").resolve("out2.png"), out);
+        OutputFile f = OutputFile.of(out, List.of(scene));
+        assertEquals(OutputFile.Method.IN_PLACE, f.getMethod());
+        Files.delete(out);
+        Files.createLink(out, scene);
+        assertThrows(ProtectedFileException.class, () -> f.writeStream(o -> o.write(NEW)));
+        assertArrayEquals(SCENE, Files.readAllBytes(scene));
+    }
 }
