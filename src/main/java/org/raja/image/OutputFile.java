@@ -46,11 +46,13 @@ import java.util.regex.Pattern;
  * the shell's {@code >} writes it: when it has other hard links, when its directory lets
  * no new file be created (a writable file in a read-only directory), or when its owner or
  * group cannot be given to a new file.</li>
- * <li>A device or a FIFO is written through as a stream ({@link Method#STREAM}), never
+ * <li>A character device or a FIFO is written through as a stream ({@link Method#STREAM}), never
  * replaced: {@code /dev/null} stays a device. So is a descriptor of the process
  * ({@code /dev/stdout}, {@code /dev/fd/N}: links into {@code /proc}), whatever it is open on.</li>
- * <li>A directory, a socket, an empty name, a missing directory, a name too long for the
- * file system are refused, with the reason.</li>
+ * <li>A directory, a socket, a block device (a disk), a file or directory of the kernel's
+ * file systems ({@code /proc}, {@code /sys}, cgroups...: settings of the kernel, not files),
+ * an empty name, a missing directory, a name too long for the file system are refused, with
+ * the reason.</li>
  * <li>Files to spare ({@link #of(Path, Collection)}: a command's inputs) are never written
  * over: a target that is one of them by its identity (device and inode, {@link
  * BasicFileAttributes#fileKey()}), through links and hard links, is refused with a {@link
@@ -81,6 +83,16 @@ public final class OutputFile {
     private static final Path PROC = Path.of("/proc");
     private static final int S_IFMT = 0170000;
     private static final int S_IFSOCK = 0140000;
+    private static final int S_IFBLK = 0060000;
+    /**
+     * The file systems whose files are the kernel's interfaces (settings, reports, controls),
+     * not data: {@code /proc}, {@code /sys} and what is mounted under them. A write there is a
+     * command to the kernel ({@code /proc/sysrq-trigger}) or fails after the render
+     * ({@code /proc/self/oom_score_adj}: "invalid argument").
+     */
+    private static final Set<String> KERNEL_FILE_SYSTEMS = Set.of("proc", "sysfs", "cgroup", "cgroup2", "debugfs",
+            "tracefs", "securityfs", "configfs", "efivarfs", "bpf", "pstore", "selinuxfs", "fusectl", "binfmt_misc",
+            "nsfs", "rpc_pipefs");
 
     /** How a file is written. */
     public enum Method {
@@ -314,6 +326,11 @@ public final class OutputFile {
         Path name = target.getFileName(); // null for "/", a directory
         if (a == null) {
             checkDirectory(file, target);
+            String fs = kernelFileSystem(dir);
+            if (fs != null) {
+                throw failure(file, shownDirectory(file, target) + " is a directory of the kernel's " + fs
+                        + " file system, which holds no images", null);
+            }
             Path real = realDirectory(dir);
             Path tmp;
             try {
@@ -326,9 +343,18 @@ public final class OutputFile {
         if (a.directory) {
             throw failure(file, "is a directory", null);
         }
+        String fs = kernelFileSystem(target);
+        if (fs != null) {
+            throw failure(file, "is a file of the kernel's " + fs + " file system (a setting or a report of the "
+                    + "kernel, not a file to hold an image)", null);
+        }
         if (!a.regular) {
             if (a.mode >= 0 && (a.mode & S_IFMT) == S_IFSOCK) {
                 throw failure(file, "is a socket", null);
+            }
+            if (a.mode >= 0 && (a.mode & S_IFMT) == S_IFBLK) {
+                throw failure(file, "is a block device: an image written over it would destroy what the disk "
+                        + "holds (to mean it: -o - > DEVICE)", null);
             }
             if (!Files.isWritable(target)) {
                 throw failure(file, "permission denied", null);
@@ -373,6 +399,19 @@ public final class OutputFile {
             return dir.toRealPath();
         } catch (IOException e) {
             return dir;
+        }
+    }
+
+    /**
+     * @return the type of a kernel file system ({@link #KERNEL_FILE_SYSTEMS}) the file lies on,
+     *     or null when it lies on another or this cannot be told
+     */
+    private static String kernelFileSystem(Path p) {
+        try {
+            String type = Files.getFileStore(p).type();
+            return KERNEL_FILE_SYSTEMS.contains(type) ? type : null;
+        } catch (IOException | RuntimeException e) {
+            return null;
         }
     }
 

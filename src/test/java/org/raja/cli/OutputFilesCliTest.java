@@ -86,6 +86,8 @@ class OutputFilesCliTest {
             {tooLong, "file name too long"},
             {plain.resolve("x.png").toString(), "not a directory"},
             {dir.resolve("new.png") + "/", "not a directory (the name ends with '/')"},
+            {"/proc/self/oom_score_adj", "is a file of the kernel's proc file system (a setting or a report of the "
+                + "kernel, not a file to hold an image)"},
         };
         for (String[] c : cases) {
             Run r = MainTest.run("render", missingScene, "-q", "-o", c[0]);

@@ -292,6 +292,55 @@ class OutputFileTest {
         assertEquals(List.of("null"), names());
     }
 
+    /**
+     * Issue 24, item 9: {@code -o /proc/self/oom_score_adj} was accepted (a regular file,
+     * written in place) and failed after the render with "invalid argument". The files of the
+     * kernel's file systems are refused when checked, and so are new files in their directories.
+     */
+    @Test
+    void theKernelsFilesAreRefused() throws IOException {
+        Path adj = Path.of("/proc/self/oom_score_adj");
+        Assumptions.assumeTrue(Files.isRegularFile(adj), "no /proc here");
+        assertEquals("cannot write /proc/self/oom_score_adj: is a file of the kernel's proc file system (a setting or "
+                + "a report of the kernel, not a file to hold an image)", failure(adj));
+        assertEquals("cannot write /proc/self/x.png: /proc/self is a directory of the kernel's proc file system, which "
+                + "holds no images", failure(Path.of("/proc/self/x.png")));
+        Path link = Files.createSymbolicLink(dir.resolve("adj.png"), adj);
+        assertTrue(failure(link).endsWith(": is a file of the kernel's proc file system (a setting or a report of the "
+                + "kernel, not a file to hold an image)"), "through a link too");
+        Path sys = null;
+        if (Files.isDirectory(Path.of("/sys/kernel"))) {
+            try (Stream<Path> s = Files.list(Path.of("/sys/kernel"))) {
+                sys = s.filter(Files::isRegularFile).findFirst().orElse(null);
+            }
+        }
+        if (sys != null) {
+            assertEquals("cannot write " + sys + ": is a file of the kernel's sysfs file system (a setting or a report "
+                    + "of the kernel, not a file to hold an image)", failure(sys));
+        }
+        // the descriptors of the process stay writable: /dev/stdout is a link into /proc
+        assertEquals(OutputFile.Method.STREAM, OutputFile.of(Path.of("/dev/stdout")).getMethod());
+        assertEquals(List.of("adj.png"), names());
+    }
+
+    /** A block device (a disk) is refused: a PNG written over it destroys its file system. */
+    @Test
+    void asRootABlockDeviceIsRefused() throws Exception {
+        Assumptions.assumeTrue(root(), "only root can make a device node");
+        // a major number no driver has (/proc/devices), so that even a bug could write nothing
+        List<String> devices = Files.readAllLines(Path.of("/proc/devices"));
+        int major = java.util.stream.IntStream.rangeClosed(240, 254)
+                .filter(m -> devices.stream().noneMatch(l -> l.trim().startsWith(m + " "))).findFirst().orElse(-1);
+        Assumptions.assumeTrue(major > 0, "no free block major number");
+        Path dev = dir.resolve("disk");
+        Process mk = new ProcessBuilder("mknod", "-m", "666", dev.toString(), "b", Integer.toString(major), "0")
+                .inheritIO().start();
+        Assumptions.assumeTrue(mk.waitFor(30, TimeUnit.SECONDS) && mk.exitValue() == 0, "mknod failed (no CAP_MKNOD?)");
+        assertEquals("cannot write " + dev + ": is a block device: an image written over it would destroy what the "
+                + "disk holds (to mean it: -o - > DEVICE)", failure(dev));
+        assertEquals(060000, (Integer) Files.getAttribute(dev, "unix:mode") & 0170000, "still a block device");
+    }
+
     // ------------------------------------------------------------------ files to spare (a command's inputs)
 
     private static final byte[] SCENE = "the scene".getBytes(StandardCharsets.UTF_8);
