@@ -316,7 +316,9 @@ class OutputFilesCliTest {
         Unprivileged.open(dir, "rwxr-xr-x");
         Path ro = Unprivileged.open(Files.createDirectory(dir.resolve("ro")), "r-xr-xr-x");
         Path out = ro.resolve("x.png");
-        Run r = Unprivileged.run(dir, "render", SCENE.toString(), "-r", "8x6", "-q", "-o", out.toString());
+        // a copy: nobody may not reach the checkout's scene (a clone in root's home, mode 700)
+        Run r = Unprivileged.run(dir, "render", Unprivileged.readable(SCENE).toString(), "-r", "8x6", "-q", "-o",
+                out.toString());
         assertUsage(r, "cannot write " + out + ": permission denied (creating a file in " + ro + ")");
         assertFalse(Files.exists(out));
     }
@@ -328,7 +330,8 @@ class OutputFilesCliTest {
         Path out = Files.writeString(locked.resolve("x.png"), "old");
         Files.setPosixFilePermissions(out, PosixFilePermissions.fromString("rw-rw-rw-"));
         Unprivileged.open(locked, "r-xr-xr-x");
-        Run r = Unprivileged.run(dir, "render", SCENE.toString(), "-r", "8x6", "-q", "-o", out.toString());
+        Run r = Unprivileged.run(dir, "render", Unprivileged.readable(SCENE).toString(), "-r", "8x6", "-q", "-o",
+                out.toString());
         assertEquals(0, r.code(), r::toString);
         assertEquals(8, png(Files.readAllBytes(out)).getWidth());
         assertEquals("rw-rw-rw-", mode(out));
