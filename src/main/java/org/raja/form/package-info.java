@@ -89,6 +89,9 @@
  * </ul>
  * Where the two forms' normals agree (the same region on the same side: two solids sharing
  * a volume, or a solid filling a hole that a complement cuts), only the start is removed.
+ * Between two transparent solids, the aggregate ({@code org.raja.solid.Aggregate}) makes such a
+ * face one interface instead: the solid beyond is the hit's outer volume, and the transmitted
+ * ray starts on that solid's own form, where this rule adds nothing.
  *
  * <h2>Contract of a general form</h2>
  * A {@link org.raja.form.Form} need not be a basic form (a gaseous, fractal or mesh form, say).

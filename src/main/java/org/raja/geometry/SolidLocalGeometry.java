@@ -1,6 +1,8 @@
 package org.raja.geometry;
 
+import org.raja.Ray;
 import org.raja.Surface;
+import org.raja.Vector3D;
 import org.raja.texture.Texture;
 import org.raja.volume.Volume;
 
@@ -17,6 +19,7 @@ import org.raja.volume.Volume;
 public final class SolidLocalGeometry extends TexturedLocalGeometry {
     private final double innerIndex;
     private final double outerIndex;
+    private final Surface farSurface;
 
     /**
      * @param x hit point x
@@ -31,9 +34,28 @@ public final class SolidLocalGeometry extends TexturedLocalGeometry {
      */
     public SolidLocalGeometry(double x, double y, double z, Surface surface, boolean flipped,
             Texture innerTexture, Texture outerTexture, double innerIndex, double outerIndex) {
+        this(x, y, z, surface, flipped, innerTexture, outerTexture, innerIndex, outerIndex, null);
+    }
+
+    /**
+     * @param x hit point x
+     * @param y hit point y
+     * @param z hit point z
+     * @param surface the surface (basic form) the point lies on
+     * @param flipped whether the outer normal is the reverse of the form's
+     * @param innerTexture the texture of the inner side
+     * @param outerTexture the texture of the outer side
+     * @param innerIndex the inner refractive index, NaN when undefined
+     * @param outerIndex the outer refractive index, NaN when undefined
+     * @param farSurface the surface of the solid on the far side of a shared face crossed
+     *        through one interface (see {@link #spawnTransmittedRay}), or null
+     */
+    public SolidLocalGeometry(double x, double y, double z, Surface surface, boolean flipped,
+            Texture innerTexture, Texture outerTexture, double innerIndex, double outerIndex, Surface farSurface) {
         super(x, y, z, surface, flipped, innerTexture, outerTexture);
         this.innerIndex = innerIndex;
         this.outerIndex = outerIndex;
+        this.farSurface = farSurface;
     }
 
     /**
@@ -54,9 +76,55 @@ public final class SolidLocalGeometry extends TexturedLocalGeometry {
      */
     public SolidLocalGeometry(double x, double y, double z, Surface surface, boolean flipped,
             Texture innerTexture, Texture outerTexture, Volume innerVolume, Volume outerVolume, Volume ambient) {
+        this(x, y, z, surface, flipped, innerTexture, outerTexture, innerVolume, outerVolume, ambient, null);
+    }
+
+    /**
+     * A hit point as {@link #SolidLocalGeometry(double, double, double, Surface, boolean,
+     * Texture, Texture, Volume, Volume, Volume)}, on a face that two touching solids share and
+     * that the ray crosses through one interface (see {@link #spawnTransmittedRay}).
+     *
+     * @param x hit point x
+     * @param y hit point y
+     * @param z hit point z
+     * @param surface the surface the point lies on
+     * @param flipped whether the outer normal is the reverse of the surface's
+     * @param innerTexture the texture of the inner side
+     * @param outerTexture the texture of the outer side
+     * @param innerVolume the volume of the inner side, or null when undefined
+     * @param outerVolume the volume of the outer side, or null when undefined
+     * @param ambient the volume that fills what no solid defines
+     * @param farSurface the surface of the solid on the far side, which is the same surface as
+     *        {@code surface}, or null for a face no solid shares
+     */
+    public SolidLocalGeometry(double x, double y, double z, Surface surface, boolean flipped,
+            Texture innerTexture, Texture outerTexture, Volume innerVolume, Volume outerVolume, Volume ambient,
+            Surface farSurface) {
         super(x, y, z, surface, flipped, innerTexture, outerTexture);
         this.innerIndex = indexHere(innerVolume, ambient);
         this.outerIndex = indexHere(outerVolume, ambient);
+        this.farSurface = farSurface;
+    }
+
+    /**
+     * The ray that the refraction sends through the boundary. On a face that two touching
+     * transparent solids share, it starts on the far solid's own form, as if it came from
+     * inside that solid, so that the face is one interface between the two indices (not two
+     * with a gap of the ambient index between them); elsewhere it is {@link #spawnRay}.
+     *
+     * @param direction its direction, of any non-zero finite length
+     * @return the ray
+     */
+    public Ray spawnTransmittedRay(Vector3D direction) {
+        if (farSurface == null) {
+            return spawnRay(direction);
+        }
+        return new Ray(this, direction, farSurface, farSurface.normal(getX(), getY(), getZ()));
+    }
+
+    /** @return the far solid's surface of a shared face crossed through one interface, or null */
+    public Surface getFarSurface() {
+        return farSurface;
     }
 
     private double indexHere(Volume v, Volume ambient) {

@@ -31,6 +31,7 @@ public final class Hit {
     private Volume inner;
     private Volume outer;
     private int member;
+    private BasicForm far;
 
     /** Creates an empty record. */
     public Hit() {
@@ -96,6 +97,7 @@ public final class Hit {
      * @param flipped whether the outer normal is the form's reversed
      */
     public void setSurface(BasicForm form, Texture textureIn, Texture textureOut, boolean flipped) {
+        this.far = null;
         this.form = form;
         this.general = null;
         this.textureIn = textureIn;
@@ -113,6 +115,7 @@ public final class Hit {
      * @param flipped whether the outer normal is the reverse of the geometry's own
      */
     public void setSurface(LocalGeometry geometry, Texture textureIn, Texture textureOut, boolean flipped) {
+        this.far = null;
         this.form = null;
         this.general = geometry;
         this.textureIn = textureIn;
@@ -152,6 +155,21 @@ public final class Hit {
     /** @param outer the volume on the outer side, or null */
     public void setOuter(Volume outer) {
         this.outer = outer;
+    }
+
+    /**
+     * @return where the hit lies on a face shared by two solids that touch there (see
+     *         {@code org.raja.form}, "Coincident surfaces") and the ray crosses from one into
+     *         the other through one interface: the form of the solid on the far side, from
+     *         which a transmitted ray starts; else null
+     */
+    public BasicForm getFarForm() {
+        return far;
+    }
+
+    /** @param far the form of the solid on the far side of a shared face, or null */
+    public void setFarForm(BasicForm far) {
+        this.far = far;
     }
 
     /** @return the index of the aggregate member that produced the hit */
@@ -202,6 +220,7 @@ public final class Hit {
         inner = h.inner;
         outer = h.outer;
         member = h.member;
+        far = h.far;
     }
 
     /**
@@ -230,7 +249,7 @@ public final class Hit {
         double ni = index(inner, p, defaultIndex);
         double no = index(outer, p, defaultIndex);
         return new SolidLocalGeometry(p.getX(), p.getY(), p.getZ(), getSurface(), flipped, getInnerTexture(),
-                getOuterTexture(), ni, no);
+                getOuterTexture(), ni, no, far);
     }
 
     private static double index(Volume v, Point3D p, double defaultIndex) {
@@ -252,6 +271,6 @@ public final class Hit {
     public SolidLocalGeometry toSolidLocalGeometry(Ray ray, Volume ambient) {
         Point3D p = ray.pointAt(t);
         return new SolidLocalGeometry(p.getX(), p.getY(), p.getZ(), getSurface(), flipped, getInnerTexture(),
-                getOuterTexture(), inner, outer, ambient);
+                getOuterTexture(), inner, outer, ambient, far);
     }
 }

@@ -231,7 +231,7 @@ public final class AdvancedRayTracer {
                     Vector3D t = dir.scale(k).add(a, n);
                     if (t.norm() > 0 && t.isFinite()) {
                         ctx.getStatistics().countRefracted();
-                        trace(g.spawnRay(t), depth - 1, cr, cg, cb, ctx, acc);
+                        trace(g.spawnTransmittedRay(t), depth - 1, cr, cg, cb, ctx, acc);
                     }
                 }
             }

@@ -13,6 +13,7 @@ import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.intersection.MemberIndex;
 import org.raja.shape.Bounds;
+import org.raja.texturedform.TexturedForm;
 
 /**
  * A list of solids with a {@link DirectedGraph} of priorities between them, resolved as
@@ -228,7 +229,7 @@ public final class Aggregate implements Solid {
     private static int touchOrder(Hit a, Hit b, Ray ray) {
         BasicForm fa = a.getForm();
         BasicForm fb = b.getForm();
-        if (fa == null || fb == null || fa == fb || !BasicForm.isOn(fa, fb)) {
+        if (fa == null || fb == null || !BasicForm.isOn(fa, fb)) {
             return 0;
         }
         Point3D o = ray.getOrigin();
@@ -394,7 +395,7 @@ public final class Aggregate implements Solid {
     private boolean walk(Ray ray, double tMax, IntersectionState state, Hit first, int main, Hit out, int memo) {
         if (first.getMember() == main) {
             // The main member's own hit is the nearest of all: the walk ends there at once.
-            return answerOnMain(ray, first, main, out);
+            return answerOnMain(ray, first, main, out, state);
         }
         int wb = state.pushHits(1);
         try {
@@ -421,7 +422,7 @@ public final class Aggregate implements Solid {
                 Hit h = state.hit(lb + k);
                 int m = h.getMember();
                 if (m == main) {
-                    return answerOnMain(ray, h, main, out);
+                    return answerOnMain(ray, h, main, out, state);
                 } else if (over(m, main)) {
                     out.copyFrom(h);
                     out.setOuter(solids[main]);
@@ -507,7 +508,7 @@ public final class Aggregate implements Solid {
      * Step 4, a hit on M: it is the answer; leaving M, the outer volume is the main member
      * still strictly containing the point (undefined if none).
      */
-    private boolean answerOnMain(Ray ray, Hit h, int main, Hit out) {
+    private boolean answerOnMain(Ray ray, Hit h, int main, Hit out, IntersectionState state) {
         out.copyFrom(h);
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
@@ -517,9 +518,62 @@ public final class Aggregate implements Solid {
         if (h.normalDot(hx, hy, hz, d.getX(), d.getY(), d.getZ()) > 0) {
             FormSet on = h.getForm();
             int s = firstInS(hx, hy, hz, on, main, false);
-            out.setOuter(s == END ? null : solids[mainOf(s, hx, hy, hz, on, main, false, false)]);
+            if (s != END) {
+                out.setOuter(solids[mainOf(s, hx, hy, hz, on, main, false, false)]);
+            } else {
+                out.setOuter(null);
+                if (h.getForm() != null) {
+                    touchingEntered(hx, hy, hz, d, h.getForm(), main, out, state);
+                }
+            }
         }
         return true;
+    }
+
+    // Per member: 0 not asked yet, 1 opaque, 2 may transmit light (Transparency.mayTransmit).
+    private volatile byte[] transmits;
+
+    /**
+     * A face two touching solids share, left by the ray from the main member: when a member
+     * that may transmit light lies beyond it (its boundary holds the point on a form that is
+     * the same surface as the one hit, and the ray goes into it there), the face is one
+     * interface between the two: that member becomes the outer volume and its form the far
+     * form of the hit, from which the transmitted ray starts. An opaque member beyond is left
+     * to the limit of a closing gap (the ambient index, then that member's face at once).
+     */
+    private void touchingEntered(double x, double y, double z, Vector3D d, BasicForm form, int main, Hit out,
+            IntersectionState state) {
+        int hb = state.pushHits(1);
+        try {
+            Hit tmp = state.hit(hb);
+            for (int p = index.firstAt(x, y, z, true); p >= 0; p = index.nextAt(p, x, y, z, true)) {
+                int m = index.memberAt(p);
+                if (m == main || !(solids[m] instanceof BasicSolid) || !mayTransmit(m)) {
+                    continue;
+                }
+                TexturedForm shape = ((BasicSolid) solids[m]).getTexturedForm();
+                if (shape.boundary(x, y, z, form, tmp) && tmp.getForm() != null
+                        && tmp.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) < 0) {
+                    out.setOuter(solids[m]);
+                    out.setFarForm(tmp.getForm());
+                    return;
+                }
+            }
+        } finally {
+            state.releaseHits(hb);
+        }
+    }
+
+    private boolean mayTransmit(int m) {
+        byte[] t = transmits;
+        if (t == null) {
+            t = new byte[solids.length];
+            transmits = t;
+        }
+        if (t[m] == 0) {
+            t[m] = Transparency.mayTransmit(((BasicSolid) solids[m]).getTexturedForm()) ? (byte) 2 : (byte) 1;
+        }
+        return t[m] == 2;
     }
 
     /**

@@ -29,6 +29,16 @@
  * message naming the solids. Cycles are accepted, as in the original: priority is pairwise,
  * so a cycle {@code a >> b >> c >> a} decides every point that not all three contain. Shadows use the resolved hit, so a boundary hidden inside a
  * solid of higher priority casts no shadow.
+ *
+ * <h2>Solids that touch</h2>
+ * Two members whose boundaries share a face (forms that are the same surface: see
+ * {@code org.raja.form}, "Coincident surfaces") share no volume, and need no priority: a point
+ * of the face is strictly inside neither. Two hits at exactly the same distance on such a face
+ * are ordered as a closing gap orders them: the member left before the member entered. Leaving
+ * the main member there with no member around it, the ray crosses into the member beyond
+ * through one interface when that member may let light through (it becomes the outer volume,
+ * and its form the hit's far form, from which the transmitted ray starts); when it is opaque,
+ * the outer index is the ambient one and the ray meets the opaque member's face at once.
  */
 package org.raja.solid;
 
