@@ -139,6 +139,13 @@ final class SceneSummary {
                             + " another at once (acne, as in the original); write it once with a label and refer"
                             + " to it\n");
         }
+        for (SceneAnalysis.Contact c : analysis.getContacts()) {
+            b.append("  contact: ").append(c.first()).append(" and ").append(c.second()).append(" touch along ")
+                    .append(c.form()).append(": one boundary between them, no priority needed\n");
+        }
+        if (analysis.isContactSearchIncomplete()) {
+            b.append("  contact: the search for contacts stopped early (too many forms): some may not be listed\n");
+        }
         for (SceneAnalysis.Overlap o : analysis.getOverlaps()) {
             b.append("  priority: ").append(o.first()).append(" and ").append(o.second()).append(" overlap")
                     .append(o.at() == null ? "" : " (at " + o.at() + ")")

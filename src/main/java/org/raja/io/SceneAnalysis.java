@@ -90,6 +90,18 @@ public final class SceneAnalysis {
     }
 
     /**
+     * Two solids of one aggregate that touch along a surface: a form of each is the same
+     * surface ({@link BasicForm#isSameSurface}), so they are one boundary between them and need
+     * no priority there (see {@code org.raja.form}, "Coincident surfaces").
+     *
+     * @param first how the first solid is named (its label, or its place in the aggregate)
+     * @param second how the second is named
+     * @param form a description of the shared form (the first solid's)
+     */
+    public record Contact(String first, String second, String form) {
+    }
+
+    /**
      * Solids of one aggregate whose priorities form a cycle.
      *
      * @param solids how they are named, in the order of the aggregate
@@ -100,6 +112,8 @@ public final class SceneAnalysis {
     private final int depth;
     private final List<Copies> copies = new ArrayList<>();
     private final List<Overlap> overlaps = new ArrayList<>();
+    private final List<Contact> contacts = new ArrayList<>();
+    private boolean contactsIncomplete;
     private final List<Cycle> cycles = new ArrayList<>();
     private boolean moreOverlaps;
     private boolean searchIncomplete;
@@ -132,6 +146,7 @@ public final class SceneAnalysis {
             if (o instanceof Aggregate) {
                 Aggregate g = (Aggregate) o;
                 a.priorities(g);
+                a.contacts(g);
                 g.getSolids().forEach(m -> todo.push(new Object[] {m, null}));
             } else if (o instanceof BasicSolid) {
                 todo.push(new Object[] {((BasicSolid) o).getTexturedForm(), in});
@@ -148,6 +163,10 @@ public final class SceneAnalysis {
             }
         }
         for (Map<BasicForm, Solid> objects : byKey.values()) {
+            java.util.Iterator<BasicForm> it = objects.keySet().iterator();
+            if (objects.size() > 1 && it.next().isSameSurface(it.next())) {
+                continue; // copies of a form that knows them as one surface: no acne
+            }
             if (objects.size() > 1 && anyTwoMayCoincide(new ArrayList<>(objects.values()))) {
                 a.copies.add(new Copies(describe(objects.keySet().iterator().next()), objects.size()));
             }
@@ -642,6 +661,87 @@ public final class SceneAnalysis {
         }
         out.sort(Comparator.comparingInt(c -> c.get(0)));
         return out;
+    }
+
+    /** The most forms of one aggregate's members compared for contacts. */
+    static final int MAX_CONTACT_FORMS = 20_000;
+
+    /**
+     * The pairs of members of {@code g} that touch: a basic form of one is the same surface as
+     * a basic form of the other, and their boxes meet (or one is a single form, whose boundary
+     * is all of it: {@link #anyTwoMayCoincide}); forms of one class compared two by two, at most
+     * {@link #MAX_PAIRS} comparisons and {@link #MAX_CONTACT_FORMS} forms; beyond, the search
+     * stops and says so.
+     */
+    private void contacts(Aggregate g) {
+        List<Solid> members = g.getSolids();
+        List<BasicForm> forms = new ArrayList<>();
+        List<Integer> owner = new ArrayList<>();
+        for (int i = 0; i < members.size() && forms.size() <= MAX_CONTACT_FORMS; i++) {
+            if (members.get(i) instanceof BasicSolid) {
+                for (BasicForm f : formsOf(((BasicSolid) members.get(i)).getTexturedForm())) {
+                    forms.add(f);
+                    owner.add(i);
+                }
+            }
+        }
+        if (forms.size() > MAX_CONTACT_FORMS) {
+            contactsIncomplete = true;
+            return;
+        }
+        long budget = MAX_PAIRS;
+        Set<Long> pairs = new java.util.HashSet<>();
+        for (int i = 0; i < forms.size(); i++) {
+            for (int j = i + 1; j < forms.size(); j++) {
+                int a = owner.get(i);
+                int b = owner.get(j);
+                if (a == b || forms.get(i).getClass() != forms.get(j).getClass()) {
+                    continue;
+                }
+                if (--budget < 0) {
+                    contactsIncomplete = true;
+                    return;
+                }
+                if (forms.get(i).isSameSurface(forms.get(j)) && !pairs.contains((long) a * members.size() + b)
+                        && anyTwoMayCoincide(List.of(members.get(a), members.get(b)))
+                        && pairs.add((long) a * members.size() + b)) {
+                    contacts.add(new Contact(name(g, members, a), name(g, members, b), describe(forms.get(i))));
+                }
+            }
+        }
+    }
+
+    /** The distinct basic forms of a textured form, each shared part walked once. */
+    private static List<BasicForm> formsOf(TexturedForm root) {
+        List<BasicForm> out = new ArrayList<>();
+        Set<Object> seen = Collections.newSetFromMap(new IdentityHashMap<>());
+        Deque<TexturedForm> todo = new ArrayDeque<>();
+        todo.push(root);
+        while (!todo.isEmpty()) {
+            TexturedForm f = todo.pop();
+            if (!seen.add(f)) {
+                continue;
+            }
+            if (f instanceof CompositeForm) {
+                ((CompositeForm) f).getTexturedForms().forEach(todo::push);
+            } else if (f instanceof Complement) {
+                todo.push(((Complement) f).getTexturedForm());
+            } else if (f instanceof BasicTexturedForm && ((BasicTexturedForm) f).getForm() instanceof BasicForm
+                    && seen.add(((BasicTexturedForm) f).getForm())) {
+                out.add((BasicForm) ((BasicTexturedForm) f).getForm());
+            }
+        }
+        return out;
+    }
+
+    /** @return the pairs of solids that touch along a surface, in the order found */
+    public List<Contact> getContacts() {
+        return List.copyOf(contacts);
+    }
+
+    /** @return whether the search for contacts stopped early in some aggregate */
+    public boolean isContactSearchIncomplete() {
+        return contactsIncomplete;
     }
 
     /** A member's label, or its place in its aggregate. */

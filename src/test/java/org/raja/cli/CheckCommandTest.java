@@ -58,7 +58,12 @@ class CheckCommandTest {
         assertEquals("  lights: 2 (1 point, 1 directional)", l.get(3));
         assertTrue(l.get(4).startsWith("  camera: HorizontalCamera at (-9.0, 0.0, 2.5)"), r::toString);
         assertEquals("  depth: 5 levels of solids and textured forms (at most 50000)", l.get(5));
-        assertEquals(6, l.size(), "nothing to warn of: the two copies of a plane lie in solids apart");
+        // the floor (solid #1) and the two solids standing on it share its plane z = -2
+        assertEquals(List.of("  contact: solid #1 of an aggregate and solid #4 of an aggregate touch along Plane"
+                + " (origin (0.0, 0.0, -2.0), normal [0.0, 0.0, 1.0]): one boundary between them, no priority needed",
+                "  contact: solid #1 of an aggregate and solid #5 of an aggregate touch along Plane (origin (0.0, 0.0,"
+                        + " -2.0), normal [0.0, 0.0, 1.0]): one boundary between them, no priority needed"),
+                l.subList(6, l.size()), "nothing else to warn of: #4 and #5 stand apart");
     }
 
     @Test

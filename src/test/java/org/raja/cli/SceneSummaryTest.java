@@ -159,10 +159,8 @@ class SceneSummaryTest {
                 + " 0 } radius = 1 } texture = " + glass + " } volume = IsotropicVolume { 1.3 } }";
         String[] d = SceneSummary.of(scene("Aggregate { solids = [ " + twice + ", " + other + " ] }", "[ ]"))
                 .describe().split("\n");
+        // (the two equal spheres of @u are one surface: no acne to warn of)
         assertEquals(List.of("  depth: 4 levels of solids and textured forms (at most 50000)",
-                "  acne: Sphere (center (0.0, 0.0, 0.0), radius 1.0) is written 2 times, as different objects: where"
-                        + " the copies coincide, a ray leaving one meets another at once (acne, as in the original);"
-                        + " write it once with a label and refer to it",
                 "  priority: @u and @v overlap (at (0.03125, -0.1875, -0.0625)) with no priority between them: a ray"
                         + " meeting the overlap stops the render (add @u >> @v or the reverse)"),
                 List.of(d).subList(4, d.length));

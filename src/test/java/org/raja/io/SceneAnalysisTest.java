@@ -38,26 +38,39 @@ class SceneAnalysisTest {
     }
 
     @Test
-    void aUnionOfIdenticalSpheresWrittenOutSeparatelyShowsAcneAndSharedThroughALabelItDoesNot() {
-        String two = "Union { texturedForms = [ " + leaf(sphere(0, 1), OPAQUE) + ", " + leaf(sphere(0, 1), OPAQUE)
-                + " ] }";
-        SceneAnalysis a = analyse(solid(null, two, 1), "");
-        assertEquals(List.of(new SceneAnalysis.Copies("Sphere (center (0.0, 0.0, 0.0), radius 1.0)", 2)),
-                a.getCopies());
-        String shared = "Union { texturedForms = [ " + leaf("Sphere (@s) { center = Point3D { 0 ; 0 ; 0 } radius = 1 }",
-                OPAQUE) + ", " + leaf("@s", OPAQUE) + " ] }";
+    void copiesOfAConeShowAcneCopiesOfASphereArePlanesOneSurface() {
+        // A Cone knows only itself as its surface: copies written out separately coincide, and
+        // a ray leaving one meets the other at once. Spheres, planes and cylinders know their
+        // copies as one surface (BasicForm.isSameSurface): no acne, nothing to warn of.
+        String cone = "Cone { origin = Point3D { 0 ; 0 ; 0 } direction = Vector3D { 0 ; 0 ; 1 } angle = 0.5 }";
+        String cones = "Union { texturedForms = [ " + leaf(cone, OPAQUE) + ", " + leaf(cone, OPAQUE) + " ] }";
+        SceneAnalysis a = analyse(solid(null, cones, 1), "");
+        assertEquals(1, a.getCopies().size(), a.getCopies()::toString);
+        assertTrue(a.getCopies().get(0).form().startsWith("Cone"), a.getCopies()::toString);
+        String shared = "Union { texturedForms = [ " + leaf("Cone (@c) { origin = Point3D { 0 ; 0 ; 0 } direction ="
+                + " Vector3D { 0 ; 0 ; 1 } angle = 0.5 }", OPAQUE) + ", " + leaf("@c", OPAQUE) + " ] }";
         assertEquals(List.of(), analyse(solid(null, shared, 1), "").getCopies());
-        // The same numbers far apart in two bounded solids never coincide; a solid of one plane
-        // is all of its boundary, so a copy anywhere else does.
-        String apart = solid(null, "Intersection { texturedForms = [ " + leaf(sphere(0, 1), OPAQUE) + ", "
-                + leaf("Plane { origin = Point3D { 0 ; 0 ; 0 } normal = Vector3D { 0 ; 0 ; 1 } }", OPAQUE) + " ] }", 1)
-                + ", " + solid(null, "Intersection { texturedForms = [ " + leaf(sphere(9, 1), OPAQUE) + ", "
-                + leaf("Plane { origin = Point3D { 0 ; 0 ; 0 } normal = Vector3D { 0 ; 0 ; 1 } }", OPAQUE) + " ] }", 1);
-        assertEquals(List.of(), analyse(apart, "").getCopies());
-        String floor = solid(null, leaf("Plane { origin = Point3D { 0 ; 0 ; 0 } normal = Vector3D { 0 ; 0 ; 2 } }",
+        String spheres = "Union { texturedForms = [ " + leaf(sphere(0, 1), OPAQUE) + ", " + leaf(sphere(0, 1), OPAQUE)
+                + " ] }";
+        assertEquals(List.of(), analyse(solid(null, spheres, 1), "").getCopies());
+    }
+
+    @Test
+    void solidsThatShareASurfaceWhereTheirBoxesMeetAreContacts() {
+        // The same plane in two bounded solids far apart: no contact; a solid of that one plane
+        // (a floor) is all of its boundary, so it touches both.
+        String plane = "Plane { origin = Point3D { 0 ; 0 ; 0 } normal = Vector3D { 0 ; 0 ; -1 } }";
+        String apart = solid("l", "Intersection { texturedForms = [ " + leaf(sphere(0, 1), OPAQUE) + ", "
+                + leaf(plane, OPAQUE) + " ] }", 1) + ", " + solid("r", "Intersection { texturedForms = [ "
+                + leaf(sphere(9, 1), OPAQUE) + ", " + leaf(plane, OPAQUE) + " ] }", 1);
+        assertEquals(List.of(), analyse(apart, "").getContacts());
+        String floor = solid("floor", leaf("Plane { origin = Point3D { 5 ; 1 ; 0 } normal = Vector3D { 0 ; 0 ; 2 } }",
                 OPAQUE), 1);
-        assertEquals(1, analyse(apart + ", " + floor, "").getCopies().size(),
-                "the floor's plane, normalised, is the one of both halves of balls");
+        List<SceneAnalysis.Contact> c = analyse(apart + ", " + floor, "").getContacts();
+        assertEquals(List.of("@l", "@r"), c.stream().map(SceneAnalysis.Contact::first).sorted().toList(),
+                c::toString);
+        assertTrue(c.stream().allMatch(x -> x.second().equals("@floor")), c::toString);
+        assertEquals(List.of(), analyse(apart + ", " + floor, "").getCopies(), "one surface: no acne");
     }
 
     @Test
