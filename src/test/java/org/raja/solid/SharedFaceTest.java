@@ -119,4 +119,31 @@ class SharedFaceTest {
         assertEquals(0, floor.getZ(), 1e-12, "the stone's face, at once");
         assertEquals(1.0, floor.getInRefractiveIndex());
     }
+
+    @Test
+    void waterFillingAGlasssBoreExactlyMeetsTheGlassThroughOneInterface() {
+        // The glass: a cylinder r = 1 between z = 0 and 3, less its bore (r = 0.9 above z = 0.3),
+        // cut by a Complement; the water fills the bore exactly, written with its own forms.
+        TexturedForm bore = new Intersection(List.of(new BasicTexturedForm(new org.raja.form.Cylinder(new Point3D(0, 0,
+                0), new Vector3D(0, 0, 1), 0.9), CLEAR), face(0, 0, 0.3, 0, 0, -1)));
+        BasicSolid cup = new BasicSolid(new Intersection(List.of(new BasicTexturedForm(new org.raja.form.Cylinder(
+                new Point3D(0, 0, 0), new Vector3D(0, 0, 1), 1), CLEAR), face(0, 0, 3, 0, 0, 1), face(0, 0, 0, 0, 0, -1),
+                new org.raja.texturedform.Complement(bore))), new IsotropicVolume(1.5), "cup");
+        BasicSolid water = new BasicSolid(new Intersection(List.of(new BasicTexturedForm(new org.raja.form.Cylinder(
+                new Point3D(0, 0, 0), new Vector3D(0, 0, 1), 0.9), CLEAR), face(0, 0, 2, 0, 0, 1),
+                face(0, 0, 0.3, 0, 0, -1))), new IsotropicVolume(1.33), "water");
+        Aggregate glassOfWater = new Aggregate(List.of(cup, water), DirectedGraph.<Solid>empty(), null);
+        SolidLocalGeometry side = glassOfWater.intersection(new Ray(new Point3D(0, 0, 1), new Vector3D(1, 0, 0.2)));
+        assertEquals(0.9, Math.hypot(side.getX(), side.getY()), 1e-12);
+        assertEquals(1.33, side.getInRefractiveIndex());
+        assertEquals(1.5, side.getOutRefractiveIndex(), "the glass beyond the bore's wall");
+        SolidLocalGeometry out = glassOfWater.intersection(side.spawnTransmittedRay(new Vector3D(1, 0, 0.2)));
+        assertEquals(1, Math.hypot(out.getX(), out.getY()), 1e-12, "on through the glass to its outer wall");
+        assertEquals(1.5, out.getInRefractiveIndex());
+        assertTrue(out.outVolumeUndefined());
+        SolidLocalGeometry bottom = glassOfWater.intersection(new Ray(new Point3D(0.2, 0, 1), new Vector3D(0.1, 0, -1)));
+        assertEquals(0.3, bottom.getZ(), 1e-12);
+        assertEquals(1.33, bottom.getInRefractiveIndex());
+        assertEquals(1.5, bottom.getOutRefractiveIndex(), "the glass's thick base below");
+    }
 }
