@@ -26,9 +26,33 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      */
     static final boolean CHECK_FORMS = Boolean.getBoolean("raja.checkForms");
 
+    // A hash of the surface, equal for forms that are the same surface (isSameSurface); by
+    // default the object's own, so that only the form itself matches. Set once by the
+    // constructors of the forms that know their copies; compared before isSameSurface.
+    private int surfaceHash = System.identityHashCode(this);
+
     /** Constructor for subclasses. */
     protected BasicForm() {
         // stateless base
+    }
+
+    /**
+     * For the constructor of a form that overrides {@link #isSameSurface}: a hash of its
+     * canonical equation, equal for any two forms that are the same surface.
+     *
+     * @param parts the numbers of the canonical equation (-0.0 counts as 0.0)
+     */
+    protected final void surfaceHash(double... parts) {
+        int h = getClass().hashCode();
+        for (double p : parts) {
+            h = 31 * h + Double.hashCode(p == 0 ? 0.0 : p);
+        }
+        surfaceHash = h;
+    }
+
+    /** @return a hash equal for forms that are the same surface ({@link #isSameSurface}) */
+    public final int surfaceHash() {
+        return surfaceHash;
     }
 
     /**
@@ -125,7 +149,8 @@ public abstract class BasicForm implements Form, Surface, FormSet {
             Point3D o = ray.getOrigin();
             Vector3D d = ray.getDirection();
             n = roots(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(), out);
-            if (start != null && start.getClass() == getClass() && isSameSurface((BasicForm) start)) {
+            if (start instanceof BasicForm && ((BasicForm) start).surfaceHash == surfaceHash
+                    && start.getClass() == getClass() && isSameSurface((BasicForm) start)) {
                 n = rootsFromCoincidentSurface(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(),
                         ray.getOriginDot(), n, out);
             }
@@ -301,7 +326,8 @@ public abstract class BasicForm implements Form, Surface, FormSet {
         }
         if (on instanceof BasicForm) {
             // a point of a coincident form is a point of this one (see isSameSurface)
-            return on.getClass() == form.getClass() && form.isSameSurface((BasicForm) on);
+            BasicForm b = (BasicForm) on;
+            return b.surfaceHash == form.surfaceHash && b.getClass() == form.getClass() && form.isSameSurface(b);
         }
         return on.includes(form);
     }

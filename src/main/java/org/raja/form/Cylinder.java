@@ -33,6 +33,9 @@ public final class Cylinder extends BasicForm {
         this.ax = this.direction.getX();
         this.ay = this.direction.getY();
         this.az = this.direction.getZ();
+        double sign = ax != 0 ? Math.signum(ax) : ay != 0 ? Math.signum(ay) : Math.signum(az);
+        double[] f = foot();
+        surfaceHash(sign * ax, sign * ay, sign * az, radius, f[0], f[1], f[2]);
     }
 
     /**

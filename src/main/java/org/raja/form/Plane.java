@@ -36,6 +36,7 @@ public final class Plane extends BasicForm {
         this.cy = sign * ny;
         this.cz = sign * nz;
         this.offset = sign * (nx * origin.getX() + ny * origin.getY() + nz * origin.getZ());
+        surfaceHash(cx, cy, cz, offset);
     }
 
 

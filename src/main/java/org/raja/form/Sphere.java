@@ -24,6 +24,7 @@ public final class Sphere extends BasicForm {
         this.cx = center.getX();
         this.cy = center.getY();
         this.cz = center.getZ();
+        surfaceHash(cx, cy, cz, radius);
     }
 
     /** The same sphere: centre and radius exactly equal. */

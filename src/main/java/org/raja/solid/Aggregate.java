@@ -30,6 +30,8 @@ public final class Aggregate implements Solid {
     private final boolean memoizes;
     private final String label;
     private final MemberIndex index;
+    // The forms that a member may share with another (touchingForms); null: any may.
+    private final java.util.Set<BasicForm> touching;
     private final long leaves;
     private final int depth;
 
@@ -77,6 +79,64 @@ public final class Aggregate implements Solid {
         this.leaves = l;
         this.depth = ShapeDepth.above(deepest, "Aggregate");
         this.index = new MemberIndex(bounds);
+        this.touching = touchingForms(this.solids);
+    }
+
+    /** The most forms {@link #touchingForms} compares; beyond, every form may touch. */
+    private static final int MAX_TOUCH_FORMS = 1_000_000;
+
+    /**
+     * The forms of basic-solid members that may be shared with another member: the
+     * {@link BasicForm#surfaceHash} of one is that of a form of another member (a hash may
+     * collide: such a form is only asked, at the faces the ray leaves, whether it touches
+     * there). Each member's graph is walked once per object.
+     *
+     * @return those forms (by identity), none when no two members may touch, or null when any
+     *         form may (too many forms, or a textured form of the user's whose forms are not known)
+     */
+    private static java.util.Set<BasicForm> touchingForms(Solid[] solids) {
+        Map<Integer, Integer> owner = new java.util.HashMap<>();
+        Map<Integer, List<BasicForm>> byHash = new java.util.HashMap<>();
+        java.util.Set<Integer> shared = new java.util.HashSet<>();
+        int count = 0;
+        for (int i = 0; i < solids.length; i++) {
+            if (!(solids[i] instanceof BasicSolid)) {
+                continue;
+            }
+            java.util.Set<Object> seen = java.util.Collections.newSetFromMap(new IdentityHashMap<>());
+            java.util.ArrayDeque<TexturedForm> todo = new java.util.ArrayDeque<>();
+            todo.push(((BasicSolid) solids[i]).getTexturedForm());
+            while (!todo.isEmpty()) {
+                TexturedForm f = todo.pop();
+                if (!seen.add(f)) {
+                    continue;
+                }
+                if (f instanceof org.raja.texturedform.CompositeForm) {
+                    ((org.raja.texturedform.CompositeForm) f).getTexturedForms().forEach(todo::push);
+                } else if (f instanceof org.raja.texturedform.Complement) {
+                    todo.push(((org.raja.texturedform.Complement) f).getTexturedForm());
+                } else if (f instanceof org.raja.texturedform.BasicTexturedForm
+                        && ((org.raja.texturedform.BasicTexturedForm) f).getForm() instanceof BasicForm) {
+                    if (++count > MAX_TOUCH_FORMS) {
+                        return null;
+                    }
+                    BasicForm b = (BasicForm) ((org.raja.texturedform.BasicTexturedForm) f).getForm();
+                    int h = b.surfaceHash();
+                    Integer o = owner.putIfAbsent(h, i);
+                    if (o != null && o != i) {
+                        shared.add(h);
+                    }
+                    byHash.computeIfAbsent(h, k -> new java.util.ArrayList<>(1)).add(b);
+                } else if (!(f instanceof org.raja.texturedform.BasicTexturedForm)) {
+                    return null; // a textured form of the user's: its forms are not known
+                }
+            }
+        }
+        java.util.Set<BasicForm> out = java.util.Collections.newSetFromMap(new IdentityHashMap<>());
+        for (int h : shared) {
+            out.addAll(byHash.get(h));
+        }
+        return out;
     }
 
     /**
@@ -522,7 +582,8 @@ public final class Aggregate implements Solid {
                 out.setOuter(solids[mainOf(s, hx, hy, hz, on, main, false, false)]);
             } else {
                 out.setOuter(null);
-                if (h.getForm() != null) {
+                if (h.getForm() != null && !(touching != null && (touching.isEmpty()
+                        || !touching.contains(h.getForm())))) {
                     touchingEntered(hx, hy, hz, d, h.getForm(), main, out, state);
                 }
             }
