@@ -298,6 +298,36 @@ public final class IntersectionState {
         memoTop++;
     }
 
+    /**
+     * Records a member's nearest hit as {@link #memoPush(int, int, Hit, double)} does, taking
+     * the record at {@code stackIndex} of the hit stack itself instead of a copy: a spare
+     * record takes its place there (its contents undefined, to be overwritten).
+     *
+     * @param mark the value of {@link #memoMark} the caller's lookups will use
+     * @param member the member
+     * @param stackIndex the index on the hit stack of its nearest hit before {@code bound}
+     * @param bound the exclusive bound it was asked with
+     */
+    public void memoPushTaking(int mark, int member, int stackIndex, double bound) {
+        if (memoTop - mark >= MEMO_LIMIT) {
+            return;
+        }
+        if (memoTop == memoMember.length) {
+            memoMember = Arrays.copyOf(memoMember, 2 * memoTop);
+            memoT = Arrays.copyOf(memoT, 2 * memoTop);
+            memoBound = Arrays.copyOf(memoBound, 2 * memoTop);
+            memoHit = Arrays.copyOf(memoHit, 2 * memoTop);
+        }
+        Hit h = hits[stackIndex];
+        Hit spare = memoHit[memoTop];
+        hits[stackIndex] = spare != null ? spare : new Hit();
+        memoHit[memoTop] = h;
+        memoMember[memoTop] = member;
+        memoT[memoTop] = h.getT();
+        memoBound[memoTop] = bound;
+        memoTop++;
+    }
+
     private int memoIndex(int mark, int member) {
         for (int i = mark; i < memoTop; i++) {
             if (memoMember[i] == member) {

@@ -205,9 +205,8 @@ public final class Aggregate implements Solid {
         int hb = state.pushHits(2);
         int memo = state.memoMark();
         try {
-            Hit tmp = state.hit(hb);
             Hit first = state.hit(hb + 1);
-            if (!nearestMemberHit(ray, tMax, state, tmp, first, memo)) {
+            if (!nearestMemberHit(ray, tMax, state, hb, first, memo)) {
                 return false;
             }
             return resolve(ray, tMax, state, first, out, memo);
@@ -245,7 +244,8 @@ public final class Aggregate implements Solid {
      * members beyond it. What each member asked answered goes on the state's memo above
      * {@code memo}, for the walk.
      */
-    private boolean nearestMemberHit(Ray ray, double tMax, IntersectionState state, Hit tmp, Hit best, int memo) {
+    private boolean nearestMemberHit(Ray ray, double tMax, IntersectionState state, int tmpIndex, Hit best,
+            int memo) {
         Point3D o = ray.getOrigin();
         Vector3D d = ray.getDirection();
         best.setMember(-1);
@@ -253,14 +253,20 @@ public final class Aggregate implements Solid {
         try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
                 1 / d.getY(), 1 / d.getZ())) {
             for (int m; (m = members.next(limit)) >= 0;) {
+                Hit tmp = state.hit(tmpIndex); // the memo may have taken the last one
                 boolean found = solids[m].nearestHit(ray, limit, state, tmp);
-                if (memoizes) {
-                    state.memoPush(memo, m, found ? tmp : null, limit);
-                }
+                double bound = limit;
                 if (found) {
                     keepNearer(tmp, m, best, ray);
                     // Keep members that tie with the best in play: the limit is exclusive.
                     limit = Math.nextUp(best.getT());
+                }
+                if (memoizes) {
+                    if (found) {
+                        state.memoPushTaking(memo, m, tmpIndex, bound);
+                    } else {
+                        state.memoPush(memo, m, (Hit) null, bound);
+                    }
                 }
             }
         }
@@ -646,7 +652,6 @@ public final class Aggregate implements Solid {
     @Override
     public boolean anyHit(Ray ray, double tMax, IntersectionState state, Hit scratch) {
         int hb = state.pushHits(2);
-        Hit h = state.hit(hb);
         // The nearest of the members' hits, as nearestMemberHit finds it (same ties): the
         // members it skips, beyond its shrinking bound, are hit beyond the nearest, and
         // those it asks give the same hit before that bound as here before tMax.
@@ -659,15 +664,20 @@ public final class Aggregate implements Solid {
             try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
                     1 / d.getY(), 1 / d.getZ())) {
                 for (int m; (m = members.next(tMax)) >= 0;) {
+                    Hit h = state.hit(hb); // the memo may have taken the last one
                     boolean found = solids[m].nearestHit(ray, tMax, state, h);
-                    if (memoizes) {
-                        state.memoPush(memo, m, found ? h : null, tMax);
-                    }
                     if (found) {
                         if (decides(h, m, o, d)) {
                             return true;
                         }
                         keepNearer(h, m, best, ray);
+                    }
+                    if (memoizes) {
+                        if (found) {
+                            state.memoPushTaking(memo, m, hb, tMax);
+                        } else {
+                            state.memoPush(memo, m, (Hit) null, tMax);
+                        }
                     }
                 }
             }

@@ -74,4 +74,21 @@ class IntersectionStateTest {
         s.memoPush(mark, 7, 1.5, 10); // reuses the slot that held member 3's copy
         assertEquals(null, s.memoHit(mark, 7), "a reused slot's old record is not returned");
     }
+
+    @Test
+    void theMemoTakesAStackRecordAndLeavesASpareInItsPlace() {
+        IntersectionState s = new IntersectionState();
+        int hb = s.pushHits(1);
+        Hit h = s.hit(hb);
+        h.setT(3.5);
+        int mark = s.memoMark();
+        s.memoPushTaking(mark, 4, hb, 10);
+        assertTrue(s.memoHit(mark, 4) == h, "the record itself, not a copy");
+        assertTrue(s.hit(hb) != h, "a spare in its place on the stack");
+        s.hit(hb).setT(1); // the spare is the stack's own: writing it leaves the memo alone
+        assertEquals(3.5, s.memoHit(mark, 4).getT());
+        assertTrue(s.memoNoneBefore(mark, 4, 3.5));
+        s.releaseMemo(mark);
+        s.releaseHits(hb);
+    }
 }
