@@ -3,6 +3,7 @@ package org.raja.cli;
 import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.nio.file.Paths;
+import org.raja.io.EditDistance;
 import picocli.CommandLine;
 
 /** The entry point of the executable jar. */
@@ -223,30 +224,10 @@ public final class Main {
      *     one is close (a prefix, or within two edits)
      */
     static String unknownCommandMessage(String name, java.util.Collection<String> commands) {
-        String close = commands.stream().filter(c -> c.startsWith(name) || editDistance(name, c) <= 2)
-                .min(java.util.Comparator.comparingInt(c -> editDistance(name, c))).orElse(null);
+        String close = commands.stream().filter(c -> c.startsWith(name) || EditDistance.between(name, c) <= 2)
+                .min(java.util.Comparator.comparingInt(c -> EditDistance.between(name, c))).orElse(null);
         return "Unknown command '" + name + "'" + (close != null ? " (did you mean '" + close + "'?)" : "")
                 + "; the commands are " + String.join(", ", commands);
-    }
-
-    /** The Levenshtein distance of two short strings. */
-    private static int editDistance(String a, String b) {
-        int[] prev = new int[b.length() + 1];
-        int[] cur = new int[b.length() + 1];
-        for (int j = 0; j <= b.length(); j++) {
-            prev[j] = j;
-        }
-        for (int i = 1; i <= a.length(); i++) {
-            cur[0] = i;
-            for (int j = 1; j <= b.length(); j++) {
-                int sub = prev[j - 1] + (a.charAt(i - 1) == b.charAt(j - 1) ? 0 : 1);
-                cur[j] = Math.min(sub, Math.min(prev[j], cur[j - 1]) + 1);
-            }
-            int[] t = prev;
-            prev = cur;
-            cur = t;
-        }
-        return prev[b.length()];
     }
 
     private static String subcommandName(CommandLine cl) {

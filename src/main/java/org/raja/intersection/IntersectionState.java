@@ -255,53 +255,23 @@ public final class IntersectionState {
      * @param bound the exclusive bound it was asked with
      */
     public void memoPush(int mark, int member, double t, double bound) {
-        memoPush(mark, member, t, bound, null);
-    }
-
-    /**
-     * Records a member's answer as {@link #memoPush(int, int, double, double)} does, with a
-     * copy of its nearest hit for {@link #memoHit}.
-     *
-     * @param mark the value of {@link #memoMark} the caller's lookups will use
-     * @param member the member
-     * @param hit its nearest hit before {@code bound} (copied), or null when it has none
-     * @param bound the exclusive bound it was asked with
-     */
-    public void memoPush(int mark, int member, Hit hit, double bound) {
-        memoPush(mark, member, hit == null ? Double.POSITIVE_INFINITY : hit.getT(), bound, hit);
-    }
-
-    private void memoPush(int mark, int member, double t, double bound, Hit hit) {
-        if (memoTop - mark >= MEMO_LIMIT) {
+        if (!memoRoom(mark)) {
             return;
-        }
-        if (memoTop == memoMember.length) {
-            memoMember = Arrays.copyOf(memoMember, 2 * memoTop);
-            memoT = Arrays.copyOf(memoT, 2 * memoTop);
-            memoBound = Arrays.copyOf(memoBound, 2 * memoTop);
-            memoHit = Arrays.copyOf(memoHit, 2 * memoTop);
         }
         memoMember[memoTop] = member;
         memoT[memoTop] = t;
         memoBound[memoTop] = bound;
-        if (hit != null) {
-            Hit h = memoHit[memoTop];
-            if (h == null) {
-                h = new Hit();
-                memoHit[memoTop] = h;
-            }
-            h.copyFrom(hit);
-            memoT[memoTop] = hit.getT();
-        } else if (memoHit[memoTop] != null) {
+        if (memoHit[memoTop] != null) {
             memoHit[memoTop].setT(Double.NaN); // no record: see memoHit
         }
         memoTop++;
     }
 
     /**
-     * Records a member's nearest hit as {@link #memoPush(int, int, Hit, double)} does, taking
-     * the record at {@code stackIndex} of the hit stack itself instead of a copy: a spare
-     * record takes its place there (its contents undefined, to be overwritten).
+     * Records a member's nearest hit as {@link #memoPush(int, int, double, double)} does, with
+     * the record itself for {@link #memoHit}: the memo takes the record at {@code stackIndex}
+     * of the hit stack, and a spare record takes its place there (its contents undefined, to
+     * be overwritten), so that nothing is copied.
      *
      * @param mark the value of {@link #memoMark} the caller's lookups will use
      * @param member the member
@@ -309,14 +279,8 @@ public final class IntersectionState {
      * @param bound the exclusive bound it was asked with
      */
     public void memoPushTaking(int mark, int member, int stackIndex, double bound) {
-        if (memoTop - mark >= MEMO_LIMIT) {
+        if (!memoRoom(mark)) {
             return;
-        }
-        if (memoTop == memoMember.length) {
-            memoMember = Arrays.copyOf(memoMember, 2 * memoTop);
-            memoT = Arrays.copyOf(memoT, 2 * memoTop);
-            memoBound = Arrays.copyOf(memoBound, 2 * memoTop);
-            memoHit = Arrays.copyOf(memoHit, 2 * memoTop);
         }
         Hit h = hits[stackIndex];
         Hit spare = memoHit[memoTop];
@@ -326,6 +290,20 @@ public final class IntersectionState {
         memoT[memoTop] = h.getT();
         memoBound[memoTop] = bound;
         memoTop++;
+    }
+
+    /** Whether the memo above {@code mark} has room for one more entry, grown if need be. */
+    private boolean memoRoom(int mark) {
+        if (memoTop - mark >= MEMO_LIMIT) {
+            return false;
+        }
+        if (memoTop == memoMember.length) {
+            memoMember = Arrays.copyOf(memoMember, 2 * memoTop);
+            memoT = Arrays.copyOf(memoT, 2 * memoTop);
+            memoBound = Arrays.copyOf(memoBound, 2 * memoTop);
+            memoHit = Arrays.copyOf(memoHit, 2 * memoTop);
+        }
+        return true;
     }
 
     private int memoIndex(int mark, int member) {

@@ -28,6 +28,7 @@ import org.raja.solid.BasicSolid;
 import org.raja.solid.DirectedGraph;
 import org.raja.solid.Solid;
 import org.raja.solid.Transparency;
+import org.raja.texturedform.BasicForms;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.texturedform.Complement;
 import org.raja.texturedform.CompositeForm;
@@ -679,7 +680,8 @@ public final class SceneAnalysis {
         List<Integer> owner = new ArrayList<>();
         for (int i = 0; i < members.size() && forms.size() <= MAX_CONTACT_FORMS; i++) {
             if (members.get(i) instanceof BasicSolid) {
-                for (BasicForm f : formsOf(((BasicSolid) members.get(i)).getTexturedForm())) {
+                List<BasicForm> own = BasicForms.of(((BasicSolid) members.get(i)).getTexturedForm());
+                for (BasicForm f : own == null ? List.<BasicForm>of() : own) {
                     forms.add(f);
                     owner.add(i);
                 }
@@ -709,29 +711,6 @@ public final class SceneAnalysis {
                 }
             }
         }
-    }
-
-    /** The distinct basic forms of a textured form, each shared part walked once. */
-    private static List<BasicForm> formsOf(TexturedForm root) {
-        List<BasicForm> out = new ArrayList<>();
-        Set<Object> seen = Collections.newSetFromMap(new IdentityHashMap<>());
-        Deque<TexturedForm> todo = new ArrayDeque<>();
-        todo.push(root);
-        while (!todo.isEmpty()) {
-            TexturedForm f = todo.pop();
-            if (!seen.add(f)) {
-                continue;
-            }
-            if (f instanceof CompositeForm) {
-                ((CompositeForm) f).getTexturedForms().forEach(todo::push);
-            } else if (f instanceof Complement) {
-                todo.push(((Complement) f).getTexturedForm());
-            } else if (f instanceof BasicTexturedForm && ((BasicTexturedForm) f).getForm() instanceof BasicForm
-                    && seen.add(((BasicTexturedForm) f).getForm())) {
-                out.add((BasicForm) ((BasicTexturedForm) f).getForm());
-            }
-        }
-        return out;
     }
 
     /** @return the pairs of solids that touch along a surface, in the order found */

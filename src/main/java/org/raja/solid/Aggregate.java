@@ -32,6 +32,7 @@ public final class Aggregate implements Solid {
     private final MemberIndex index;
     // The forms that a member may share with another (touchingForms); null: any may.
     private final java.util.Set<BasicForm> touching;
+    private final boolean[] transmits;
     private final long leaves;
     private final int depth;
 
@@ -80,6 +81,7 @@ public final class Aggregate implements Solid {
         this.depth = ShapeDepth.above(deepest, "Aggregate");
         this.index = new MemberIndex(bounds);
         this.touching = touchingForms(this.solids);
+        this.transmits = transmitting(this.solids, touching);
     }
 
     /** The most forms {@link #touchingForms} compares; beyond, every form may touch. */
@@ -89,7 +91,7 @@ public final class Aggregate implements Solid {
      * The forms of basic-solid members that may be shared with another member: the
      * {@link BasicForm#surfaceHash} of one is that of a form of another member (a hash may
      * collide: such a form is only asked, at the faces the ray leaves, whether it touches
-     * there). Each member's graph is walked once per object.
+     * there).
      *
      * @return those forms (by identity), none when no two members may touch, or null when any
      *         form may (too many forms, or a textured form of the user's whose forms are not known)
@@ -103,33 +105,17 @@ public final class Aggregate implements Solid {
             if (!(solids[i] instanceof BasicSolid)) {
                 continue;
             }
-            java.util.Set<Object> seen = java.util.Collections.newSetFromMap(new IdentityHashMap<>());
-            java.util.ArrayDeque<TexturedForm> todo = new java.util.ArrayDeque<>();
-            todo.push(((BasicSolid) solids[i]).getTexturedForm());
-            while (!todo.isEmpty()) {
-                TexturedForm f = todo.pop();
-                if (!seen.add(f)) {
-                    continue;
+            List<BasicForm> forms = org.raja.texturedform.BasicForms.of(((BasicSolid) solids[i]).getTexturedForm());
+            if (forms == null || (count += forms.size()) > MAX_TOUCH_FORMS) {
+                return null; // a textured form of the user's (its forms are not known), or too many
+            }
+            for (BasicForm b : forms) {
+                int h = b.surfaceHash();
+                Integer o = owner.putIfAbsent(h, i);
+                if (o != null && o != i) {
+                    shared.add(h);
                 }
-                if (f instanceof org.raja.texturedform.CompositeForm) {
-                    ((org.raja.texturedform.CompositeForm) f).getTexturedForms().forEach(todo::push);
-                } else if (f instanceof org.raja.texturedform.Complement) {
-                    todo.push(((org.raja.texturedform.Complement) f).getTexturedForm());
-                } else if (f instanceof org.raja.texturedform.BasicTexturedForm
-                        && ((org.raja.texturedform.BasicTexturedForm) f).getForm() instanceof BasicForm) {
-                    if (++count > MAX_TOUCH_FORMS) {
-                        return null;
-                    }
-                    BasicForm b = (BasicForm) ((org.raja.texturedform.BasicTexturedForm) f).getForm();
-                    int h = b.surfaceHash();
-                    Integer o = owner.putIfAbsent(h, i);
-                    if (o != null && o != i) {
-                        shared.add(h);
-                    }
-                    byHash.computeIfAbsent(h, k -> new java.util.ArrayList<>(1)).add(b);
-                } else if (!(f instanceof org.raja.texturedform.BasicTexturedForm)) {
-                    return null; // a textured form of the user's: its forms are not known
-                }
+                byHash.computeIfAbsent(h, k -> new java.util.ArrayList<>(1)).add(b);
             }
         }
         java.util.Set<BasicForm> out = java.util.Collections.newSetFromMap(new IdentityHashMap<>());
@@ -265,7 +251,7 @@ public final class Aggregate implements Solid {
                     if (found) {
                         state.memoPushTaking(memo, m, tmpIndex, bound);
                     } else {
-                        state.memoPush(memo, m, (Hit) null, bound);
+                        state.memoPush(memo, m, Double.POSITIVE_INFINITY, bound);
                     }
                 }
             }
@@ -588,8 +574,7 @@ public final class Aggregate implements Solid {
                 out.setOuter(solids[mainOf(s, hx, hy, hz, on, main, false, false)]);
             } else {
                 out.setOuter(null);
-                if (h.getForm() != null && !(touching != null && (touching.isEmpty()
-                        || !touching.contains(h.getForm())))) {
+                if (h.getForm() != null && (touching == null || touching.contains(h.getForm()))) {
                     touchingEntered(hx, hy, hz, d, h.getForm(), main, out, state);
                 }
             }
@@ -597,8 +582,6 @@ public final class Aggregate implements Solid {
         return true;
     }
 
-    // Per member: 0 not asked yet, 1 opaque, 2 may transmit light (Transparency.mayTransmit).
-    private volatile byte[] transmits;
 
     /**
      * A face two touching solids share, left by the ray from the main member: when a member
@@ -615,7 +598,7 @@ public final class Aggregate implements Solid {
             Hit tmp = state.hit(hb);
             for (int p = index.firstAt(x, y, z, true); p >= 0; p = index.nextAt(p, x, y, z, true)) {
                 int m = index.memberAt(p);
-                if (m == main || !(solids[m] instanceof BasicSolid) || !mayTransmit(m)) {
+                if (m == main || !transmits[m]) {
                     continue;
                 }
                 TexturedForm shape = ((BasicSolid) solids[m]).getTexturedForm();
@@ -631,16 +614,19 @@ public final class Aggregate implements Solid {
         }
     }
 
-    private boolean mayTransmit(int m) {
-        byte[] t = transmits;
-        if (t == null) {
-            t = new byte[solids.length];
-            transmits = t;
+    /**
+     * Per member, whether it is a basic solid that may let light through
+     * ({@link Transparency#mayTransmit}); null when no two members may touch.
+     */
+    private static boolean[] transmitting(Solid[] solids, java.util.Set<BasicForm> touching) {
+        if (touching != null && touching.isEmpty()) {
+            return null;
         }
-        if (t[m] == 0) {
-            t[m] = Transparency.mayTransmit(((BasicSolid) solids[m]).getTexturedForm()) ? (byte) 2 : (byte) 1;
+        boolean[] t = new boolean[solids.length];
+        for (int i = 0; i < solids.length; i++) {
+            t[i] = solids[i] instanceof BasicSolid && Transparency.mayTransmit(((BasicSolid) solids[i]).getTexturedForm());
         }
-        return t[m] == 2;
+        return t;
     }
 
     /**
@@ -676,7 +662,7 @@ public final class Aggregate implements Solid {
                         if (found) {
                             state.memoPushTaking(memo, m, hb, tMax);
                         } else {
-                            state.memoPush(memo, m, (Hit) null, tMax);
+                            state.memoPush(memo, m, Double.POSITIVE_INFINITY, tMax);
                         }
                     }
                 }

@@ -26,11 +26,11 @@ public abstract class CompositeForm implements TexturedForm {
     private final long leaves;
     private final int depth;
     private Bounds bounds;
-    // The members' boxes, 6 numbers each, and the indices of the members whose box is not
-    // all of space: a ray that misses such a box meets none of that member's boundary, so
-    // its leaves are not intersected (POV-Ray's bounded CSG children).
+    // The members' boxes, 6 numbers each, and whether each is not all of space: a ray that
+    // misses such a box meets none of that member's boundary, so its leaves are not
+    // intersected (POV-Ray's bounded CSG children).
     private final double[] boxes;
-    private final int[] boxed;
+    private final boolean[] bounded;
     // When a member object occurs more than once: the index of its first occurrence, and
     // for a first occurrence whether others follow (both null when every member is distinct).
     private final int[] first;
@@ -68,16 +68,12 @@ public abstract class CompositeForm implements TexturedForm {
         this.leaves = l;
         this.depth = ShapeDepth.above(deepest, getClass().getSimpleName());
         this.boxes = new double[6 * this.members.length];
-        int[] b = new int[this.members.length];
-        int nb = 0;
+        this.bounded = new boolean[this.members.length];
         for (int i = 0; i < this.members.length; i++) {
             Bounds mb = this.members[i].bounds();
             putBox(boxes, 6 * i, mb);
-            if (!isAllSpace(mb)) {
-                b[nb++] = i;
-            }
+            bounded[i] = !isAllSpace(mb);
         }
-        this.boxed = java.util.Arrays.copyOf(b, nb);
         java.util.IdentityHashMap<TexturedForm, Integer> seen = new java.util.IdentityHashMap<>(this.members.length);
         int[] firstOf = new int[this.members.length];
         boolean repeats = false;
@@ -200,15 +196,6 @@ public abstract class CompositeForm implements TexturedForm {
     /** @return the bounds of the set operation of the members' bounds */
     protected abstract Bounds computeBounds();
 
-    /** Whether member {@code i}'s box is not all of space. */
-    private boolean isBoxed(int i) {
-        double[] b = boxes;
-        int o = 6 * i;
-        return b[o] != Double.NEGATIVE_INFINITY || b[o + 1] != Double.NEGATIVE_INFINITY
-                || b[o + 2] != Double.NEGATIVE_INFINITY || b[o + 3] != Double.POSITIVE_INFINITY
-                || b[o + 4] != Double.POSITIVE_INFINITY || b[o + 5] != Double.POSITIVE_INFINITY;
-    }
-
     /** @return the members, in order */
     public final List<TexturedForm> getTexturedForms() {
         return List.of(members);
@@ -322,7 +309,7 @@ public abstract class CompositeForm implements TexturedForm {
         double iy = 1 / d.getY();
         double iz = 1 / d.getZ();
         if (index == null) {
-            if (eachBoxBoundsAll() || boxed.length == 0) {
+            if (eachBoxBoundsAll()) {
                 // The boundary of an intersection lies inside its box: a ray that misses it
                 // meets none of it, and none of its leaves' crossings is needed.
                 if (meetsOwnBox(o.getX(), o.getY(), o.getZ(), ix, iy, iz, tMax)) {
@@ -338,7 +325,7 @@ public abstract class CompositeForm implements TexturedForm {
                 // A union: a member whose box the ray misses has no boundary along it.
                 for (int i = 0; i < members.length; i++) {
                     if ((first != null && first[i] != i)
-                            || (isBoxed(i) && !Bvh.meetsBox(boxes, 6 * i, o.getX(), o.getY(), o.getZ(), ix, iy, iz,
+                            || (bounded[i] && !Bvh.meetsBox(boxes, 6 * i, o.getX(), o.getY(), o.getZ(), ix, iy, iz,
                                     tMax))) {
                         continue;
                     }

@@ -53,15 +53,16 @@ class IntersectionStateTest {
     }
 
     @Test
-    void theMemoKeepsACopyOfAHitAndNoneForAMissOrAnEntryWithoutOne() {
+    void theMemoKeepsAHitsRecordAndNoneForAMissOrAnEntryWithoutOne() {
         IntersectionState s = new IntersectionState();
+        int hb = s.pushHits(1);
         int mark = s.memoMark();
-        Hit h = new Hit();
+        Hit h = s.hit(hb);
         h.setT(2.5);
         h.setMember(9);
-        s.memoPush(mark, 3, h, 10);
-        h.setT(7); // the memo holds a copy
-        s.memoPush(mark, 4, (Hit) null, 10);
+        s.memoPushTaking(mark, 3, hb, 10);
+        s.hit(hb).setT(7); // the stack's record now is a spare: the memo keeps its own
+        s.memoPush(mark, 4, Double.POSITIVE_INFINITY, 10); // a miss
         s.memoPush(mark, 5, 1.5, 10); // a distance, no record
         assertEquals(2.5, s.memoHit(mark, 3).getT());
         assertEquals(9, s.memoHit(mark, 3).getMember());
@@ -71,8 +72,10 @@ class IntersectionStateTest {
         assertEquals(null, s.memoHit(mark, 5), "an entry pushed without a record has none");
         assertEquals(null, s.memoHit(mark, 6), "a member never asked has none");
         s.releaseMemo(mark);
-        s.memoPush(mark, 7, 1.5, 10); // reuses the slot that held member 3's copy
+        s.memoPush(mark, 7, 1.5, 10); // reuses the slot that held member 3's record
         assertEquals(null, s.memoHit(mark, 7), "a reused slot's old record is not returned");
+        s.releaseMemo(mark);
+        s.releaseHits(hb);
     }
 
     @Test
