@@ -19,7 +19,8 @@ import org.raja.scene.Scene;
  * times to let the JIT settle, then {@code runs} times, and the median wall time and the
  * median process CPU time per run are printed with the ray count, so that a change to the
  * tracer can be judged on a loaded machine by its CPU time. Also prints a checksum of the
- * raster, so that two builds can be seen to make the same pixels.
+ * raster, so that two builds can be seen to make the same pixels, and the median bytes
+ * allocated per ray (all threads, {@code ThreadMXBean.getTotalThreadAllocatedBytes}).
  *
  * <p>Usage: {@code WarmRays WxH DEPTH SAMPLER LEVEL THREADS WARM RUNS SCENE...}, e.g.
  * {@code WarmRays 256x192 8 adaptive 4 1 3 5 scenes/nested-glass.raj}.
@@ -43,6 +44,8 @@ public final class WarmRays {
         int runs = Integer.parseInt(args[6]);
         com.sun.management.OperatingSystemMXBean os =
                 (com.sun.management.OperatingSystemMXBean) ManagementFactory.getOperatingSystemMXBean();
+        com.sun.management.ThreadMXBean threadBean =
+                (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
         for (int a = 7; a < args.length; a++) {
             Path file = Paths.get(args[a]);
             Scene scene = SceneReader.standard().read(file);
@@ -52,19 +55,23 @@ public final class WarmRays {
             List<Double> cpu = new ArrayList<>();
             long rays = 0;
             long sum = 0;
+            List<Double> bytes = new ArrayList<>();
             for (int i = 0; i < warm + runs; i++) {
                 RenderStatistics st = new RenderStatistics();
+                long a0 = threadBean.getTotalThreadAllocatedBytes();
                 long c0 = os.getProcessCpuTime();
                 long t0 = System.nanoTime();
                 FloatRaster raster = r.renderRaster(scene, st, p -> { });
                 long t1 = System.nanoTime();
                 long c1 = os.getProcessCpuTime();
+                long a1 = threadBean.getTotalThreadAllocatedBytes();
                 if (Boolean.getBoolean("raja.bench.each")) {
                     System.out.printf("  run %d: wall %.3f s cpu %.3f s%n", i, (t1 - t0) / 1e9, (c1 - c0) / 1e9);
                 }
                 if (i >= warm) {
                     wall.add((t1 - t0) / 1e9);
                     cpu.add((c1 - c0) / 1e9);
+                    bytes.add((double) (a1 - a0) / Math.max(1, st.getTotal()));
                 }
                 rays = st.getTotal();
                 long s = 0;
@@ -77,8 +84,10 @@ public final class WarmRays {
             Collections.sort(cpu);
             double mw = wall.get(wall.size() / 2);
             double mc = cpu.get(cpu.size() / 2);
-            System.out.printf("%-28s wall %.3f s  cpu %.3f s  rays %,d  %.2f M rays/cpu-s  checksum %016x%n",
-                    file.getFileName(), mw, mc, rays, rays / mc / 1e6, sum);
+            Collections.sort(bytes);
+            double mb = bytes.get(bytes.size() / 2);
+            System.out.printf("%-28s wall %.3f s  cpu %.3f s  rays %,d  %.2f M rays/cpu-s  %.0f B/ray  checksum %016x%n",
+                    file.getFileName(), mw, mc, rays, rays / mc / 1e6, mb, sum);
         }
     }
 }
