@@ -12,6 +12,7 @@ import org.raja.io.TorusSolverOverride;
 import org.raja.math.QuarticSolver;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.RenderListener;
+import org.raja.renderer.CostGuard;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.RenderStatistics;
 import org.raja.renderer.Renderer;
@@ -19,7 +20,6 @@ import org.raja.renderer.Sampler;
 import org.raja.renderer.SamplerSettingException;
 import org.raja.renderer.Samplers;
 import org.raja.scene.Scene;
-import org.raja.tradeoff.ExactModeGuard;
 import org.raja.tradeoff.TradeoffStudy;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -125,10 +125,10 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = {"-e", "--exact"}, description = "exact mode: no cut level (accuracy 0)")
     private boolean exact;
 
-    @Option(names = "--exact-budget", paramLabel = "SECONDS", defaultValue = "" + ExactModeGuard.DEFAULT_BUDGET,
-            description = "exact mode (-e or --accuracy 0): probes estimate the render's time, and a render estimated "
-                    + "over these seconds is refused, with the estimate and the deepest -d that fits; 0 renders "
-                    + "anyway (default: ${DEFAULT-VALUE})")
+    @Option(names = {"--budget", "--exact-budget"}, paramLabel = "SECONDS", defaultValue = "" + CostGuard.DEFAULT_BUDGET,
+            description = "probes estimate the render's time before it starts (whatever makes it long: depth, "
+                    + "accuracy, textures, sampler level, size), and a render estimated over these seconds is refused, "
+                    + "with the estimate and the settings that fit; 0 renders anyway (default: ${DEFAULT-VALUE})")
     private double exactBudget;
 
     @Option(names = "--accuracy", paramLabel = "X", defaultValue = "1",
@@ -307,7 +307,7 @@ final class RenderCommand implements Callable<Integer> {
         int[] size = parseResolution(resolution);
         RenderOptions options = withWindow(options(size));
         if (!(exactBudget >= 0) || Double.isInfinite(exactBudget)) {
-            throw new UsageException("invalid value for --exact-budget: must be a finite number of seconds, at least 0 "
+            throw new UsageException("invalid value for --budget: must be a finite number of seconds, at least 0 "
                     + "(0: no limit), was " + TradeoffStudy.plain(exactBudget));
         }
         String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
@@ -320,7 +320,7 @@ final class RenderCommand implements Callable<Integer> {
         Scene s = readScene();
         long t1 = System.nanoTime();
         renderStats.setParseNanos(t1 - t0);
-        checkExactCost(s, options);
+        checkCost(s, options);
         java.util.Map<String, String> text = tile != null || region != null
                 ? TileFingerprint.of(scene, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
         // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (OutputFile)
@@ -352,21 +352,34 @@ final class RenderCommand implements Callable<Integer> {
     }
 
     /**
-     * Exact mode (accuracy 0) with a deep ray tree can take days: its cost is estimated by
-     * {@link ExactModeGuard}, and a render estimated over --exact-budget is refused (exit 2)
-     * with the estimate and the ways on; one estimated at 10 s or more is announced.
+     * The cost guard: the render is estimated by {@link CostGuard}'s probes, and one
+     * estimated over --budget is refused (exit 2) with the estimate and the options that
+     * fit; one estimated at 10 s or more is announced.
      */
-    private void checkExactCost(Scene s, RenderOptions options) {
-        if (options.getAccuracy() != 0 || exactBudget == 0) {
+    private void checkCost(Scene s, RenderOptions options) {
+        if (exactBudget == 0) {
             return;
         }
-        ExactModeGuard.Estimate e = ExactModeGuard.estimate(s, options, exactBudget);
+        CostGuard.Estimate e = CostGuard.estimate(s, options, exactBudget);
         if (!e.fits()) {
-            throw new UsageException(e.describe() + ", over --exact-budget " + TradeoffStudy.plain(exactBudget) + " s. "
-                    + (e.getFittingDepth() > 0 ? "Lower the depth (-d " + e.getFittingDepth() + " fits the budget), "
-                            + "leave" : "Leave")
-                    + " exact mode (without -e, rays that weigh less than 1/255 of the light are not traced), "
-                    + "or give --exact-budget 0 to render anyway");
+            java.util.List<String> ways = new java.util.ArrayList<>();
+            if (e.getFittingDepth() > 0) {
+                ways.add("-d " + e.getFittingDepth() + " fits the budget");
+            }
+            if (e.getFittingAccuracy() > 0) {
+                ways.add((options.getAccuracy() == 0 ? "without -e, " : "") + "--accuracy "
+                        + TradeoffStudy.plain(e.getFittingAccuracy()) + " fits the budget (rays that weigh less than "
+                        + TradeoffStudy.plain(e.getFittingAccuracy()) + "/255 of the light are not traced)");
+            }
+            if (e.getSamplesPerPixel() > 1) {
+                ways.add("a lower -a level (up to " + CostGuard.count(e.getSamplesPerPixel()) + " rays per pixel now)");
+            }
+            if (e.getOverBudget() < 1e6) {
+                ways.add("a smaller -r (about " + CostGuard.count(Math.ceil(e.getOverBudget())) + " times fewer pixels)");
+            }
+            ways.add("--budget 0 renders anyway");
+            throw new UsageException(e.describe() + ", over --budget " + TradeoffStudy.plain(exactBudget) + " s. "
+                    + "Ways on: " + String.join("; ", ways));
         }
         if (!quiet && e.getSeconds() >= 10) {
             System.err.println("raja: " + e.describe());

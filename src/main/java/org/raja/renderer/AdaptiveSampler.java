@@ -191,4 +191,10 @@ public final class AdaptiveSampler implements Sampler {
     public String toString() {
         return "adaptive " + maxLevel + " threshold " + threshold;
     }
+
+    /** @return {@code maxLevel * maxLevel}, the samples of a pixel at most */
+    @Override
+    public double maxSamplesPerPixel() {
+        return (double) maxLevel * maxLevel;
+    }
 }

@@ -143,6 +143,7 @@ public final class AdvancedRayTracer {
     }
 
     private void trace(Ray ray, int depth, double wr, double wg, double wb, TraceContext ctx, double[] acc) {
+        ctx.spendRay();
         Hit hit = ctx.hit(depth);
         if (!solid.nearestHit(ray, Double.POSITIVE_INFINITY, ctx.getState(), hit)) {
             acc[0] += background.getRed() * wr;
@@ -179,6 +180,7 @@ public final class AdvancedRayTracer {
                 continue;
             }
             ctx.getStatistics().countShadow();
+            ctx.spendRay();
             if (solid.anyHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
                 continue;
             }

@@ -50,4 +50,10 @@ public final class GridSampler implements Sampler {
     public String toString() {
         return "grid " + level + "x" + level;
     }
+
+    /** @return {@code level * level}, the samples of a pixel at most */
+    @Override
+    public double maxSamplesPerPixel() {
+        return (double) level * level;
+    }
 }

@@ -20,6 +20,7 @@ public final class RenderOptions {
     private final Sampler sampler;
     private final int threads;
     private final Region region;
+    private final double budget;
 
     private RenderOptions(Builder b) {
         if (b.width < 1 || b.height < 1) {
@@ -49,6 +50,10 @@ public final class RenderOptions {
                     + b.width + "x" + b.height + " image");
         }
         this.region = b.region;
+        if (!(b.budget >= 0)) {
+            throw new IllegalArgumentException("budget must be non-negative, was " + b.budget);
+        }
+        this.budget = b.budget;
     }
 
     /**
@@ -84,7 +89,7 @@ public final class RenderOptions {
     /** @return a builder starting from these settings */
     public Builder toBuilder() {
         return new Builder().size(width, height).depth(depth).accuracy(accuracy).sampler(sampler).threads(threads)
-                .region(region);
+                .region(region).budget(budget);
     }
 
     /** @return the image width */
@@ -125,6 +130,14 @@ public final class RenderOptions {
         return java.util.Optional.ofNullable(region);
     }
 
+    /**
+     * @return the time budget in seconds that the {@link CostGuard} checks a render's
+     *     estimate against before it starts; 0 (the default) checks nothing
+     */
+    public double getBudget() {
+        return budget;
+    }
+
     /** @return the window that is rendered: the region, or the full image */
     public Region getWindow() {
         return region != null ? region : new Region(0, 0, width, height);
@@ -138,6 +151,7 @@ public final class RenderOptions {
         private double accuracy = 1;
         private Sampler sampler = BasicSampler.INSTANCE;
         private int threads = Runtime.getRuntime().availableProcessors();
+        private double budget;
         private Region region;
 
         private Builder() {
@@ -214,6 +228,19 @@ public final class RenderOptions {
          */
         public Builder region(int x, int y, int w, int h) {
             return region(new Region(x, y, w, h));
+        }
+
+        /**
+         * Opts in to the {@link CostGuard}: before it starts, a render is estimated by probes
+         * and refused with a {@link CostGuard.OverBudgetException} (the estimate and the
+         * settings that would fit) when its estimated time is over the budget.
+         *
+         * @param seconds the budget, or 0 (the default) for no check; may be infinite
+         * @return this builder
+         */
+        public Builder budget(double seconds) {
+            this.budget = seconds;
+            return this;
         }
 
         /**

@@ -268,6 +268,7 @@ public final class Renderer {
 
     private void renderCore(Scene scene, PixelSink sink, TileSink tiles, RenderListener listener, AtomicBoolean cancel,
             RenderStatistics rs) {
+        CostGuard.check(scene, options); // only with a budget (RenderOptions.Builder.budget)
         long t0 = System.nanoTime();
         int fw = options.getWidth();
         int fh = options.getHeight();

@@ -51,4 +51,10 @@ public final class SobolSampler implements Sampler {
     public String toString() {
         return "sobol " + level + "x" + level;
     }
+
+    /** @return {@code level * level}, the samples of a pixel at most */
+    @Override
+    public double maxSamplesPerPixel() {
+        return (double) level * level;
+    }
 }

@@ -13,6 +13,7 @@ public final class TraceContext {
     private Hit[] hits = new Hit[0];
     private final Hit shadowHit = new Hit();
     private long covered;
+    private long raysLeft = Long.MAX_VALUE;
 
     /** Creates fresh per-thread state. */
     public TraceContext() {
@@ -39,6 +40,31 @@ public final class TraceContext {
 
     void countPrimaryHit() {
         covered++;
+    }
+
+    /**
+     * Stops the tracing of this context after {@code rays} more rays, with a
+     * {@link RayLimitException} (the cost guard's probes).
+     */
+    void limitRays(long rays) {
+        raysLeft = rays;
+    }
+
+    /** Counts a ray against the limit. */
+    void spendRay() {
+        if (--raysLeft < 0) {
+            throw RayLimitException.INSTANCE;
+        }
+    }
+
+    /** A probe's ray limit reached: thrown through the tracer, without a stack trace. */
+    static final class RayLimitException extends RuntimeException {
+        private static final long serialVersionUID = 1L;
+        static final RayLimitException INSTANCE = new RayLimitException();
+
+        private RayLimitException() {
+            super("ray limit reached", null, false, false);
+        }
     }
 
     Hit hit(int depth) {

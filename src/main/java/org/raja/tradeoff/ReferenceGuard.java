@@ -112,7 +112,7 @@ final class ReferenceGuard {
         this.threads = threads;
     }
 
-    /** One probe render: its rays, its primary rays and its wall time (also {@link ExactModeGuard}'s). */
+    /** One probe render: its rays, its primary rays and its wall time . */
     static final class Probe {
         final long rays;
         final long primary;
@@ -257,44 +257,5 @@ final class ReferenceGuard {
             }
         }
         return p;
-    }
-
-    /**
-     * @param seconds a duration
-     * @return it in words: "0.5 s", "41 s", "7 min", "3.2 h", "12 days", "3.1e8 years"
-     */
-    static String duration(double seconds) {
-        if (seconds < 10) {
-            return String.format(Locale.ROOT, "%.2g s", seconds);
-        } else if (seconds < 90) {
-            return String.format(Locale.ROOT, "%.0f s", seconds);
-        } else if (seconds < 90 * 60) {
-            return String.format(Locale.ROOT, "%.0f min", seconds / 60);
-        } else if (seconds < 48 * 3600) {
-            return String.format(Locale.ROOT, "%.1f h", seconds / 3600);
-        } else if (seconds < 730 * 86400) {
-            return String.format(Locale.ROOT, "%.0f days", seconds / 86400);
-        }
-        return count(seconds / (365.25 * 86400)) + " years";
-    }
-
-    /**
-     * @param v a positive count
-     * @return it with two significant digits, as "3.0", "51" or "1.3e3"
-     */
-    static String count(double v) {
-        if (!(v < 1e300)) {
-            return "1e300 or more";
-        }
-        if (v < 1000) {
-            return String.format(Locale.ROOT, v < 10 ? "%.1f" : "%.0f", v);
-        }
-        int e = (int) Math.floor(Math.log10(v));
-        double m = v / Math.pow(10, e);
-        if (m >= 9.95) {
-            m /= 10;
-            e++;
-        }
-        return String.format(Locale.ROOT, "%.1fe%d", m, e);
     }
 }

@@ -17,6 +17,7 @@ import java.util.Map;
 import org.raja.image.ImageComparison;
 import org.raja.image.ImageOutput;
 import org.raja.image.OutputFile;
+import org.raja.renderer.CostGuard;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
@@ -393,19 +394,19 @@ public final class TradeoffStudy {
     private String describe(String name, ReferenceGuard.Decision d) {
         String acc = accuracyLabel(referenceAccuracy);
         String probe = String.format(Locale.ROOT, "probe: %s rays per primary ray%s, %s of probes",
-                ReferenceGuard.count(d.requestedRaysPerPrimary),
+                CostGuard.count(d.requestedRaysPerPrimary),
                 d.atLeast ? " at depth " + d.probedDepth + ", deeper probes stopped" : "",
-                ReferenceGuard.duration(d.probeSeconds));
+                CostGuard.duration(d.probeSeconds));
         if (!d.lowered()) {
             return String.format(Locale.ROOT, "%s: reference at depth %d, %s: about %s (%s), %s "
-                    + "--reference-budget %s s%s", name, d.depth, acc, ReferenceGuard.duration(d.seconds), probe,
+                    + "--reference-budget %s s%s", name, d.depth, acc, CostGuard.duration(d.seconds), probe,
                     d.seconds <= referenceBudget ? "within" : "over", plain(referenceBudget),
                     d.seconds <= referenceBudget ? "" : ", and no lower depth is cheaper");
         }
         return String.format(Locale.ROOT, "%s: reference at depth %d, %s would take %s %s (%s); using depth %d "
                 + "(about %s%s). Choose with --reference-depth, --reference-accuracy, --reference-budget.", name,
-                d.requestedDepth, acc, d.atLeast ? "more than" : "about", ReferenceGuard.duration(d.requestedSeconds),
-                probe, d.depth, ReferenceGuard.duration(d.seconds),
+                d.requestedDepth, acc, d.atLeast ? "more than" : "about", CostGuard.duration(d.requestedSeconds),
+                probe, d.depth, CostGuard.duration(d.seconds),
                 d.seconds <= referenceBudget ? ", within --reference-budget " + plain(referenceBudget) + " s"
                         : "; depth 1 is the least");
     }

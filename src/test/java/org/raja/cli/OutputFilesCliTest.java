@@ -495,30 +495,66 @@ class OutputFilesCliTest {
         Path out = dir.resolve("e.png");
         Run r = MainTest.run("render", SCENE.toString(), "-r", "2x2", "-e", "-d", "1000", "-q", "-o", out.toString());
         assertEquals(Main.USAGE, r.code(), r::toString);
-        assertTrue(r.err().startsWith("raja: exact mode at depth 1000 would trace about "), r::toString);
-        assertTrue(r.err().contains("extrapolated by x") && r.err().contains("years"), r::toString);
-        assertTrue(r.err().contains("over --exact-budget 600 s") && r.err().contains("give --exact-budget 0 to render "
-                + "anyway"), r::toString);
-        assertTrue(r.err().matches("(?s).*Lower the depth \\(-d \\d+ fits the budget\\).*"), r::toString);
+        assertTrue(r.err().startsWith("raja: this render would trace about "), r::toString);
+        assertTrue(r.err().contains("extrapolated beyond") && r.err().contains("years"), r::toString);
+        assertTrue(r.err().contains("over --budget 600 s") && r.err().contains("--budget 0 renders anyway"),
+                r::toString);
+        assertTrue(r.err().matches("(?s).*Ways on: -d \\d+ fits the budget; without -e, --accuracy 1 fits the budget.*"),
+                r::toString);
         r.assertNoStackTrace();
         assertFalse(Files.exists(out));
     }
 
     @Test
-    void theExactBudgetDecidesAndZeroLiftsIt() throws IOException {
+    void theBudgetDecidesAndZeroLiftsIt() throws IOException {
         Path out = dir.resolve("e.png");
-        Run tight = MainTest.run("render", SCENE.toString(), "-r", "8x6", "-e", "-q", "--exact-budget", "1e-9", "-o",
+        Run tight = MainTest.run("render", SCENE.toString(), "-r", "8x6", "-e", "-q", "--budget", "1e-9", "-o",
                 out.toString());
         assertEquals(Main.USAGE, tight.code(), tight::toString);
-        assertTrue(tight.err().startsWith("raja: exact mode at depth 8 would trace about "), tight::toString);
-        assertTrue(tight.err().contains("over --exact-budget 0.000000001 s"), tight::toString);
+        assertTrue(tight.err().startsWith("raja: this render would trace about "), tight::toString);
+        assertTrue(tight.err().contains("over --budget 0.000000001 s"), tight::toString);
         assertFalse(Files.exists(out));
-        assertEquals(0, MainTest.run("render", SCENE.toString(), "-r", "8x6", "-e", "-q", "--exact-budget", "0", "-o",
+        assertEquals(0, MainTest.run("render", SCENE.toString(), "-r", "8x6", "-e", "-q", "--budget", "0", "-o",
                 out.toString()).code());
         assertTrue(Files.exists(out));
         assertEquals(0, MainTest.run("render", SCENE.toString(), "-r", "8x6", "-e", "-q", "-o", out.toString()).code(),
                 "a cheap exact render fits the default budget");
-        assertUsage(MainTest.run("render", SCENE.toString(), "-e", "--exact-budget", "-1", "-o", out.toString()),
-                "invalid value for --exact-budget: must be a finite number of seconds, at least 0 (0: no limit), was -1");
+        assertEquals(Main.USAGE, MainTest.run("render", SCENE.toString(), "-r", "8x6", "-e", "-q", "--exact-budget",
+                "1e-9", "-o", out.toString()).code(), "the old name of the option still works");
+        assertUsage(MainTest.run("render", SCENE.toString(), "-e", "--budget", "-1", "-o", out.toString()),
+                "invalid value for --budget: must be a finite number of seconds, at least 0 (0: no limit), was -1");
     }
+
+    @Test
+    void theGuardCoversRendersOutOfExactModeToo() throws IOException {
+        // a shell whose texture reflects and transmits all it receives (krg = ktg = 1): the cut
+        // level never prunes, and the rays grow geometrically with the depth
+        Path shell = dir.resolve("shell.raj");
+        Files.writeString(shell, AMPLIFYING_SHELL);
+        Path out = dir.resolve("s.png");
+        Run r = MainTest.run("render", shell.toString(), "-r", "64x48", "-d", "40", "-q", "-o", out.toString());
+        assertEquals(Main.USAGE, r.code(), r::toString);
+        assertTrue(r.err().startsWith("raja: this render would trace about "), r::toString);
+        assertTrue(r.err().matches("(?s).*Ways on: -d \\d+ fits the budget.*"), r::toString);
+        assertFalse(r.err().contains("--accuracy"), "accuracy is already 1: the advice does not name it. " + r);
+        assertFalse(Files.exists(out));
+        Run tiny = MainTest.run("render", SCENE.toString(), "-r", "2x2", "-d", "1000", "--accuracy", "4.9e-324", "-q",
+                "-o", out.toString());
+        assertEquals(Main.USAGE, tiny.code(), tiny::toString);
+        assertTrue(tiny.err().contains("--accuracy 1 fits the budget"), tiny::toString);
+        assertFalse(tiny.err().contains("without -e"), tiny::toString);
+    }
+
+    /** A glass shell of amplifying texture around a light, the camera inside. */
+    static final String AMPLIFYING_SHELL = "Scene { world = World { solid = Aggregate { solids = [\n"
+            + "  BasicSolid { texturedForm = Intersection { texturedForms = [\n"
+            + "     BasicTexturedForm { form = Sphere { center = Point3D { 0 ; 0 ; 0 } radius = 2 } texture = "
+            + "PlainTexture (@t) { localTexture = LocalTexture { kd = 0.1 krg = 1 ktg = 1 } } },\n"
+            + "     Complement { texturedForm = BasicTexturedForm { form = Sphere { center = Point3D { 0 ; 0 ; 0 } "
+            + "radius = 1 } texture = @t } } ] }\n"
+            + "     volume = IsotropicVolume { 1.5 } } ] }\n"
+            + "  lights = [ PointLightSource { origin = Point3D { 0 ; 0 ; 0.5 } } ] backgroundLight = "
+            + "RGB { 0.3 ; 0.4 ; 0.6 } }\n"
+            + "  camera = HorizontalCamera { origin = Point3D { -0.5 ; 0 ; 0 } direction = Vector3D { 1 ; 0 ; 0 } "
+            + "focal = 2 screenWidth = 1 screenHeight = 0.75 } }\n";
 }
