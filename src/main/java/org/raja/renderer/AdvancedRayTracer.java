@@ -142,7 +142,25 @@ public final class AdvancedRayTracer {
         return r <= cutR && g <= cutG && b <= cutB;
     }
 
-    private void trace(Ray ray, int depth, double wr, double wg, double wb, TraceContext ctx, double[] acc) {
+    /**
+     * The ray tree, depth first, on the context's own stack: each ray popped is shaded and
+     * its refracted and reflected rays pushed, so that the refracted subtree is summed before
+     * the reflected one, in the order a recursion would sum them.
+     */
+    private void trace(Ray primary, int depth, double wr, double wg, double wb, TraceContext ctx, double[] acc) {
+        TraceContext.RayStack stack = ctx.stack(maxDepth);
+        int base = stack.size();
+        stack.push(primary, depth, wr, wg, wb);
+        while (stack.size() > base) {
+            int k = stack.pop();
+            shade(stack.ray(k), stack.depth(k), stack.weight(k, 0), stack.weight(k, 1), stack.weight(k, 2), ctx, acc,
+                    stack);
+        }
+    }
+
+    /** Shades one ray of the tree and pushes its children: reflected first, so refracted pops first. */
+    private void shade(Ray ray, int depth, double wr, double wg, double wb, TraceContext ctx, double[] acc,
+            TraceContext.RayStack stack) {
         ctx.spendRay();
         Hit hit = ctx.hit(depth);
         if (!solid.nearestHit(ray, Double.POSITIVE_INFINITY, ctx.getState(), hit)) {
@@ -204,6 +222,10 @@ public final class AdvancedRayTracer {
         double tr = ktg.getRed();
         double tg = ktg.getGreen();
         double tb = ktg.getBlue();
+        Ray refracted = null;
+        double fr = 0;
+        double fg = 0;
+        double fb = 0;
         if (!belowCut(tr * wr, tg * wg, tb * wb)) {
             double ni = inside ? g.getInRefractiveIndex() : g.getOutRefractiveIndex();
             double nt = inside ? g.getOutRefractiveIndex() : g.getInRefractiveIndex();
@@ -233,7 +255,10 @@ public final class AdvancedRayTracer {
                     Vector3D t = dir.scale(k).add(a, n);
                     if (t.norm() > 0 && t.isFinite()) {
                         ctx.getStatistics().countRefracted();
-                        trace(g.spawnTransmittedRay(t), depth - 1, cr, cg, cb, ctx, acc);
+                        refracted = g.spawnTransmittedRay(t);
+                        fr = cr;
+                        fg = cg;
+                        fb = cb;
                     }
                 }
             }
@@ -243,7 +268,10 @@ public final class AdvancedRayTracer {
         double cb = finite(wb * rb);
         if (!belowCut(cr, cg, cb)) {
             ctx.getStatistics().countReflected();
-            trace(g.spawnRay(m), depth - 1, cr, cg, cb, ctx, acc);
+            stack.push(g.spawnRay(m), depth - 1, cr, cg, cb);
+        }
+        if (refracted != null) {
+            stack.push(refracted, depth - 1, fr, fg, fb);
         }
     }
 

@@ -1,5 +1,6 @@
 package org.raja.renderer;
 
+import org.raja.Ray;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 
@@ -64,6 +65,71 @@ public final class TraceContext {
 
         private RayLimitException() {
             super("ray limit reached", null, false, false);
+        }
+    }
+
+    private RayStack stack;
+
+    /** The stack of rays still to trace, for a tracer of that maximum depth. */
+    RayStack stack(int maxDepth) {
+        RayStack s = stack;
+        if (s == null || s.capacity() < maxDepth + 2) {
+            s = new RayStack(maxDepth + 2);
+            stack = s;
+        }
+        return s;
+    }
+
+    /**
+     * The rays of a ray tree still to trace, with their depths and weights: each ray traced
+     * pushes at most two, so a tree of depth D never holds more than D + 1.
+     */
+    static final class RayStack {
+        private final Ray[] rays;
+        private final int[] depths;
+        private final double[] weights;
+        private int size;
+
+        RayStack(int capacity) {
+            rays = new Ray[capacity];
+            depths = new int[capacity];
+            weights = new double[3 * capacity];
+        }
+
+        int capacity() {
+            return rays.length;
+        }
+
+        int size() {
+            return size;
+        }
+
+        void push(Ray ray, int depth, double wr, double wg, double wb) {
+            int k = size++;
+            rays[k] = ray;
+            depths[k] = depth;
+            weights[3 * k] = wr;
+            weights[3 * k + 1] = wg;
+            weights[3 * k + 2] = wb;
+        }
+
+        /** Pops the top entry; its fields stay readable until the next push. */
+        int pop() {
+            return --size;
+        }
+
+        Ray ray(int k) {
+            Ray r = rays[k];
+            rays[k] = null;
+            return r;
+        }
+
+        int depth(int k) {
+            return depths[k];
+        }
+
+        double weight(int k, int channel) {
+            return weights[3 * k + channel];
         }
     }
 
