@@ -12,12 +12,36 @@
   <name>Raja</name>
   <description>A Java ray-tracing library and renderer, faithful to the 2001 Raja ray tracer.</description>
 
+  <url>https://github.com/raja-raytracer/raja</url>
+  <inceptionYear>2001</inceptionYear>
+
   <licenses>
     <license>
       <name>Apache License, Version 2.0</name>
       <url>https://www.apache.org/licenses/LICENSE-2.0.txt</url>
+      <distribution>repo</distribution>
     </license>
   </licenses>
+
+  <developers>
+    <developer>
+      <id>raja</id>
+      <name>The Raja developers</name>
+      <url>https://github.com/raja-raytracer/raja</url>
+    </developer>
+  </developers>
+
+  <scm>
+    <connection>scm:git:https://github.com/raja-raytracer/raja.git</connection>
+    <developerConnection>scm:git:git@github.com:raja-raytracer/raja.git</developerConnection>
+    <url>https://github.com/raja-raytracer/raja</url>
+    <tag>HEAD</tag>
+  </scm>
+
+  <issueManagement>
+    <system>GitHub Issues</system>
+    <url>https://github.com/raja-raytracer/raja/issues</url>
+  </issueManagement>
 
   <properties>
     <maven.compiler.release>17</maven.compiler.release>
@@ -106,6 +130,8 @@
         <version>3.13.0</version>
         <configuration>
           <release>17</release>
+          <!-- -parameters: IDEs and reflection show the parameters' names, not arg0. -->
+          <parameters>true</parameters>
           <compilerArgs>
             <arg>-Xlint:all</arg>
           </compilerArgs>
@@ -153,16 +179,101 @@
           <archive>
             <manifestEntries>
               <Implementation-Version>${project.version}</Implementation-Version>
+              <!-- The JPMS name of the library jar (an automatic module: every package is
+                   open to readers; docs/embedding.md lists the packages meant for use). -->
+              <Automatic-Module-Name>org.raja</Automatic-Module-Name>
             </manifestEntries>
           </archive>
         </configuration>
-        <!-- The test jar (classifier "tests"): org.raja.form.BasicFormContract, the contract
-             check a project defining its own form runs from its tests (examples/custom-form
-             does). -DskipTests still compiles the tests, so install -DskipTests ships it. -->
         <executions>
+          <!-- The library jar holds the library alone: the command line (org.raja.cli) and the
+               trade-off study behind it (org.raja.tradeoff) go to the executable "cli" jar
+               below. One module, filtered, rather than modules: the packages are already
+               layered and ArchitectureTest keeps the core free of them, so the split is a
+               packaging matter (docs/embedding.md, "Artifacts"). -->
           <execution>
+            <id>default-jar</id>
+            <configuration>
+              <excludes>
+                <exclude>org/raja/cli/**</exclude>
+                <exclude>org/raja/tradeoff/**</exclude>
+              </excludes>
+            </configuration>
+          </execution>
+          <!-- The test kit (classifier "testkit"): org.raja.form.BasicFormContract, the contract
+               check a project defining its own form runs from its tests with one test-scoped
+               dependency (examples/custom-form does). -DskipTests still compiles the tests, so
+               install -DskipTests ships it. -->
+          <execution>
+            <id>testkit</id>
             <goals>
               <goal>test-jar</goal>
+            </goals>
+            <configuration>
+              <classifier>testkit</classifier>
+              <includes>
+                <include>org/raja/form/BasicFormContract.class</include>
+                <include>org/raja/form/BasicFormContract$*.class</include>
+              </includes>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- The sources and Javadoc jars that Maven Central asks for and IDEs show. The Javadoc
+           is checked with doclint (all groups but "missing", which the ArchitectureTest's
+           documentation rule covers for the public types): an error fails the build. -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-source-plugin</artifactId>
+        <version>3.4.0</version>
+        <configuration>
+          <excludes>
+            <exclude>org/raja/cli/**</exclude>
+            <exclude>org/raja/tradeoff/**</exclude>
+          </excludes>
+        </configuration>
+        <executions>
+          <execution>
+            <id>attach-sources</id>
+            <goals>
+              <goal>jar-no-fork</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-javadoc-plugin</artifactId>
+        <version>3.12.0</version>
+        <configuration>
+          <doclint>all,-missing</doclint>
+          <excludePackageNames>org.raja.cli:org.raja.cli.*:org.raja.tradeoff:org.raja.tradeoff.*</excludePackageNames>
+          <failOnWarnings>false</failOnWarnings>
+          <failOnError>true</failOnError>
+          <quiet>true</quiet>
+          <tags>
+            <tag>
+              <name>implSpec</name>
+              <placement>a</placement>
+              <head>Implementation Requirements:</head>
+            </tag>
+            <tag>
+              <name>implNote</name>
+              <placement>a</placement>
+              <head>Implementation Note:</head>
+            </tag>
+            <tag>
+              <name>apiNote</name>
+              <placement>a</placement>
+              <head>API Note:</head>
+            </tag>
+          </tags>
+        </configuration>
+        <executions>
+          <execution>
+            <id>attach-javadocs</id>
+            <goals>
+              <goal>jar</goal>
             </goals>
           </execution>
         </executions>
@@ -209,7 +320,8 @@
           </execution>
         </executions>
       </plugin>
-      <!-- The executable jar's picocli is compiled from picocli's own released sources (the
+      <!-- The executable jar (shaded from the library jar, then completed below with the
+           command line's classes). Its picocli is compiled from picocli's own released sources (the
            sources jar of the same version, same licence) for Java 17, in place of its Java 5
            class files: the JDK's AOT cache and AppCDS skip class files older than version 50
            ("Old class has been linked"), so every process loaded, verified and linked picocli
@@ -266,6 +378,10 @@
                 <unzip src="${cli.jar}" dest="${cli.work}/jar"/>
                 <copy todir="${cli.work}/jar" overwrite="true">
                   <fileset dir="${cli.work}/classes"/>
+                </copy>
+                <!-- the command line and the study, which the library jar leaves out -->
+                <copy todir="${cli.work}/jar" overwrite="true">
+                  <fileset dir="${project.build.outputDirectory}" includes="org/raja/cli/**,org/raja/tradeoff/**"/>
                 </copy>
                 <delete file="${cli.jar}"/>
                 <jar destfile="${cli.jar}" basedir="${cli.work}/jar" manifest="${cli.work}/jar/META-INF/MANIFEST.MF"/>

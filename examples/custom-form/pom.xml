@@ -28,12 +28,12 @@
       <artifactId>raja</artifactId>
       <version>0.5.0-SNAPSHOT</version>
     </dependency>
-    <!-- The library's test jar, for org.raja.form.BasicFormContract. -->
+    <!-- The library's test kit: org.raja.form.BasicFormContract, the contract check of a form. -->
     <dependency>
       <groupId>org.raja</groupId>
       <artifactId>raja</artifactId>
       <version>0.5.0-SNAPSHOT</version>
-      <type>test-jar</type>
+      <classifier>testkit</classifier>
       <scope>test</scope>
     </dependency>
     <dependency>

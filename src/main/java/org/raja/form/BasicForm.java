@@ -233,7 +233,7 @@ public abstract class BasicForm implements Form, Surface, FormSet {
 
     /**
      * The crossings of a ray that starts on a hit point of this very form
-     * ({@code ray.getOriginForm() == this}), with the starting point removed: in ascending
+     * ({@code ray.getOriginSurface() == this}), with the starting point removed: in ascending
      * order, at most {@link #maxRoots()} of them; roots with {@code t <= 0} may be left in,
      * {@link #intersections} keeps only {@code 0 < t < tMax}.
      *
