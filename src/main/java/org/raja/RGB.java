@@ -45,13 +45,28 @@ public final class RGB {
     private final double b;
 
     /**
-     * Creates a colour.
+     * Creates a colour: a quantity of light or a coefficient, never negative. A colour a
+     * scene holds (a light, a texture, the world's colours) must also be at most
+     * {@link #MAX_COMPONENT}, which the scene's constructors check ({@link #requireValid});
+     * sums of light, as the tracer returns them, may exceed it.
      *
      * @param red red component
      * @param green green component
      * @param blue blue component
+     * @throws IllegalArgumentException when a component is NaN or negative
      */
     public RGB(double red, double green, double blue) {
+        if (!(red >= 0) || !(green >= 0) || !(blue >= 0)) {
+            throw new IllegalArgumentException("RGB components must be non-negative numbers, were " + red + " ; "
+                    + green + " ; " + blue);
+        }
+        this.r = red;
+        this.g = green;
+        this.b = blue;
+    }
+
+    /** The result of arithmetic on colours, unchecked (a scaling by a negative factor is the caller's). */
+    private RGB(double red, double green, double blue, boolean unchecked) {
         this.r = red;
         this.g = green;
         this.b = blue;
@@ -105,7 +120,7 @@ public final class RGB {
      * @return the componentwise sum
      */
     public RGB add(RGB c) {
-        return new RGB(r + c.r, g + c.g, b + c.b);
+        return new RGB(r + c.r, g + c.g, b + c.b, true);
     }
 
     /**
@@ -113,7 +128,7 @@ public final class RGB {
      * @return the componentwise product
      */
     public RGB multiply(RGB c) {
-        return new RGB(r * c.r, g * c.g, b * c.b);
+        return new RGB(r * c.r, g * c.g, b * c.b, true);
     }
 
     /**
@@ -121,7 +136,7 @@ public final class RGB {
      * @return every component times {@code t}
      */
     public RGB scale(double t) {
-        return new RGB(r * t, g * t, b * t);
+        return new RGB(r * t, g * t, b * t, true);
     }
 
     /**
@@ -129,7 +144,7 @@ public final class RGB {
      * @return the componentwise maximum
      */
     public RGB max(RGB c) {
-        return new RGB(Math.max(r, c.r), Math.max(g, c.g), Math.max(b, c.b));
+        return new RGB(Math.max(r, c.r), Math.max(g, c.g), Math.max(b, c.b), true);
     }
 
     /** @return true when every component is zero */

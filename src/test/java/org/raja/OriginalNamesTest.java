@@ -80,13 +80,22 @@ class OriginalNamesTest {
     }
 
     @Test
+    void aColourIsNeverNegativeNorNaNAsAFileCannotSayIt() {
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> new RGB(-1, 0, 0));
+        assertEquals("RGB components must be non-negative numbers, were -1.0 ; 0.0 ; 0.0", e.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> new RGB(Double.NaN));
+        assertThrows(IllegalArgumentException.class, () -> RGB.grey(-0.5));
+        assertThrows(IllegalArgumentException.class, () -> new RGB(0, Double.NEGATIVE_INFINITY, 0));
+        assertEquals(0, new RGB(-0.0, 0, 0).getColor().getRed(), "-0 is zero");
+    }
+
+    @Test
     void awtColoursRoundAsTheImageFilesDo() {
         assertEquals(new RGB(1, 0.2, 0), new RGB(new java.awt.Color(255, 51, 0)));
-        java.awt.Color c = new RGB(2, -1, 0.5).getColor();
+        java.awt.Color c = new RGB(2, 0, 0.5).getColor();
         assertEquals(255, c.getRed());
         assertEquals(0, c.getGreen());
         assertEquals(org.raja.image.Quantization.toChannel(0.5), c.getBlue());
-        assertEquals(0, new RGB(Double.NaN, 0, 0).getColor().getRed());
         for (int i = 0; i <= 255; i++) {
             assertEquals(i, new RGB(new java.awt.Color(i, i, i)).getColor().getGreen());
         }

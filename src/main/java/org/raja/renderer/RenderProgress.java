@@ -58,8 +58,17 @@ public final class RenderProgress {
     }
 
     /**
+     * @return the estimated time left, the elapsed time scaled by the pixels left; empty
+     *     (unknown) before any pixel is done
+     */
+    public java.util.Optional<java.time.Duration> getEta() {
+        long eta = getEtaNanos();
+        return eta < 0 ? java.util.Optional.empty() : java.util.Optional.of(java.time.Duration.ofNanos(eta));
+    }
+
+    /**
      * @return the estimated time left in nanoseconds (elapsed time scaled by the pixels
-     *     left), or -1 before anything is done
+     *     left), or -1 before anything is done (see {@link #getEta()}, which says unknown)
      */
     public long getEtaNanos() {
         if (pixelsDone == 0) {
@@ -72,6 +81,6 @@ public final class RenderProgress {
     public String toString() {
         long eta = getEtaNanos();
         return String.format(java.util.Locale.ROOT, "%d/%d tiles, %.1f%%, ETA %s", tilesDone, tilesTotal, 100 * getFraction(),
-                eta < 0 ? "?" : String.format(java.util.Locale.ROOT, "%.1f s", eta / 1e9));
+                eta < 0 ? "unknown" : String.format(java.util.Locale.ROOT, "%.1f s", eta / 1e9));
     }
 }

@@ -371,10 +371,13 @@ public final class Renderer {
                 }
                 warm.addTile(warmed.add(ctx), System.nanoTime() - tileStart, ctx.getStatistics().getTotal() - tileRays,
                         count);
-                long d = done.addAndGet(count);
-                int td = tilesDone.incrementAndGet();
                 heapPeak.accumulateAndGet(memory.getHeapMemoryUsage().getUsed(), Math::max);
-                listener.progress(new RenderProgress(td, tileCount, d, all, System.nanoTime() - t1));
+                // counted and reported under one lock: the listener sees the counts in order
+                synchronized (tilesDone) {
+                    long d = done.addAndGet(count);
+                    int td = tilesDone.incrementAndGet();
+                    listener.progress(new RenderProgress(td, tileCount, d, all, System.nanoTime() - t1));
+                }
             });
         }
         long t2 = System.nanoTime();

@@ -43,9 +43,9 @@ public final class Aggregate implements Solid {
      * @throws IllegalArgumentException when a member appears twice, an edge names a solid
      *         that is not a member, or the graph would be deeper than {@link ShapeDepth#MAX}
      */
-    public Aggregate(List<? extends Solid> solids, DirectedGraph<Solid> priorities, String label) {
+    public Aggregate(List<? extends Solid> solids, DirectedGraph<? extends Solid> priorities, String label) {
         this.solids = solids.toArray(new Solid[0]);
-        this.priorities = priorities;
+        this.priorities = DirectedGraph.widen(priorities);
         this.label = label;
         int n = this.solids.length;
         Map<Solid, Integer> position = new IdentityHashMap<>(n); // sized to the members: no rehashing
@@ -58,7 +58,7 @@ public final class Aggregate implements Solid {
             }
         }
         this.over = new java.util.HashSet<>();
-        for (DirectedGraph.Edge<Solid> e : priorities.getEdges()) {
+        for (DirectedGraph.Edge<Solid> e : this.priorities.getEdges()) {
             Integer a = position.get(e.getMajor());
             Integer b = position.get(e.getMinor());
             if (a == null || b == null) {
@@ -129,7 +129,7 @@ public final class Aggregate implements Solid {
      * @param solids the members
      * @param priorities edges between members
      */
-    public Aggregate(List<? extends Solid> solids, DirectedGraph<Solid> priorities) {
+    public Aggregate(List<? extends Solid> solids, DirectedGraph<? extends Solid> priorities) {
         this(solids, priorities, null);
     }
 

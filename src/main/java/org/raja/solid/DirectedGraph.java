@@ -87,6 +87,20 @@ public final class DirectedGraph<T> {
     }
 
     /**
+     * A graph of subtypes seen as a graph of their supertype, e.g. a graph built from
+     * {@code BasicSolid}s as a {@code DirectedGraph<Solid>}: safe, because a graph is
+     * immutable and only answers questions about the nodes it holds.
+     *
+     * @param <T> the supertype
+     * @param graph a graph
+     * @return the same graph
+     */
+    @SuppressWarnings("unchecked")
+    public static <T> DirectedGraph<T> widen(DirectedGraph<? extends T> graph) {
+        return (DirectedGraph<T>) graph;
+    }
+
+    /**
      * @param <T> the type of the nodes
      * @return the graph without edges
      */

@@ -37,20 +37,23 @@ public final class BasicTexturedForm implements TexturedForm {
      * @param form the form
      * @param textureIn the texture seen from inside
      * @param textureOut the texture seen from outside
+     * @throws NullPointerException when an argument is null, named by its parameter
      */
     public BasicTexturedForm(Form form, Texture textureIn, Texture textureOut) {
-        this.form = Objects.requireNonNull(form, "form");
+        this.form = Objects.requireNonNull(form, "form is null");
         this.basic = form instanceof BasicForm ? (BasicForm) form : null;
-        this.textureIn = Objects.requireNonNull(textureIn, "textureIn");
-        this.textureOut = Objects.requireNonNull(textureOut, "textureOut");
+        this.textureIn = Objects.requireNonNull(textureIn, "textureIn is null");
+        this.textureOut = Objects.requireNonNull(textureOut, "textureOut is null");
     }
 
     /**
      * @param form the form
      * @param texture the texture of both sides
+     * @throws NullPointerException when an argument is null, named by its parameter
      */
     public BasicTexturedForm(Form form, Texture texture) {
-        this(form, texture, texture);
+        this(Objects.requireNonNull(form, "form is null"), Objects.requireNonNull(texture, "texture is null"),
+                texture);
     }
 
     /** @return the form */

@@ -32,8 +32,8 @@ class EmbeddingExampleTest {
 
         // 1. A job on its own threads, with progress and a future.
         RenderJob<FloatRaster> job = renderer.start(scene, p ->
-                System.err.printf("%d/%d tiles, ETA %.1f s%n", p.getTilesDone(), p.getTilesTotal(),
-                        p.getEtaNanos() / 1e9));
+                System.err.printf("%d/%d tiles, ETA %s%n", p.getTilesDone(), p.getTilesTotal(),
+                        p.getEta().map(eta -> eta.toMillis() / 1000.0 + " s").orElse("unknown")));
         FloatRaster raster = job.getResult().get(1, TimeUnit.MINUTES);
         System.err.println(job.getStatistics());                     // times, rays, rays/s, memory
         ImageOutput.write(raster, dir.resolve("out.pfm"), ImageOutput.Format.PFM, false,

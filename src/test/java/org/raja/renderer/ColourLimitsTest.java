@@ -38,7 +38,7 @@ class ColourLimitsTest {
     void everyColourOfAScenePassesTheBoundAndNothingBeyond() {
         RGB top = RGB.grey(MAX);
         assertTrue(top.isValid());
-        assertTrue(!TOO_BRIGHT.isValid() && !new RGB(1e50, 0, 0).isValid() && !new RGB(0, 0, -1).isValid());
+        assertTrue(!TOO_BRIGHT.isValid() && !new RGB(1e50, 0, 0).isValid() && !new RGB(0, 0, Double.POSITIVE_INFINITY).isValid());
         new LocalTexture(top, top, top, top, top, 1, 1);
         new PointLightSource(Point3D.ORIGIN, top);
         String[] kd = {"kd", "krl", "krg", "ktl", "ktg"};
