@@ -268,8 +268,8 @@ final class RenderCommand implements Callable<Integer> {
     }
 
     /** Renders and writes the output in its format, with PNG text entries, filling the statistics. */
-    private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RenderListener progress, Output out,
-            java.util.Map<String, String> text) {
+    private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RunTimes times, RenderListener progress,
+            Output out, java.util.Map<String, String> text) {
         org.raja.image.ImageOutput.Format f = outputFormat();
         org.raja.image.ImageOutput.Gamma g = outputGamma();
         RenderOptions o = renderer.getOptions();
@@ -282,7 +282,8 @@ final class RenderCommand implements Callable<Integer> {
                     : org.raja.image.ImageOutput.encodePng(image, text);
             long e1 = System.nanoTime();
             out.write(stream -> stream.write(encoded));
-            rs.setOutputNanos(e1 - e0, System.nanoTime() - e1);
+            times.encodeNanos = e1 - e0;
+            times.writeNanos = System.nanoTime() - e1;
         } else {
             try {
                 Renderer.checkMemory(o, 24);
@@ -292,7 +293,8 @@ final class RenderCommand implements Callable<Integer> {
             org.raja.image.FloatRaster raster = renderer.renderRaster(s, rs, progress);
             long e0 = System.nanoTime();
             out.write(stream -> org.raja.image.ImageOutput.write(raster, stream, f, alpha, g, text));
-            rs.setOutputNanos(System.nanoTime() - e0, 0); // encoded while written
+            times.encodeNanos = System.nanoTime() - e0; // encoded while written
+            times.writeNanos = 0;
         }
     }
 
@@ -317,30 +319,32 @@ final class RenderCommand implements Callable<Integer> {
         long t0 = System.nanoTime();
         long setup = Main.sinceRunMillis();
         RenderStatistics renderStats = new RenderStatistics();
+        RunTimes times = new RunTimes();
         Scene s = readScene();
         long t1 = System.nanoTime();
-        renderStats.setParseNanos(t1 - t0);
+        times.readNanos = t1 - t0;
         checkCost(s, options);
         java.util.Map<String, String> text = tile != null || region != null
                 ? TileFingerprint.of(scene, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
         // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (OutputFile)
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
-            renderOutput(renderer, s, renderStats, progress, out, text);
+            renderOutput(renderer, s, renderStats, times, progress, out, text);
         }
         long t2 = System.nanoTime();
         if (printStats) {
             long start = Main.processStartMillis();
             long main = Main.startToMainMillis();
             if (main >= 0) {
-                renderStats.setStartToMain(main * 1_000_000L, Main.classesAtEntry());
+                times.startToMainNanos = main * 1_000_000L;
+                times.classesAtMain = Main.classesAtEntry();
             }
             if (setup >= 0) {
-                renderStats.setSetupNanos(setup * 1_000_000L);
+                times.setupNanos = setup * 1_000_000L;
             }
-            renderStats.setProcess((System.currentTimeMillis() - start) * 1_000_000L,
-                    java.lang.management.ManagementFactory.getClassLoadingMXBean().getTotalLoadedClassCount());
-            System.err.println(renderStats);
+            times.processNanos = (System.currentTimeMillis() - start) * 1_000_000L;
+            times.classesAtEnd = java.lang.management.ManagementFactory.getClassLoadingMXBean().getTotalLoadedClassCount();
+            System.err.println(times.report(renderStats));
         }
         if (!quiet) {
             System.err.printf("%s: %dx%d, %s, depth %d, %s in %.2f s (read %.2f s) -> %s%n", sceneName,

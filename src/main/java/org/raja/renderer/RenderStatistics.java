@@ -8,15 +8,13 @@ import java.nio.file.Files;
 import java.nio.file.Paths;
 
 /**
- * The figures of a render: the rays traced by kind, the times of its stages, rays per
- * second and peak memory. Filled by the {@link Renderer} (build and render times, rays,
- * memory) and by the caller for the stages before it (parsing); a tracer counts its rays
- * in the statistics of its {@link TraceContext}, and {@link #addRays} merges the counts of
- * several. Mutable; not thread-safe (a render thread counts into its own, and the renderer
- * fills the caller's once, when the render ends).
+ * The figures of a render: the rays traced by kind, its build and render times, rays per
+ * second, the JIT's warm-up and peak memory. Read-only for its users: the {@link Renderer}
+ * fills the statistics a caller passes once, when the render ends (a tracer counts its rays
+ * in the statistics of its {@link TraceContext}, which the renderer adds up). Not
+ * thread-safe; read them after the render.
  */
 public final class RenderStatistics {
-    private long parseNanos;
     private long buildNanos;
     private long renderNanos;
     private long pixels;
@@ -27,15 +25,6 @@ public final class RenderStatistics {
     private long shadow;
     private long reflected;
     private long refracted;
-    // the process's phases outside the renderer, set by the caller (-1: not measured)
-    private long startToMainNanos = -1;
-    private long setupNanos = -1;
-    private long classesAtMain = -1;
-    private long bindNanos = -1;
-    private long encodeNanos = -1;
-    private long writeNanos = -1;
-    private long processNanos = -1;
-    private long classesAtEnd = -1;
     // the JIT's warm-up: the first tile of each render thread against the later tiles
     private long firstTileNanos;
     private long firstTileRays;
@@ -47,90 +36,6 @@ public final class RenderStatistics {
     /** Creates empty figures. */
     public RenderStatistics() {
         // all zero
-    }
-
-    /** @param nanos the time spent parsing and binding the scene, measured by the caller */
-    public void setParseNanos(long nanos) {
-        this.parseNanos = nanos;
-    }
-
-    /** @return the time spent parsing the scene (0 unless the caller set it) */
-    public long getParseNanos() {
-        return parseNanos;
-    }
-
-    /**
-     * @param nanos the part of {@link #getParseNanos()} spent binding the parsed tree to
-     *     objects, measured by the caller
-     */
-    public void setBindNanos(long nanos) {
-        this.bindNanos = nanos;
-    }
-
-    /** @return the part of the parse time spent binding, or -1 when not measured */
-    public long getBindNanos() {
-        return bindNanos;
-    }
-
-    /**
-     * @param nanos the time from the start of the process to the entry of {@code main}
-     *     (the JVM's own start, class loading of the launcher), measured by the caller
-     * @param classes the classes loaded by then, or -1 when unknown
-     */
-    public void setStartToMain(long nanos, long classes) {
-        this.startToMainNanos = nanos;
-        this.classesAtMain = classes;
-    }
-
-    /** @return the time from the start of the process to {@code main}, or -1 when not measured */
-    public long getStartToMainNanos() {
-        return startToMainNanos;
-    }
-
-    /**
-     * @param nanos the time from the entry of {@code main} to the start of the read (the
-     *     command line parsed, options and output checked), measured by the caller
-     */
-    public void setSetupNanos(long nanos) {
-        this.setupNanos = nanos;
-    }
-
-    /** @return the time from {@code main} to the start of the read, or -1 when not measured */
-    public long getSetupNanos() {
-        return setupNanos;
-    }
-
-    /**
-     * @param encode the time spent encoding the image (PNG: filtering and deflating)
-     * @param write the time spent writing the encoded bytes to the file (temporary file and move)
-     */
-    public void setOutputNanos(long encode, long write) {
-        this.encodeNanos = encode;
-        this.writeNanos = write;
-    }
-
-    /** @return the time spent encoding the image, or -1 when not measured */
-    public long getEncodeNanos() {
-        return encodeNanos;
-    }
-
-    /** @return the time spent writing the encoded image, or -1 when not measured */
-    public long getWriteNanos() {
-        return writeNanos;
-    }
-
-    /**
-     * @param nanos the time from the start of the process to the end of the output
-     * @param classes the classes loaded by then, or -1 when unknown
-     */
-    public void setProcess(long nanos, long classes) {
-        this.processNanos = nanos;
-        this.classesAtEnd = classes;
-    }
-
-    /** @return the time from the start of the process to the end of the output, or -1 */
-    public long getProcessNanos() {
-        return processNanos;
     }
 
     /**
@@ -246,7 +151,7 @@ public final class RenderStatistics {
      *
      * @param s the statistics whose rays to add
      */
-    public void addRays(RenderStatistics s) {
+    void addRays(RenderStatistics s) {
         primary += s.primary;
         shadow += s.shadow;
         reflected += s.reflected;
@@ -303,51 +208,19 @@ public final class RenderStatistics {
     }
 
     /**
-     * @return the figures, one per line, as {@code raja render --stats} prints them (the
-     *     ray counts alone are {@link #raysToString()})
+     * @return the figures of the render, one per line: its time and pixels, the rays by kind,
+     *     the rays per second and the peak memory
      */
     @Override
     public String toString() {
         java.util.Locale r = java.util.Locale.ROOT;
         StringBuilder b = new StringBuilder();
-        if (startToMainNanos >= 0) {
-            b.append(String.format(r, "jvm start  %10.3f s  (process start to main%s)%n", startToMainNanos / 1e9,
-                    classesAtMain < 0 ? "" : String.format(r, ", %,d classes loaded", classesAtMain)));
-        }
-        if (setupNanos >= 0) {
-            b.append(String.format(r, "setup      %10.3f s  (main to the read: arguments, options, output checked)%n",
-                    setupNanos / 1e9));
-        }
-        if (bindNanos >= 0) {
-            // the parse time split: reading the text into the tree, then binding it
-            b.append(String.format(r, "parse      %10.3f s  (the text to a tree)%n", (parseNanos - bindNanos) / 1e9));
-            b.append(String.format(r, "bind       %10.3f s  (the tree to objects)%n", bindNanos / 1e9));
-        } else {
-            b.append(String.format(r, "read       %10.3f s  (parsed and bound in one pass, indexes built)%n",
-                    parseNanos / 1e9));
-        }
-        b.append(String.format(r, "build      %10.3f s%n", buildNanos / 1e9));
-        b.append(String.format(r, "render     %10.3f s  (%d pixels, %d threads)%n", renderNanos / 1e9, pixels, threads));
-        if (firstTileNanos > 0) {
-            b.append(String.format(r, "warm-up    %,12.0f rays/s per thread in the first tiles, %,.0f later"
-                    + " (%,.0f and %,.0f pixels/s)%n", getFirstTileRaysPerSecond(), getLaterTileRaysPerSecond(),
-                    getFirstTilePixelsPerSecond(), getLaterTilePixelsPerSecond()));
-        }
-        if (encodeNanos >= 0) {
-            b.append(String.format(r, "encode     %10.3f s%n", encodeNanos / 1e9));
-        }
-        if (writeNanos >= 0) {
-            b.append(String.format(r, "write      %10.3f s%n", writeNanos / 1e9));
-        }
-        if (processNanos >= 0) {
-            b.append(String.format(r, "total      %10.3f s  (process start to the file written%s)%n", processNanos / 1e9,
-                    classesAtEnd < 0 ? "" : String.format(r, "; %,d classes loaded", classesAtEnd)));
-        }
-        b.append(String.format(r, "rays       %,12d  primary %,d, shadow %,d, reflected %,d, refracted %,d%n",
-                getTotal(), primary, shadow, reflected, refracted));
-        b.append(String.format(r, "rays/s     %,12.0f%n", getRaysPerSecond()));
-        b.append(String.format(r, "peak heap  %10.1f MB%n", peakHeapBytes / 1048576.0));
-        b.append(peakRssBytes < 0 ? "peak RSS   unknown" : String.format(r, "peak RSS   %10.1f MB", peakRssBytes / 1048576.0));
+        b.append(String.format(r, "render %.3f s (build %.3f s), %d pixels, %d threads%n", renderNanos / 1e9,
+                buildNanos / 1e9, pixels, threads));
+        b.append(String.format(r, "rays %,d: primary %,d, shadow %,d, reflected %,d, refracted %,d; %,.0f rays/s%n",
+                getTotal(), primary, shadow, reflected, refracted, getRaysPerSecond()));
+        b.append(String.format(r, "peak heap %.1f MB, peak RSS %s", peakHeapBytes / 1048576.0,
+                peakRssBytes < 0 ? "unknown" : String.format(r, "%.1f MB", peakRssBytes / 1048576.0)));
         return b.toString();
     }
 

@@ -218,9 +218,7 @@ class OutputFormatTest {
     @Test
     void statisticsCountTimesRaysAndMemory() {
         RenderStatistics st = new RenderStatistics();
-        st.setParseNanos(5);
         renderer(2).renderRaster(CsgScene.build(), st, p -> { });
-        assertEquals(5, st.getParseNanos());
         assertEquals(61L * 43 * 4, st.getPrimary());
         assertTrue(st.getShadow() > 0);
         assertTrue(st.getRenderNanos() > 0 && st.getBuildNanos() > 0);
@@ -229,5 +227,7 @@ class OutputFormatTest {
         assertEquals(61L * 43, st.getPixels());
         String text = st.toString();
         assertTrue(text.contains("rays/s") && text.contains("peak heap"), text);
+        assertTrue(text.startsWith("render ") && !text.contains("parsed"), "a library's figures, not the CLI's: " + text);
+        assertEquals(3, text.split("\n").length, text);
     }
 }
