@@ -59,6 +59,30 @@ public final class LightRay extends Ray {
         this.distance = distance;
     }
 
+    /**
+     * {@link #LightRay(Point3D, Vector3D, RGB, double, Surface, Vector3D)} with the
+     * direction's components.
+     *
+     * @param origin the shaded point, a point of {@code surface}
+     * @param dx direction x
+     * @param dy direction y
+     * @param dz direction z, towards the light, of any non-zero finite length
+     * @param light the light arriving if nothing is in the way
+     * @param distance the distance to the light, positive (infinite for a directional light)
+     * @param surface the surface the origin lies on, or null for none
+     * @param surfaceNormal the surface's own outer normal at the origin
+     * @throws IllegalArgumentException on a zero direction or a distance that is not positive
+     */
+    public LightRay(Point3D origin, double dx, double dy, double dz, RGB light, double distance, Surface surface,
+            Vector3D surfaceNormal) {
+        super(origin, dx, dy, dz, surface, surfaceNormal);
+        if (!(distance > 0)) {
+            throw new IllegalArgumentException("light distance must be positive, was " + distance);
+        }
+        this.light = light;
+        this.distance = distance;
+    }
+
     /** @return the colour of the light */
     public RGB getLight() {
         return light;

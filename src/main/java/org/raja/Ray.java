@@ -14,7 +14,12 @@ package org.raja;
  */
 public class Ray {
     private final Point3D origin;
-    private final Vector3D direction;
+    private final double dx;
+    private final double dy;
+    private final double dz;
+    // built when first asked for: the tracer reads the components (a Vector3D is immutable,
+    // so a race builds two equal ones at worst)
+    private Vector3D direction;
     private final Surface originSurface;
     private final double originDot;
 
@@ -54,13 +59,45 @@ public class Ray {
      *         is zero or not finite
      */
     public Ray(Point3D origin, Vector3D direction, Surface surface, Vector3D surfaceNormal) {
+        this(origin, direction.getX(), direction.getY(), direction.getZ(), surface, surfaceNormal);
+    }
+
+    /**
+     * {@link #Ray(Point3D, Vector3D, Surface, Vector3D)} with the direction's components,
+     * normalised here as {@link Vector3D#normalize()} normalises them.
+     *
+     * @param origin where the ray starts, a point of {@code surface}
+     * @param dx direction x
+     * @param dy direction y
+     * @param dz direction z, the direction of any non-zero finite length
+     * @param surface the surface the origin lies on, or null for none
+     * @param surfaceNormal the surface's own outer normal at the origin (ignored when
+     *        {@code surface} is null)
+     * @throws IllegalArgumentException when the origin is not finite or the direction
+     *         is zero or not finite
+     */
+    public Ray(Point3D origin, double dx, double dy, double dz, Surface surface, Vector3D surfaceNormal) {
         if (!origin.isFinite()) {
             throw new IllegalArgumentException("ray origin " + origin + " is not finite");
         }
         this.origin = origin;
-        this.direction = direction.normalize();
+        double n2 = dx * dx + dy * dy + dz * dz;
+        if (n2 > 1e-300 && n2 < 1e300) {
+            // Vector3D.normalize's common case, without the vector
+            double l = Math.sqrt(n2);
+            this.dx = dx / l;
+            this.dy = dy / l;
+            this.dz = dz / l;
+        } else {
+            Vector3D u = new Vector3D(dx, dy, dz).normalize();
+            this.dx = u.getX();
+            this.dy = u.getY();
+            this.dz = u.getZ();
+            this.direction = u;
+        }
         this.originSurface = surface;
-        this.originDot = surface == null ? 0 : surfaceNormal.dot(this.direction);
+        this.originDot = surface == null ? 0
+                : surfaceNormal.getX() * this.dx + surfaceNormal.getY() * this.dy + surfaceNormal.getZ() * this.dz;
     }
 
     /** @return where the ray starts */
@@ -70,7 +107,27 @@ public class Ray {
 
     /** @return the unit direction */
     public final Vector3D getDirection() {
-        return direction;
+        Vector3D d = direction;
+        if (d == null) {
+            d = new Vector3D(dx, dy, dz);
+            direction = d;
+        }
+        return d;
+    }
+
+    /** @return the x component of the unit direction */
+    public final double getDirectionX() {
+        return dx;
+    }
+
+    /** @return the y component of the unit direction */
+    public final double getDirectionY() {
+        return dy;
+    }
+
+    /** @return the z component of the unit direction */
+    public final double getDirectionZ() {
+        return dz;
     }
 
     /**
@@ -93,11 +150,11 @@ public class Ray {
      * @return the point {@code origin + t direction}
      */
     public final Point3D pointAt(double t) {
-        return origin.add(t, direction);
+        return new Point3D(origin.getX() + t * dx, origin.getY() + t * dy, origin.getZ() + t * dz);
     }
 
     @Override
     public String toString() {
-        return "Ray[" + origin + " -> " + direction + "]";
+        return "Ray[" + origin + " -> " + getDirection() + "]";
     }
 }

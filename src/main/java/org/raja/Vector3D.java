@@ -134,6 +134,25 @@ public final class Vector3D {
     }
 
     /**
+     * The unit vector of the direction {@code (x, y, z)}: {@code new Vector3D(x, y, z).normalize()},
+     * the same components, without the vector in between in the common case.
+     *
+     * @param x x
+     * @param y y
+     * @param z z
+     * @return the unit vector
+     * @throws IllegalArgumentException when the vector is zero or not finite
+     */
+    public static Vector3D unit(double x, double y, double z) {
+        double n2 = x * x + y * y + z * z;
+        if (n2 > 1e-300 && n2 < 1e300) {
+            double l = Math.sqrt(n2);
+            return new Vector3D(x / l, y / l, z / l);
+        }
+        return new Vector3D(x, y, z).normalize();
+    }
+
+    /**
      * @return the unit vector of the same direction
      * @throws IllegalArgumentException when the vector is zero or not finite
      */

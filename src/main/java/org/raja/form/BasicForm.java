@@ -147,11 +147,13 @@ public abstract class BasicForm implements Form, Surface, FormSet {
             n = rootsFromOwnSurface(ray, out);
         } else {
             Point3D o = ray.getOrigin();
-            Vector3D d = ray.getDirection();
-            n = roots(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(), out);
+            double rdx = ray.getDirectionX();
+            double rdy = ray.getDirectionY();
+            double rdz = ray.getDirectionZ();
+            n = roots(o.getX(), o.getY(), o.getZ(), rdx, rdy, rdz, out);
             if (start instanceof BasicForm && ((BasicForm) start).surfaceHash == surfaceHash
                     && start.getClass() == getClass() && isSameSurface((BasicForm) start)) {
-                n = rootsFromCoincidentSurface(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(),
+                n = rootsFromCoincidentSurface(o.getX(), o.getY(), o.getZ(), rdx, rdy, rdz,
                         ray.getOriginDot(), n, out);
             }
         }
@@ -253,8 +255,10 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      */
     protected int rootsFromOwnSurface(Ray ray, double[] out) {
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
-        return rootsFromOwnSurface(o.getX(), o.getY(), o.getZ(), d.getX(), d.getY(), d.getZ(), ray.getOriginDot(),
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
+        return rootsFromOwnSurface(o.getX(), o.getY(), o.getZ(), rdx, rdy, rdz, ray.getOriginDot(),
                 out);
     }
 

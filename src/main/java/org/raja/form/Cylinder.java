@@ -132,12 +132,32 @@ public final class Cylinder extends BasicForm {
         double fy = y - origin.getY();
         double fz = z - origin.getZ();
         double fa = fx * ax + fy * ay + fz * az;
-        Vector3D w = new Vector3D(fx - fa * ax, fy - fa * ay, fz - fa * az);
-        if (w.norm() == 0) {
+        double wx = fx - fa * ax;
+        double wy = fy - fa * ay;
+        double wz = fz - fa * az;
+        if (wx == 0 && wy == 0 && wz == 0) {
             // Only a point the rounding put on the axis: any perpendicular will do.
-            w = Math.abs(ax) < 0.9 ? new Vector3D(0, az, -ay) : new Vector3D(-az, 0, ax);
+            return Math.abs(ax) < 0.9 ? Vector3D.unit(0, az, -ay) : Vector3D.unit(-az, 0, ax);
         }
-        return w.normalize();
+        return Vector3D.unit(wx, wy, wz);
+    }
+
+    /** {@code normal(x, y, z) · d}, the same value, without the normal in the common case. */
+    @Override
+    public double normalDot(double x, double y, double z, double dx, double dy, double dz) {
+        double fx = x - origin.getX();
+        double fy = y - origin.getY();
+        double fz = z - origin.getZ();
+        double fa = fx * ax + fy * ay + fz * az;
+        double wx = fx - fa * ax;
+        double wy = fy - fa * ay;
+        double wz = fz - fa * az;
+        double n2 = wx * wx + wy * wy + wz * wz;
+        if (n2 > 1e-300 && n2 < 1e300) {
+            double l = Math.sqrt(n2); // the components of Vector3D.unit, dotted as Vector3D.dot does
+            return wx / l * dx + wy / l * dy + wz / l * dz;
+        }
+        return super.normalDot(x, y, z, dx, dy, dz);
     }
 
     private double perpendicular2(double x, double y, double z) {

@@ -59,7 +59,7 @@ public final class Sphere extends BasicForm {
 
     @Override
     public Vector3D normal(double x, double y, double z) {
-        return new Vector3D(x - cx, y - cy, z - cz).normalize();
+        return Vector3D.unit(x - cx, y - cy, z - cz);
     }
 
     @Override

@@ -81,6 +81,32 @@ public abstract class LocalGeometry extends Point3D {
         return new LightRay(this, direction, light, distance, surface, getFormNormal());
     }
 
+    /**
+     * {@link #spawnRay(Vector3D)} with the direction's components.
+     *
+     * @param dx direction x
+     * @param dy direction y
+     * @param dz direction z, of any non-zero finite length
+     * @return the ray, starting on this point's surface
+     */
+    public final Ray spawnRay(double dx, double dy, double dz) {
+        return new Ray(this, dx, dy, dz, surface, getFormNormal());
+    }
+
+    /**
+     * {@link #spawnLightRay(Vector3D, RGB, double)} with the direction's components.
+     *
+     * @param dx direction x
+     * @param dy direction y
+     * @param dz direction z, towards the light, of any non-zero finite length
+     * @param light the light arriving if nothing is in the way
+     * @param distance the distance to the light
+     * @return the light ray, starting on this point's surface
+     */
+    public final LightRay spawnLightRay(double dx, double dy, double dz, RGB light, double distance) {
+        return new LightRay(this, dx, dy, dz, light, distance, surface, getFormNormal());
+    }
+
     /** @return whether the outer normal is the reverse of the basic form's own */
     public final boolean isFlipped() {
         return flipped;

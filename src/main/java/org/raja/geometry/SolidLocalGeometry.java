@@ -122,6 +122,21 @@ public final class SolidLocalGeometry extends TexturedLocalGeometry {
         return new Ray(this, direction, farSurface, farSurface.normal(getX(), getY(), getZ()));
     }
 
+    /**
+     * {@link #spawnTransmittedRay(Vector3D)} with the direction's components.
+     *
+     * @param dx direction x
+     * @param dy direction y
+     * @param dz direction z, of any non-zero finite length
+     * @return the transmitted ray
+     */
+    public Ray spawnTransmittedRay(double dx, double dy, double dz) {
+        if (farSurface == null) {
+            return spawnRay(dx, dy, dz);
+        }
+        return new Ray(this, dx, dy, dz, farSurface, farSurface.normal(getX(), getY(), getZ()));
+    }
+
     /** @return the far solid's surface of a shared face crossed through one interface, or null */
     public Surface getFarSurface() {
         return farSurface;

@@ -173,11 +173,22 @@ public final class AdvancedRayTracer {
             ctx.countPrimaryHit(); // only primary rays start at the maximum depth
         }
         SolidLocalGeometry g = hit.toSolidLocalGeometry(ray, ambientVolume);
-        Vector3D n = g.getNormal();
-        Vector3D dir = ray.getDirection();
-        double s = n.dot(dir);
+        // the normal, the direction and the mirror direction as components: the same
+        // arithmetic as Vector3D's dot, add and scale, without the vectors
+        Vector3D fn = g.getFormNormal();
+        boolean flip = g.isFlipped();
+        double nx = flip ? -fn.getX() : fn.getX();
+        double ny = flip ? -fn.getY() : fn.getY();
+        double nz = flip ? -fn.getZ() : fn.getZ();
+        double dx = ray.getDirectionX();
+        double dy = ray.getDirectionY();
+        double dz = ray.getDirectionZ();
+        double s = nx * dx + ny * dy + nz * dz;
         boolean inside = s > 0;
-        Vector3D m = dir.add(-2 * s, n);
+        double twoS = -2 * s;
+        double mx = dx + twoS * nx;
+        double my = dy + twoS * ny;
+        double mz = dz + twoS * nz;
         LocalTexture tex = inside ? g.getInLocalTexture() : g.getOutLocalTexture();
         RGB kd = tex.getKd();
         RGB krl = tex.getKrl();
@@ -189,8 +200,10 @@ public final class AdvancedRayTracer {
             if (toLight == null) {
                 continue;
             }
-            Vector3D l = toLight.getDirection();
-            double cos = n.dot(l);
+            double lx = toLight.getDirectionX();
+            double ly = toLight.getDirectionY();
+            double lz = toLight.getDirectionZ();
+            double cos = nx * lx + ny * ly + nz * lz;
             if (inside) {
                 cos = -cos;
             }
@@ -202,7 +215,7 @@ public final class AdvancedRayTracer {
             if (solid.anyHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
                 continue;
             }
-            double spec = Math.pow(Math.max(0, l.dot(m)), tex.getNs());
+            double spec = Math.pow(Math.max(0, lx * mx + ly * my + lz * mz), tex.getNs());
             RGB c = toLight.getLight();
             lr += c.getRed() * (cos * kd.getRed() + spec * krl.getRed());
             lg += c.getGreen() * (cos * kd.getGreen() + spec * krl.getGreen());
@@ -252,10 +265,13 @@ public final class AdvancedRayTracer {
                 double cb = finite(wb * tb);
                 if (!belowCut(cr, cg, cb)) {
                     double a = (inside ? cosT : -cosT) - k * s;
-                    Vector3D t = dir.scale(k).add(a, n);
-                    if (t.norm() > 0 && t.isFinite()) {
+                    double tx = k * dx + a * nx;
+                    double ty = k * dy + a * ny;
+                    double tz = k * dz + a * nz;
+                    if ((tx != 0 || ty != 0 || tz != 0) && Double.isFinite(tx) && Double.isFinite(ty)
+                            && Double.isFinite(tz)) {
                         ctx.getStatistics().countRefracted();
-                        refracted = g.spawnTransmittedRay(t);
+                        refracted = g.spawnTransmittedRay(tx, ty, tz);
                         fr = cr;
                         fg = cg;
                         fb = cb;
@@ -268,7 +284,7 @@ public final class AdvancedRayTracer {
         double cb = finite(wb * rb);
         if (!belowCut(cr, cg, cb)) {
             ctx.getStatistics().countReflected();
-            stack.push(g.spawnRay(m), depth - 1, cr, cg, cb);
+            stack.push(g.spawnRay(mx, my, mz), depth - 1, cr, cg, cb);
         }
         if (refracted != null) {
             stack.push(refracted, depth - 1, fr, fg, fb);

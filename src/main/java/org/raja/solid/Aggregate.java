@@ -5,7 +5,6 @@ import java.util.List;
 import java.util.Map;
 import org.raja.Point3D;
 import org.raja.Ray;
-import org.raja.Vector3D;
 import org.raja.form.BasicForm;
 import org.raja.form.FormSet;
 import org.raja.form.ShapeDepth;
@@ -208,13 +207,15 @@ public final class Aggregate implements Solid {
      */
     private boolean resolve(Ray ray, double tMax, IntersectionState state, Hit first, Hit out, int memo) {
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
         double t = first.getT();
-        double x = o.getX() + t * d.getX();
-        double y = o.getY() + t * d.getY();
-        double z = o.getZ() + t * d.getZ();
+        double x = o.getX() + t * rdx;
+        double y = o.getY() + t * rdy;
+        double z = o.getZ() + t * rdz;
         int hm = first.getMember();
-        boolean leaving = first.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
+        boolean leaving = first.normalDot(x, y, z, rdx, rdy, rdz) > 0;
         FormSet on = first.getForm();
         int s = firstInS(x, y, z, on, hm, leaving);
         if (s == END) {
@@ -233,11 +234,13 @@ public final class Aggregate implements Solid {
     private boolean nearestMemberHit(Ray ray, double tMax, IntersectionState state, int tmpIndex, Hit best,
             int memo) {
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
         best.setMember(-1);
         double limit = tMax;
-        try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
-                1 / d.getY(), 1 / d.getZ())) {
+        try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / rdx,
+                1 / rdy, 1 / rdz)) {
             for (int m; (m = members.next(limit)) >= 0;) {
                 Hit tmp = state.hit(tmpIndex); // the memo may have taken the last one
                 boolean found = solids[m].nearestHit(ray, limit, state, tmp);
@@ -285,13 +288,15 @@ public final class Aggregate implements Solid {
             return 0;
         }
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
         double t = a.getT();
-        double x = o.getX() + t * d.getX();
-        double y = o.getY() + t * d.getY();
-        double z = o.getZ() + t * d.getZ();
-        boolean la = a.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
-        boolean lb = b.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) > 0;
+        double x = o.getX() + t * rdx;
+        double y = o.getY() + t * rdy;
+        double z = o.getZ() + t * rdz;
+        boolean la = a.normalDot(x, y, z, rdx, rdy, rdz) > 0;
+        boolean lb = b.normalDot(x, y, z, rdx, rdy, rdz) > 0;
         return la == lb ? 0 : la ? -1 : 1;
     }
 
@@ -469,7 +474,9 @@ public final class Aggregate implements Solid {
                 }
             }
             Point3D o = ray.getOrigin();
-            Vector3D d = ray.getDirection();
+            double rdx = ray.getDirectionX();
+            double rdy = ray.getDirectionY();
+            double rdz = ray.getDirectionZ();
             for (int k = 0; k < count; k++) {
                 Hit h = state.hit(lb + k);
                 int m = h.getMember();
@@ -480,9 +487,9 @@ public final class Aggregate implements Solid {
                     out.setOuter(solids[main]);
                     return true;
                 } else if (!over(main, m)) {
-                    double hx = o.getX() + h.getT() * d.getX();
-                    double hy = o.getY() + h.getT() * d.getY();
-                    double hz = o.getZ() + h.getT() * d.getZ();
+                    double hx = o.getX() + h.getT() * rdx;
+                    double hy = o.getY() + h.getT() * rdy;
+                    double hz = o.getZ() + h.getT() * rdz;
                     throw new UnknownPriorityException("no priority between " + describe(main) + " and "
                             + describe(m) + ", which overlap at " + new Point3D(hx, hy, hz));
                 }
@@ -501,9 +508,11 @@ public final class Aggregate implements Solid {
      */
     private void collectHitsBefore(Ray ray, double limit, IntersectionState state, int main, Hit first, int memo) {
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
-        try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
-                1 / d.getY(), 1 / d.getZ())) {
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
+        try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / rdx,
+                1 / rdy, 1 / rdz)) {
             for (int m; (m = members.next(limit)) >= 0;) {
                 if (m == main || state.memoNoneBefore(memo, m, limit)) {
                     continue;
@@ -563,11 +572,13 @@ public final class Aggregate implements Solid {
     private boolean answerOnMain(Ray ray, Hit h, int main, Hit out, IntersectionState state) {
         out.copyFrom(h);
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
-        double hx = o.getX() + h.getT() * d.getX();
-        double hy = o.getY() + h.getT() * d.getY();
-        double hz = o.getZ() + h.getT() * d.getZ();
-        if (h.normalDot(hx, hy, hz, d.getX(), d.getY(), d.getZ()) > 0) {
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
+        double hx = o.getX() + h.getT() * rdx;
+        double hy = o.getY() + h.getT() * rdy;
+        double hz = o.getZ() + h.getT() * rdz;
+        if (h.normalDot(hx, hy, hz, rdx, rdy, rdz) > 0) {
             FormSet on = h.getForm();
             int s = firstInS(hx, hy, hz, on, main, false);
             if (s != END) {
@@ -575,7 +586,7 @@ public final class Aggregate implements Solid {
             } else {
                 out.setOuter(null);
                 if (h.getForm() != null && (touching == null || touching.contains(h.getForm()))) {
-                    touchingEntered(hx, hy, hz, d, h.getForm(), main, out, state);
+                    touchingEntered(hx, hy, hz, ray, h.getForm(), main, out, state);
                 }
             }
         }
@@ -591,7 +602,7 @@ public final class Aggregate implements Solid {
      * form of the hit, from which the transmitted ray starts. An opaque member beyond is left
      * to the limit of a closing gap (the ambient index, then that member's face at once).
      */
-    private void touchingEntered(double x, double y, double z, Vector3D d, BasicForm form, int main, Hit out,
+    private void touchingEntered(double x, double y, double z, Ray ray, BasicForm form, int main, Hit out,
             IntersectionState state) {
         int hb = state.pushHits(1);
         try {
@@ -603,7 +614,7 @@ public final class Aggregate implements Solid {
                 }
                 TexturedForm shape = ((BasicSolid) solids[m]).getTexturedForm();
                 if (shape.boundary(x, y, z, form, tmp) && tmp.getForm() != null
-                        && tmp.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) < 0) {
+                        && tmp.normalDot(x, y, z, ray.getDirectionX(), ray.getDirectionY(), ray.getDirectionZ()) < 0) {
                     out.setOuter(solids[m]);
                     out.setFarForm(tmp.getForm());
                     return;
@@ -644,16 +655,18 @@ public final class Aggregate implements Solid {
         Hit best = state.hit(hb + 1);
         best.setMember(-1);
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
         int memo = state.memoMark();
         try {
-            try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / d.getX(),
-                    1 / d.getY(), 1 / d.getZ())) {
+            try (MemberIndex.Traversal members = index.open(state, o.getX(), o.getY(), o.getZ(), 1 / rdx,
+                    1 / rdy, 1 / rdz)) {
                 for (int m; (m = members.next(tMax)) >= 0;) {
                     Hit h = state.hit(hb); // the memo may have taken the last one
                     boolean found = solids[m].nearestHit(ray, tMax, state, h);
                     if (found) {
-                        if (decides(h, m, o, d)) {
+                        if (decides(h, m, ray)) {
                             return true;
                         }
                         keepNearer(h, m, best, ray);
@@ -679,11 +692,15 @@ public final class Aggregate implements Solid {
      * Whether member {@code m}'s hit {@code h} decides a shadow ray: the ray enters the
      * member there, at a point no other member strictly contains.
      */
-    private boolean decides(Hit h, int m, Point3D o, Vector3D d) {
-        double x = o.getX() + h.getT() * d.getX();
-        double y = o.getY() + h.getT() * d.getY();
-        double z = o.getZ() + h.getT() * d.getZ();
-        return h.normalDot(x, y, z, d.getX(), d.getY(), d.getZ()) <= 0 && firstInS(x, y, z, h.getForm(), m, false) == END;
+    private boolean decides(Hit h, int m, Ray ray) {
+        Point3D o = ray.getOrigin();
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
+        double x = o.getX() + h.getT() * rdx;
+        double y = o.getY() + h.getT() * rdy;
+        double z = o.getZ() + h.getT() * rdz;
+        return h.normalDot(x, y, z, rdx, rdy, rdz) <= 0 && firstInS(x, y, z, h.getForm(), m, false) == END;
     }
 
     /** Closed containment: whether a member whose bounds hold the point contains it. */

@@ -3,7 +3,6 @@ package org.raja.texturedform;
 import java.util.Objects;
 import org.raja.Point3D;
 import org.raja.Ray;
-import org.raja.Vector3D;
 import org.raja.form.BasicForm;
 import org.raja.form.Form;
 import org.raja.form.FormSet;
@@ -110,9 +109,11 @@ public final class BasicTexturedForm implements TexturedForm {
             return false;
         }
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
-        double t = (g.getX() - o.getX()) * d.getX() + (g.getY() - o.getY()) * d.getY()
-                + (g.getZ() - o.getZ()) * d.getZ();
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
+        double t = (g.getX() - o.getX()) * rdx + (g.getY() - o.getY()) * rdy
+                + (g.getZ() - o.getZ()) * rdz;
         if (!(t > 0) || !(t < tMax)) {
             return false;
         }

@@ -3,7 +3,6 @@ package org.raja.texturedform;
 import java.util.List;
 import org.raja.Point3D;
 import org.raja.Ray;
-import org.raja.Vector3D;
 import org.raja.form.FormSet;
 import org.raja.form.ShapeDepth;
 import org.raja.intersection.Bvh;
@@ -236,8 +235,10 @@ public abstract class CompositeForm implements TexturedForm {
     public final boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
         if (ownBox != null) {
             Point3D o = ray.getOrigin();
-            Vector3D d = ray.getDirection();
-            if (!meetsOwnBox(o.getX(), o.getY(), o.getZ(), 1 / d.getX(), 1 / d.getY(), 1 / d.getZ(), tMax)) {
+            double rdx = ray.getDirectionX();
+            double rdy = ray.getDirectionY();
+            double rdz = ray.getDirectionZ();
+            if (!meetsOwnBox(o.getX(), o.getY(), o.getZ(), 1 / rdx, 1 / rdy, 1 / rdz, tMax)) {
                 return false;
             }
         }
@@ -246,13 +247,15 @@ public abstract class CompositeForm implements TexturedForm {
         state.sortCandidates(mark);
         int top = state.candidateTop();
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
         try {
             for (int i = mark; i < top;) {
                 double t = state.candidateT(i);
-                double x = o.getX() + t * d.getX();
-                double y = o.getY() + t * d.getY();
-                double z = o.getZ() + t * d.getZ();
+                double x = o.getX() + t * rdx;
+                double y = o.getY() + t * rdy;
+                double z = o.getZ() + t * rdz;
                 int j = i + 1;
                 while (j < top && state.candidateT(j) == t) {
                     j++;
@@ -304,10 +307,12 @@ public abstract class CompositeForm implements TexturedForm {
     @Override
     public final void collectCandidates(Ray ray, double tMax, IntersectionState state) {
         Point3D o = ray.getOrigin();
-        Vector3D d = ray.getDirection();
-        double ix = 1 / d.getX();
-        double iy = 1 / d.getY();
-        double iz = 1 / d.getZ();
+        double rdx = ray.getDirectionX();
+        double rdy = ray.getDirectionY();
+        double rdz = ray.getDirectionZ();
+        double ix = 1 / rdx;
+        double iy = 1 / rdy;
+        double iz = 1 / rdz;
         if (index == null) {
             if (eachBoxBoundsAll()) {
                 // The boundary of an intersection lies inside its box: a ray that misses it
