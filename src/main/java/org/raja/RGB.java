@@ -157,7 +157,18 @@ public final class RGB {
      *         non-negative and at most {@link #MAX_COMPONENT}
      */
     public boolean isValid() {
-        return r >= 0 && g >= 0 && b >= 0 && r <= MAX_COMPONENT && g <= MAX_COMPONENT && b <= MAX_COMPONENT;
+        return isValid(r, g, b);
+    }
+
+    /**
+     * @param red red component
+     * @param green green component
+     * @param blue blue component
+     * @return whether these components make a colour a scene may hold (see {@link #isValid()})
+     */
+    public static boolean isValid(double red, double green, double blue) {
+        return red >= 0 && green >= 0 && blue >= 0 && red <= MAX_COMPONENT && green <= MAX_COMPONENT
+                && blue <= MAX_COMPONENT;
     }
 
     /**

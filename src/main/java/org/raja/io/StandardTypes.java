@@ -262,13 +262,12 @@ final class StandardTypes {
                         .positional(3)
                         .reader(r -> {
                             double[] n = r.numbers();
-                            RGB c = new RGB(n[0], n[1], n[2]);
-                            if (!c.isValid()) {
+                            if (!RGB.isValid(n[0], n[1], n[2])) {
                                 throw new SceneException(r.position(), "raja.RGB components must be finite, "
                                         + "non-negative and at most 1e6 (RGB.MAX_COMPONENT), found " + n[0] + " ; "
                                         + n[1] + " ; " + n[2]);
                             }
-                            return c;
+                            return new RGB(n[0], n[1], n[2]);
                         })
                         .writer((c, w) -> w.numbers(c.getRed(), c.getGreen(), c.getBlue()))
                         .build());
