@@ -48,7 +48,7 @@ final class StandardTypes {
     static final long MAX_WORLD_LEAVES = 10_000_000;
 
     /** Default highlight exponent where a file gives none. */
-    static final int DEFAULT_NS = 10;
+    static final int DEFAULT_NS = LocalTexture.DEFAULT_NS;
 
     private StandardTypes() {
     }
@@ -64,9 +64,9 @@ final class StandardTypes {
                         .fields("solid", "lights", "backgroundLight", "ambiantLight", "ambiantVolume")
                         .reader(r -> r.build(() -> new World(worldSolid(r),
                                 r.list("lights", LightSource.class, List.of()),
-                                r.object("backgroundLight", RGB.class, RGB.BLACK),
-                                r.object("ambiantLight", RGB.class, RGB.BLACK),
-                                r.object("ambiantVolume", Volume.class, IsotropicVolume.VACUUM))))
+                                r.object("backgroundLight", RGB.class, World.DEFAULT_BACKGROUND_LIGHT),
+                                r.object("ambiantLight", RGB.class, World.DEFAULT_AMBIANT_LIGHT),
+                                r.object("ambiantVolume", Volume.class, World.DEFAULT_AMBIANT_VOLUME))))
                         .writer((x, w) -> w.object("solid", x.getSolid()).list("lights", x.getLights())
                                 .object("backgroundLight", x.getBackgroundLight())
                                 .object("ambiantLight", x.getAmbiantLight())
@@ -209,10 +209,13 @@ final class StandardTypes {
                         .build(),
                 ObjectType.builder("raja.test.DamierTexture", DamierTexture.class)
                         .fields("kdUn", "kdDeux", "kr", "kt", "ns", "nt", "step", "x", "y")
-                        .reader(r -> r.build(() -> new DamierTexture(r.colourOrGrey("kdUn", RGB.WHITE),
-                                r.colourOrGrey("kdDeux", RGB.BLACK), r.colourOrGrey("kr", RGB.BLACK),
-                                r.colourOrGrey("kt", RGB.BLACK), r.integer("ns", DEFAULT_NS), r.integer("nt", 0),
-                                r.number("step"), r.number("x", 0), r.number("y", 0))))
+                        .reader(r -> r.build(() -> new DamierTexture(r.colourOrGrey("kdUn", DamierTexture.DEFAULT_KD_UN),
+                                r.colourOrGrey("kdDeux", DamierTexture.DEFAULT_KD_DEUX),
+                                r.colourOrGrey("kr", DamierTexture.DEFAULT_KR),
+                                r.colourOrGrey("kt", DamierTexture.DEFAULT_KT),
+                                r.integer("ns", DamierTexture.DEFAULT_NS), r.integer("nt", DamierTexture.DEFAULT_NT),
+                                r.number("step"), r.number("x", DamierTexture.DEFAULT_OFFSET),
+                                r.number("y", DamierTexture.DEFAULT_OFFSET))))
                         .writer((t, w) -> w.object("kdUn", t.getKdUn()).object("kdDeux", t.getKdDeux())
                                 .object("kr", t.getKr()).object("kt", t.getKt()).integer("ns", t.getNs())
                                 .integer("nt", t.getNt()).number("step", t.getStep()).number("x", t.getX())
@@ -311,7 +314,7 @@ final class StandardTypes {
 
     private static LocalTexture localTexture(ObjectReader r) {
         int ns = r.integer("ns", DEFAULT_NS);
-        int nt = r.integer("nt", 0);
+        int nt = r.integer("nt", LocalTexture.DEFAULT_NT);
         if (r.has("color")) {
             RGB color = r.object("color", RGB.class);
             double kd = greyNumber(r, "kd");
@@ -319,9 +322,9 @@ final class StandardTypes {
                     RGB.grey(greyNumber(r, "krg")), RGB.grey(greyNumber(r, "ktl")), RGB.grey(greyNumber(r, "ktg")),
                     ns, nt));
         }
-        return r.build(() -> new LocalTexture(r.colourOrGrey("kd", RGB.BLACK), r.colourOrGrey("krl", RGB.BLACK),
-                r.colourOrGrey("krg", RGB.BLACK), r.colourOrGrey("ktl", RGB.BLACK), r.colourOrGrey("ktg", RGB.BLACK),
-                ns, nt));
+        RGB none = LocalTexture.DEFAULT_COEFFICIENT;
+        return r.build(() -> new LocalTexture(r.colourOrGrey("kd", none), r.colourOrGrey("krl", none),
+                r.colourOrGrey("krg", none), r.colourOrGrey("ktl", none), r.colourOrGrey("ktg", none), ns, nt));
     }
 
     private static double greyNumber(ObjectReader r, String field) {

@@ -62,6 +62,106 @@ public final class HorizontalCamera implements Camera {
         Limits.requirePositive(x, name);
     }
 
+    /**
+     * A builder under the scene format's names ({@code HorizontalCamera { origin = ... direction =
+     * ...
+     * focal = ... }}). As in a file, every field is required: {@link Builder#build()} names
+     * those left out.
+     *
+     * <pre>{@code
+     * HorizontalCamera camera = HorizontalCamera.builder().origin(new Point3D(-6, 0, 2))
+     *         .direction(new Vector3D(1, 0,
+     * -0.2)).focal(2).screenWidth(2).screenHeight(1.5).build();
+     * }</pre>
+     *
+     * @return a new builder
+     */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** @return a builder holding this camera's fields, to build a variant of it */
+    public Builder toBuilder() {
+        return new Builder().origin(origin).direction(direction).focal(focal).screenWidth(screenWidth)
+                .screenHeight(screenHeight);
+    }
+
+    /**
+     * Builds a {@link HorizontalCamera} field by field, under the names of the scene format; every
+     * field is required. The values are checked by {@link #build()} with the constructor's
+     * rules. Not thread-safe.
+     */
+    public static final class Builder {
+        private Point3D origin;
+        private Vector3D direction;
+        private Double focal;
+        private Double screenWidth;
+        private Double screenHeight;
+
+        private Builder() {
+        }
+
+        /**
+         * @param origin the eye, where the rays come from; required
+         * @return this builder
+         */
+        public Builder origin(Point3D origin) {
+            this.origin = origin;
+            return this;
+        }
+
+        /**
+         * @param direction where the camera looks, of any non-zero length; must not be vertical
+         *        (the camera keeps its screen horizontal); required
+         * @return this builder
+         */
+        public Builder direction(Vector3D direction) {
+            this.direction = direction;
+            return this;
+        }
+
+        /**
+         * @param focal the distance from the eye to the screen along {@code direction}, positive:
+         *        with the screen's size it sets the field of view; required
+         * @return this builder
+         */
+        public Builder focal(double focal) {
+            this.focal = focal;
+            return this;
+        }
+
+        /**
+         * @param screenWidth the width of the screen, positive; for square pixels {@code
+         *        screenWidth / screenHeight} is W/H of the image; required
+         * @return this builder
+         */
+        public Builder screenWidth(double screenWidth) {
+            this.screenWidth = screenWidth;
+            return this;
+        }
+
+        /**
+         * @param screenHeight the height of the screen, positive; required
+         * @return this builder
+         */
+        public Builder screenHeight(double screenHeight) {
+            this.screenHeight = screenHeight;
+            return this;
+        }
+
+        /**
+         * @return the camera
+         * @throws IllegalStateException when a field was not set (the message names every
+         *         field left out)
+         * @throws IllegalArgumentException on values the constructor refuses
+         */
+        public HorizontalCamera build() {
+            RequiredFields.check("HorizontalCamera", "origin", origin, "direction", direction, "focal", focal,
+                    "screenWidth", screenWidth, "screenHeight", screenHeight);
+            return new HorizontalCamera(origin, direction, focal, screenWidth, screenHeight);
+        }
+    }
+
     /** @return the eye */
     public Point3D getOrigin() {
         return origin;

@@ -11,6 +11,17 @@ import org.raja.RGB;
  * (unused). Immutable.
  */
 public final class LocalTexture {
+    /**
+     * The default of each of the five coefficients ({@code kd}, {@code krl}, {@code krg},
+     * {@code ktl}, {@code ktg}) where a scene file or a {@link #builder()} leaves it out:
+     * black, no contribution.
+     */
+    public static final RGB DEFAULT_COEFFICIENT = RGB.BLACK;
+    /** The default highlight (Phong) exponent {@code ns} of a scene file and of a {@link #builder()}: 10. */
+    public static final int DEFAULT_NS = 10;
+    /** The default transmission exponent {@code nt} of a scene file and of a {@link #builder()}: 0. */
+    public static final int DEFAULT_NT = 0;
+
     private final RGB kd;
     private final RGB krl;
     private final RGB krg;
@@ -74,6 +85,176 @@ public final class LocalTexture {
      */
     public static LocalTexture diffuse(RGB kd) {
         return new LocalTexture(kd, RGB.BLACK, RGB.BLACK, RGB.BLACK, RGB.BLACK, 0, 0);
+    }
+
+    /**
+     * A builder with the scene format's names and defaults: every coefficient black
+     * ({@link #DEFAULT_COEFFICIENT}), {@code ns} {@value #DEFAULT_NS}, {@code nt}
+     * {@value #DEFAULT_NT}, as for {@code LocalTexture { }} in a scene file.
+     *
+     * <pre>{@code
+     * LocalTexture red = LocalTexture.builder().kd(new RGB(0.8, 0.1, 0.1)).krl(0.5).ns(40).build();
+     * }</pre>
+     *
+     * @return a new builder
+     */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** @return a builder holding this texture's fields, to build a variant of it */
+    public Builder toBuilder() {
+        return new Builder().kd(kd).krl(krl).krg(krg).ktl(ktl).ktg(ktg).ns(ns).nt(nt);
+    }
+
+    /**
+     * Builds a {@link LocalTexture} field by field, under the names of the scene format
+     * ({@code LocalTexture { kd = ... krl = ... }}). A field left out keeps the format's
+     * default. Each colour field also takes a number {@code n}, the grey {@code RGB(n, n, n)},
+     * as a scene file does. The values are checked by {@link #build()}, with the
+     * constructor's rules. Not thread-safe; a builder may build any number of textures.
+     */
+    public static final class Builder {
+        private RGB kd = DEFAULT_COEFFICIENT;
+        private RGB krl = DEFAULT_COEFFICIENT;
+        private RGB krg = DEFAULT_COEFFICIENT;
+        private RGB ktl = DEFAULT_COEFFICIENT;
+        private RGB ktg = DEFAULT_COEFFICIENT;
+        private int ns = DEFAULT_NS;
+        private int nt = DEFAULT_NT;
+
+        private Builder() {
+        }
+
+        /**
+         * @param kd the diffuse colour: the fraction of the ambient light and of each
+         *        light (times the cosine of its incidence) that the surface sends back in
+         *        every direction; default black
+         * @return this builder
+         */
+        public Builder kd(RGB kd) {
+            this.kd = kd;
+            return this;
+        }
+
+        /**
+         * @param grey the diffuse colour as a grey, {@code RGB(grey, grey, grey)}
+         * @return this builder
+         * @see #kd(RGB)
+         */
+        public Builder kd(double grey) {
+            return kd(RGB.grey(grey));
+        }
+
+        /**
+         * @param krl the local reflection: the weight of the highlight (Phong) of each light,
+         *        {@code light × max(0, L·m)^ns × krl} with m the mirror direction; default black
+         * @return this builder
+         */
+        public Builder krl(RGB krl) {
+            this.krl = krl;
+            return this;
+        }
+
+        /**
+         * @param grey the local reflection (highlight) as a grey
+         * @return this builder
+         * @see #krl(RGB)
+         */
+        public Builder krl(double grey) {
+            return krl(RGB.grey(grey));
+        }
+
+        /**
+         * @param krg the global reflection: the weight of the mirror ray, traced recursively
+         *        (a mirror has a large krg); for a transparent surface the tracer adds the
+         *        Fresnel share of {@code ktg} to it; default black
+         * @return this builder
+         */
+        public Builder krg(RGB krg) {
+            this.krg = krg;
+            return this;
+        }
+
+        /**
+         * @param grey the global reflection (mirror) as a grey
+         * @return this builder
+         * @see #krg(RGB)
+         */
+        public Builder krg(double grey) {
+            return krg(RGB.grey(grey));
+        }
+
+        /**
+         * @param ktl the local transmission: the highlight of lights seen through the
+         *        surface, with exponent {@code nt}; kept, but unused by the tracer, as in
+         *        the original; default black
+         * @return this builder
+         */
+        public Builder ktl(RGB ktl) {
+            this.ktl = ktl;
+            return this;
+        }
+
+        /**
+         * @param grey the local transmission as a grey
+         * @return this builder
+         * @see #ktl(RGB)
+         */
+        public Builder ktl(double grey) {
+            return ktl(RGB.grey(grey));
+        }
+
+        /**
+         * @param ktg the global transmission: the weight of the refracted ray, traced
+         *        recursively through the solid's volume (whose index bends it), of which the
+         *        tracer moves the Fresnel reflectance to the mirror ray; default black (opaque)
+         * @return this builder
+         */
+        public Builder ktg(RGB ktg) {
+            this.ktg = ktg;
+            return this;
+        }
+
+        /**
+         * @param grey the global transmission (refraction) as a grey
+         * @return this builder
+         * @see #ktg(RGB)
+         */
+        public Builder ktg(double grey) {
+            return ktg(RGB.grey(grey));
+        }
+
+        /**
+         * @param ns the highlight (Phong) exponent, non-negative: the larger, the smaller and
+         *        sharper the highlight of {@code krl}; default {@value LocalTexture#DEFAULT_NS}
+         * @return this builder
+         */
+        public Builder ns(int ns) {
+            this.ns = ns;
+            return this;
+        }
+
+        /**
+         * @param nt the transmission exponent of {@code ktl}, non-negative; unused by the
+         *        tracer, as in the original; default {@value LocalTexture#DEFAULT_NT}
+         * @return this builder
+         */
+        public Builder nt(int nt) {
+            this.nt = nt;
+            return this;
+        }
+
+        /**
+         * @return the texture of the fields set so far
+         * @throws IllegalArgumentException on values {@link LocalTexture#LocalTexture(RGB, RGB,
+         *         RGB, RGB, RGB, int, int) the constructor} refuses (a colour not valid, an
+         *         exponent negative)
+         * @throws NullPointerException when a colour was set to null (the message names it)
+         */
+        public LocalTexture build() {
+            return new LocalTexture(kd, krl, krg, ktl, ktg, ns, nt);
+        }
     }
 
     /** The check of every colour of a texture: not null (NullPointerException), and valid. */

@@ -12,6 +12,47 @@ public final class PlainTexture implements Texture {
         this.localTexture = Objects.requireNonNull(localTexture, "localTexture");
     }
 
+    /**
+     * A builder under the scene format's name ({@code PlainTexture { localTexture = ... }});
+     * its one field is required, as in a file.
+     *
+     * @return a new builder
+     */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /**
+     * Builds a {@link PlainTexture}: {@code PlainTexture.builder().localTexture(t).build()}
+     * is {@code new PlainTexture(t)}. Not thread-safe.
+     */
+    public static final class Builder {
+        private LocalTexture localTexture;
+
+        private Builder() {
+        }
+
+        /**
+         * @param localTexture the local texture of every point of the surface; required
+         * @return this builder
+         */
+        public Builder localTexture(LocalTexture localTexture) {
+            this.localTexture = localTexture;
+            return this;
+        }
+
+        /**
+         * @return the texture
+         * @throws IllegalStateException when {@code localTexture} was not set
+         */
+        public PlainTexture build() {
+            if (localTexture == null) {
+                throw new IllegalStateException("PlainTexture is missing required field 'localTexture'");
+            }
+            return new PlainTexture(localTexture);
+        }
+    }
+
     /** @return the local texture of every point */
     public LocalTexture getLocalTexture() {
         return localTexture;
