@@ -88,6 +88,82 @@ public final class LocalTexture {
     }
 
     /**
+     * A matt surface of one colour, {@link #diffuse(RGB)} under the name of the presets: the
+     * colour {@code kd}, no highlight, no mirror, no transmission. Lit by the lights (by
+     * their cosine) and the ambient light, opaque.
+     *
+     * @param colour the diffuse colour
+     * @return {@code kd = colour}, every other coefficient black, {@code ns = nt = 0}
+     * @throws IllegalArgumentException when the colour is not {@linkplain RGB#isValid() valid}
+     */
+    public static LocalTexture matte(RGB colour) {
+        return diffuse(colour);
+    }
+
+    /**
+     * A plain mirror: no diffuse colour, a global reflection {@code krg} of
+     * 0.9 (a silvered glass mirror reflects about 90%), and a sharp
+     * highlight ({@code krl} 0.5, {@code ns} 200) standing for
+     * the reflection of the point lights, which reflected rays never meet.
+     *
+     * @return {@code kd} black, {@code krl} 0.5, {@code krg} 0.9, transmissions black,
+     *         {@code ns} 200, {@code nt} 0
+     */
+    public static LocalTexture mirror() {
+        return builder().krl(MIRROR_KRL).krg(MIRROR_KRG).ns(MIRROR_NS).nt(0).build();
+    }
+
+    /**
+     * The surface of clear glass: no diffuse colour, everything transmitted ({@code ktg} 1)
+     * and no mirror weight of its own ({@code krg} 0). The tracer then splits the light by
+     * the Fresnel reflectance R of the two indices (it adds R·ktg to {@code krg} and keeps
+     * (1 − R)·ktg for the refracted ray; docs/original.md, "The tracer and the reflectance"),
+     * so the glass reflects little at normal incidence and much at grazing angles, and
+     * totally inside beyond the critical angle. A highlight ({@code krl}
+     * 0.5, {@code ns} 100) stands for the reflection of the
+     * point lights.
+     *
+     * <p>The refractive index is not a property of the surface but of the solid's volume:
+     * give the solid an {@link org.raja.volume.IsotropicVolume} of the glass's index (1.5
+     * for window glass), as {@code org.raja.solid.Material.glass(index)} does for you. With
+     * the default volume (the vacuum, index 1) the surface bends nothing and reflects
+     * nothing but its highlight.
+     *
+     * @return {@code kd} black, {@code krl} 0.5, {@code krg} 0, {@code ktl} 0, {@code ktg} 1,
+     *         {@code ns} 100, {@code nt} 0
+     */
+    public static LocalTexture glass() {
+        return builder().krl(GLASS_KRL).ktg(1).ns(GLASS_NS).nt(0).build();
+    }
+
+    /**
+     * A polished metal of a colour (gold, copper, brass...): the colour tints both the
+     * highlight and the mirror reflection, as a metal's reflection is coloured, over a
+     * faint diffuse part. {@code kd = 0.15·colour},
+     * {@code krl = colour}, {@code krg = 0.75·colour}, no
+     * transmission, {@code ns} 60. For chrome or silver pass a light grey
+     * ({@code RGB.grey(0.9)}); for gold, {@code new RGB(1, 0.78, 0.34)}.
+     *
+     * @param colour the colour of the metal, each component in [0, 1] for a metal that
+     *        returns no more light than it receives
+     * @return the metal's local texture
+     * @throws IllegalArgumentException when the colour is not {@linkplain RGB#isValid() valid}
+     */
+    public static LocalTexture metal(RGB colour) {
+        RGB c = check(colour, "colour");
+        return builder().kd(c.scale(METAL_KD)).krl(c).krg(c.scale(METAL_KRG)).ns(METAL_NS).nt(0).build();
+    }
+
+    private static final double MIRROR_KRL = 0.5;
+    private static final double MIRROR_KRG = 0.9;
+    private static final int MIRROR_NS = 200;
+    private static final double GLASS_KRL = 0.5;
+    private static final int GLASS_NS = 100;
+    private static final double METAL_KD = 0.15;
+    private static final double METAL_KRG = 0.75;
+    private static final int METAL_NS = 60;
+
+    /**
      * A builder with the scene format's names and defaults: every coefficient black
      * ({@link #DEFAULT_COEFFICIENT}), {@code ns} {@value #DEFAULT_NS}, {@code nt}
      * {@value #DEFAULT_NT}, as for {@code LocalTexture { }} in a scene file.
