@@ -1,5 +1,6 @@
 package org.raja;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -58,6 +59,39 @@ class ReadmeExampleTest {
         return image;
     }
 
+    static Scene builtExample() {
+        // README-BUILDERS-BEGIN
+        // The same scene with the builders: the file format's field names, its defaults left out.
+        LocalTexture redGlass = LocalTexture.builder().kd(new RGB(0.3, 0, 0)).krl(0.5).krg(0.2).ktg(0.6)
+                .ns(40).nt(0).build();
+        BasicSolid floor = new BasicSolid(new BasicTexturedForm(
+                new Plane(new Point3D(0, 0, 0), new Vector3D(0, 0, 1)),
+                DamierTexture.builder().kdDeux(0.1).ns(1).nt(1).step(1).build()));
+        BasicSolid ball = new BasicSolid(new BasicTexturedForm(
+                new Sphere(new Point3D(0, 0, 1), 1), new PlainTexture(redGlass)), new IsotropicVolume(1.5));
+        Scene scene = Scene.builder()
+                .world(World.builder()
+                        .solid(new Aggregate(List.of(floor, ball), DirectedGraph.empty()))
+                        .light(new PointLightSource(new Point3D(-5, 5, 8), RGB.WHITE))
+                        .backgroundLight(new RGB(0.2, 0.3, 0.5))
+                        .ambiantLight(RGB.grey(0.1))
+                        .build())
+                .camera(HorizontalCamera.builder().origin(new Point3D(-6, 0, 2))
+                        .direction(new Vector3D(1, 0, -0.15)).focal(2).screenWidth(2).screenHeight(1.5)
+                        .build())
+                .build();
+        // README-BUILDERS-END
+        return scene;
+    }
+
+    @Test
+    void theBuiltExampleIsTheSameScene(@TempDir Path dir) {
+        BufferedImage positional = example(dir.resolve("positional.png"));
+        BufferedImage built = new Renderer(RenderOptions.builder().size(320, 240).depth(5).build())
+                .render(builtExample());
+        assertArrayEquals(positional.getRGB(0, 0, 320, 240, null, 0, 320), built.getRGB(0, 0, 320, 240, null, 0, 320));
+    }
+
     @Test
     void theExampleRendersTheBallOverTheFloor(@TempDir Path dir) throws IOException {
         Path png = dir.resolve("ball.png");
@@ -75,10 +109,13 @@ class ReadmeExampleTest {
 
     @Test
     void theReadmeShowsExactlyThisExample() throws IOException {
+        assertShownVerbatim("// README-EXAMPLE-BEGIN", "// README-EXAMPLE-END");
+        assertShownVerbatim("// README-BUILDERS-BEGIN", "// README-BUILDERS-END");
+    }
+
+    private static void assertShownVerbatim(String begin, String end) throws IOException {
         String source = Files.readString(Paths.get("src/test/java/org/raja/ReadmeExampleTest.java"), StandardCharsets.UTF_8);
         String readme = Files.readString(Paths.get("README.md"), StandardCharsets.UTF_8);
-        String begin = "// README-EXAMPLE-BEGIN";
-        String end = "// README-EXAMPLE-END";
         String body = source.substring(source.indexOf(begin) + begin.length(), source.indexOf(end));
         StringBuilder expected = new StringBuilder();
         for (String line : body.strip().split("\n")) {
@@ -89,6 +126,6 @@ class ReadmeExampleTest {
             shown.append(line.strip()).append('\n');
         }
         assertTrue(shown.toString().contains(expected.toString()),
-                "README.md must contain the example of ReadmeExampleTest verbatim (modulo indentation)");
+                "README.md must contain the example " + begin + " of ReadmeExampleTest verbatim (modulo indentation)");
     }
 }
