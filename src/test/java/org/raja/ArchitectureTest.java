@@ -20,7 +20,8 @@ import org.junit.jupiter.api.Test;
  * the root values, then {@code math}, {@code texture}, {@code volume} and {@code shape}, then
  * {@code geometry}, {@code form}, {@code intersection}, {@code texturedform}, {@code solid},
  * {@code light}, {@code scene}; beside them {@code image}; above, {@code renderer} and
- * {@code io} (which writes scene files through the image package's atomic write); at the top {@code tradeoff} and {@code cli}. A package may use only packages
+ * {@code io} (which writes scene files through the image package's atomic write); at the top {@code tradeoff}, {@code cli.preview} (the live preview's server, below the command
+ * line that starts it) and {@code cli}. A package may use only packages
  * below it, so there is no cycle; the core never uses {@code cli} or {@code io}; the command
  * line's libraries stay in the command line.
  */
@@ -88,7 +89,8 @@ class ArchitectureTest {
                 .layer("renderer").definedBy("org.raja.renderer..")
                 .layer("io").definedBy("org.raja.io..")
                 .layer("tradeoff").definedBy("org.raja.tradeoff..")
-                .layer("cli").definedBy("org.raja.cli..")
+                .layer("preview").definedBy("org.raja.cli.preview..")
+                .layer("cli").definedBy("org.raja.cli")
                 .whereLayer("values").mayNotAccessAnyLayer()
                 .whereLayer("math").mayOnlyAccessLayers("values")
                 .whereLayer("texture").mayOnlyAccessLayers("values")
@@ -109,6 +111,7 @@ class ArchitectureTest {
                 .whereLayer("renderer").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image"))
                 .whereLayer("io").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image"))
                 .whereLayer("tradeoff").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image", "renderer", "io"))
+                .whereLayer("preview").mayOnlyAccessLayers(append(CORE_AND_SCENE, "renderer"))
                 .check(MAIN);
     }
 
@@ -116,6 +119,18 @@ class ArchitectureTest {
     void theCoreNeverUsesTheCommandLineNorTheSceneReader() {
         noClasses().that().resideOutsideOfPackages("org.raja.cli..", "org.raja.io..", "org.raja.tradeoff..")
                 .should().dependOnClassesThat().resideInAnyPackage("org.raja.cli..", "org.raja.io..")
+                .check(MAIN);
+    }
+
+    @Test
+    void thePreviewsServerStaysInThePreview() {
+        // the JDK's HTTP server, and the page, belong to raja preview alone; the preview itself
+        // uses neither picocli nor the command line's classes (it is below org.raja.cli)
+        noClasses().that().resideOutsideOfPackages("org.raja.cli.preview..")
+                .should().dependOnClassesThat().resideInAnyPackage("com.sun.net.httpserver..")
+                .check(MAIN);
+        noClasses().that().resideInAPackage("org.raja.cli.preview..")
+                .should().dependOnClassesThat().resideInAnyPackage("picocli..", "me.tongfei..", "org.raja.cli")
                 .check(MAIN);
     }
 

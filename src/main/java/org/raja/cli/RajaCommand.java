@@ -10,7 +10,7 @@ import picocli.CommandLine;
 final class RajaCommand implements Runnable {
     /** The subcommands, in the order of the help (registered by {@link Main#commandLine}). */
     static final java.util.List<Class<?>> SUBCOMMANDS = java.util.List.of(RenderCommand.class, CheckCommand.class,
-            MergeCommand.class, TradeoffCommand.class, CommandLine.HelpCommand.class);
+            MergeCommand.class, TradeoffCommand.class, PreviewCommand.class, CommandLine.HelpCommand.class);
 
     /**
      * @param cls a subcommand class
@@ -25,7 +25,7 @@ final class RajaCommand implements Runnable {
 
     @Override
     public void run() {
-        throw new CommandLine.ParameterException(spec.commandLine(), "a command is required: render, check, merge or tradeoff");
+        throw new CommandLine.ParameterException(spec.commandLine(), "a command is required: render, check, merge, tradeoff or preview");
     }
 
     /** @return the version from the jar's manifest, or "(development build)" without one */

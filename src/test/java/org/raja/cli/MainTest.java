@@ -135,7 +135,7 @@ class MainTest {
     void noCommandIsAUsageError() {
         Run r = run();
         assertEquals(2, r.code(), r::toString);
-        assertTrue(r.err().contains("a command is required: render, check, merge or tradeoff"), r::toString);
+        assertTrue(r.err().contains("a command is required: render, check, merge, tradeoff or preview"), r::toString);
         assertTrue(r.err().contains("--help"), r::toString);
         r.assertNoStackTrace();
     }
@@ -151,11 +151,12 @@ class MainTest {
 
     @Test
     void anUnknownCommandFollowedByHelpIsAUsageErrorNotTheHelp() {
-        // "raja preview --help" printed the top-level help and exited 0, hiding the typo
-        String expected = "raja: Unknown command 'preview'; the commands are render, check, merge, tradeoff, help"
+        // "raja paint --help" printed the top-level help and exited 0, hiding the typo (the
+        // name was 'preview' before raja preview was a command)
+        String expected = "raja: Unknown command 'paint'; the commands are render, check, merge, tradeoff, preview, help"
                 + System.lineSeparator() + "Try 'raja --help' for more." + System.lineSeparator();
-        for (String[] args : new String[][] {{"preview", "--help"}, {"preview", "-h"}, {"preview", "-V"},
-            {"--help", "preview"}, {"preview"}, {"preview", "scene.raj", "--help"}, {"help", "preview"}}) {
+        for (String[] args : new String[][] {{"paint", "--help"}, {"paint", "-h"}, {"paint", "-V"},
+            {"--help", "paint"}, {"paint"}, {"paint", "scene.raj", "--help"}, {"help", "paint"}}) {
             Run r = run(args);
             String what = String.join(" ", args) + ": " + r;
             assertEquals(2, r.code(), what);
@@ -172,9 +173,10 @@ class MainTest {
             Run r = run(c[0], "--help");
             assertEquals(2, r.code(), r::toString);
             assertTrue(r.err().startsWith("raja: Unknown command '" + c[0] + "' (did you mean '" + c[1] + "'?); the commands"
-                    + " are render, check, merge, tradeoff, help"), r::toString);
+                    + " are render, check, merge, tradeoff, preview, help"), r::toString);
         }
-        assertFalse(run("preview").err().contains("did you mean"), "nothing is close to preview");
+        assertTrue(run("previe", "--help").err().contains("did you mean 'preview'"));
+        assertFalse(run("paint").err().contains("did you mean"), "nothing is close to paint");
     }
 
     @Test
@@ -184,7 +186,7 @@ class MainTest {
             assertEquals(0, r.code(), r::toString);
             assertTrue(r.out().startsWith("Usage: raja"), r::toString);
         }
-        Run c = run("check", "preview", "--help");
+        Run c = run("check", "paint", "--help");
         assertEquals(0, c.code(), "a subcommand's argument is no command: " + c);
         assertTrue(c.out().startsWith("Usage: raja check"), c::toString);
     }
@@ -228,13 +230,13 @@ class MainTest {
     @Test
     void aCommandLineForOneSubcommandHasOnlyItAndHelpsAsTheFullOne() {
         // the process builds only the subcommand it runs (picocli's model costs tens of ms each)
-        assertEquals(java.util.Set.of("render", "check", "merge", "tradeoff", "help"),
+        assertEquals(java.util.Set.of("render", "check", "merge", "tradeoff", "preview", "help"),
                 Main.commandLine().getSubcommands().keySet());
         assertEquals(java.util.Set.of("render"), Main.commandLine("render").getSubcommands().keySet());
         assertEquals(Main.commandLine().getSubcommands().keySet(), Main.commandLine("help").getSubcommands().keySet(),
                 "help NAME needs them all");
         assertEquals(Main.commandLine().getSubcommands().keySet(), Main.commandLine("rendre").getSubcommands().keySet());
-        for (String name : new String[] {"render", "check", "merge", "tradeoff"}) {
+        for (String name : new String[] {"render", "check", "merge", "tradeoff", "preview"}) {
             assertEquals(Main.commandLine().getSubcommands().get(name).getUsageMessage(),
                     Main.commandLine(name).getSubcommands().get(name).getUsageMessage(), name);
         }
