@@ -61,6 +61,13 @@
       <optional>true</optional>
     </dependency>
 
+    <!-- raja preview (org.raja.cli.preview) adds no dependency: its web server is the JDK's own
+         com.sun.net.httpserver (module jdk.httpserver, in every JDK since 6, supported API), which
+         does all the preview needs (one loopback socket, a few GET and POST routes, Server-Sent
+         Events over a chunked response) and keeps the executable jar and its start-up as they
+         are; Jetty or Javalin would bring some megabytes and their logging for a server that
+         answers one browser on 127.0.0.1. docs/preview.md tells the rest. -->
+
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
@@ -87,6 +94,15 @@
       <groupId>com.tngtech.archunit</groupId>
       <artifactId>archunit-junit5</artifactId>
       <version>1.5.0</version>
+      <scope>test</scope>
+    </dependency>
+    <!-- The browser test of raja preview (PreviewBrowserTest, tagged "browser"): drives
+         Debian's chromium through its chromium-driver (installed by .ci/run), found at
+         /usr/bin/chromedriver, so Selenium Manager never downloads a driver. -->
+    <dependency>
+      <groupId>org.seleniumhq.selenium</groupId>
+      <artifactId>selenium-chrome-driver</artifactId>
+      <version>4.53.0</version>
       <scope>test</scope>
     </dependency>
     <!-- Property-based fuzzing of the scene reader and the renderer (docs/reliability.md). -->

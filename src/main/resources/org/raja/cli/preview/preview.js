@@ -70,7 +70,10 @@
     $('err').textContent = d.rms === undefined ? '–'
       : d.rms.toFixed(2) + ' of 255' + (d.psnr !== undefined ? ' (' + d.psnr.toFixed(1) + ' dB)' : ' (no change)');
     const tb = $('passes-body');
-    if (d.pass === 0) tb.textContent = '';
+    if (d.pass === 0) {
+      tb.textContent = '';
+      body.dataset.coarseMs = String(d.sinceChangeMs); // the first image, after the change was seen
+    }
     const tr = document.createElement('tr');
     for (const v of [d.name, seconds(d.passMs), plural(d.passRays), d.rms === undefined ? '–' : d.rms.toFixed(2)]) {
       const td = document.createElement('td');
