@@ -77,8 +77,10 @@ public final class PreviewServer implements AutoCloseable {
     private final String sceneName;
     private final Saver saver;
     private final List<Client> clients = new CopyOnWriteArrayList<>();
-    /** The latest event of each name, sent to a page that connects. */
+    /** The latest event of each name but frames, sent to a page that connects. */
     private final Map<String, String> latest = new ConcurrentHashMap<>();
+    /** The frames of the passes done of the latest render, sent to a page that connects. */
+    private final List<String> passes = new java.util.ArrayList<>();
     private final CountDownLatch closed = new CountDownLatch(1);
 
     private PreviewServer(Builder b) throws IOException {
@@ -183,7 +185,14 @@ public final class PreviewServer implements AutoCloseable {
     }
 
     private synchronized void broadcast(String name, String json) {
-        if (!(name.equals("frame") && json.contains("\"partial\":true"))) {
+        if (name.equals("frame")) {
+            if (!json.contains("\"partial\":true")) {
+                if (json.contains("\"pass\":0,")) {
+                    passes.clear(); // a new render
+                }
+                passes.add(json);
+            }
+        } else {
             latest.put(name, json);
         }
         if (name.equals("settings")) {
@@ -332,11 +341,14 @@ public final class PreviewServer implements AutoCloseable {
         Client c = new Client(ex.getResponseBody());
         synchronized (this) {
             // the state so far, then every event as it comes
-            for (String name : List.of("settings", "scene", "frame")) {
+            for (String name : List.of("settings", "scene")) {
                 String json = latest.get(name);
                 if (json != null) {
                     c.send(name, json);
                 }
+            }
+            for (String json : passes) {
+                c.send("frame", json);
             }
             clients.add(c);
         }

@@ -150,6 +150,13 @@ class PreviewServerTest {
             String fin = awaitEvent(lines, "frame", d -> d.contains("\"final\":true"));
             assertTrue(fin.contains("\"generation\":1,") && fin.contains("\"name\":\"adaptive 2\""), fin);
             assertTrue(fin.contains("\"rms\":"), fin);
+            // a page that connects later gets every pass of the render so far
+            BlockingQueue<String> late = new LinkedBlockingQueue<>();
+            http.sendAsync(HttpRequest.newBuilder(server.getUrl().resolve("events")).build(),
+                    HttpResponse.BodyHandlers.ofLines()).thenAccept(r -> r.body().forEach(late::add));
+            assertTrue(awaitEvent(late, "frame", d -> true).contains("\"generation\":1,\"pass\":0,"));
+            assertTrue(awaitEvent(late, "frame", d -> true).contains("\"generation\":1,\"pass\":1,"));
+            assertTrue(awaitEvent(late, "frame", d -> true).contains("\"generation\":1,\"pass\":2,"));
 
             // a broken save: the error as raja render prints it, and no frame
             Files.writeString(scene, SCENE.replace("radius = 1", "radius = "));
