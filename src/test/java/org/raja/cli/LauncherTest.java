@@ -9,6 +9,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.attribute.PosixFilePermissions;
 import java.util.List;
+import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -41,16 +42,30 @@ class LauncherTest {
     }
 
     private void run() throws Exception {
+        run(Map.of());
+    }
+
+    /** Runs the launcher with these variables set; returns its standard error. */
+    private String run(Map<String, String> env) throws Exception {
         ProcessBuilder pb = new ProcessBuilder("bash", home.resolve("raja").toString(), "--version");
         pb.environment().put("RAJA_JDKS", "none");
         pb.environment().remove("JAVA_HOME");
         pb.environment().remove("RAJA_JAVA");
+        pb.environment().remove("RAJA_AOT");
         pb.environment().put("PATH", jdk.resolve("bin") + ":" + System.getenv("PATH"));
-        pb.redirectErrorStream(true);
+        pb.environment().putAll(env);
+        pb.redirectOutput(ProcessBuilder.Redirect.DISCARD);
         Process p = pb.start();
-        String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+        String err = new String(p.getErrorStream().readAllBytes(), StandardCharsets.UTF_8);
         assertTrue(p.waitFor(60, TimeUnit.SECONDS));
-        assertEquals(0, p.exitValue(), out);
+        assertEquals(0, p.exitValue(), err);
+        return err;
+    }
+
+    /** Whether this machine's kernel gives huge pages on request, when the launcher asks for them. */
+    private static boolean hugePagesOnRequest() throws Exception {
+        Path thp = Path.of("/sys/kernel/mm/transparent_hugepage/enabled");
+        return Files.isReadable(thp) && Files.readString(thp).contains("[madvise]");
     }
 
     /**
@@ -86,5 +101,33 @@ class LauncherTest {
         assertFalse(Files.exists(old), "the JIT-trained archive is gone");
         String use = Files.readAllLines(log).get(1);
         assertFalse(use.contains(old.getFileName().toString()), use);
+    }
+
+    /** Performance flags: {@code RAJA_AOT=0} drops the archive, not the JIT and huge-page flags. */
+    @Test
+    void withoutTheCacheThePerformanceFlagsStay() throws Exception {
+        setUp();
+        String err = run(Map.of("RAJA_AOT", "0"));
+        assertEquals("", err);
+        List<String> calls = Files.readAllLines(log);
+        assertEquals(1, calls.size(), calls::toString);
+        String use = calls.get(0);
+        assertFalse(use.contains("SharedArchiveFile") || use.contains("AOTCache"), use);
+        assertTrue(use.contains("-XX:CompileCommand=quiet -XX:CompileCommand=dontinline,"), use);
+        assertEquals(hugePagesOnRequest(), use.contains("-XX:+UseTransparentHugePages"), use);
+        run(); // with the cache: the same flags, after the archive's
+        String cached = Files.readAllLines(log).get(2);
+        assertTrue(cached.matches("-XX:SharedArchiveFile=\\S+ .*-XX:CompileCommand=dontinline,\\S+ -jar .*"), cached);
+        assertEquals(hugePagesOnRequest(), cached.contains("-XX:+UseTransparentHugePages"), cached);
+    }
+
+    /** The first run trains the cache and says so in one line on stderr; later runs say nothing. */
+    @Test
+    void theFirstTrainingIsAnnouncedInOneLine() throws Exception {
+        setUp();
+        String first = run(Map.of());
+        assertEquals(1, first.lines().count(), first);
+        assertTrue(first.startsWith("raja: ") && first.contains("training the start-up cache"), first);
+        assertEquals("", run(Map.of()));
     }
 }
