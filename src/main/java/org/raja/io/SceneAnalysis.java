@@ -2,7 +2,6 @@ package org.raja.io;
 
 import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.Collections;
 import java.util.Comparator;
 import java.util.Deque;
@@ -313,10 +312,14 @@ public final class SceneAnalysis {
         List<Solid> members = g.getSolids();
         DirectedGraph<Solid> p = g.getPriorities();
         overlapsWithoutPriority(g, members, p);
-        for (List<Integer> cycle : cycles(members, p)) {
+        Map<Solid, Integer> place = new IdentityHashMap<>();
+        for (int i = 0; i < members.size(); i++) {
+            place.put(members.get(i), i);
+        }
+        for (List<Solid> cycle : p.cycles(members)) {
             List<String> names = new ArrayList<>();
-            for (int m : cycle) {
-                names.add(name(g, members, m));
+            for (Solid m : cycle) {
+                names.add(name(g, members, place.get(m)));
             }
             cycles.add(new Cycle(names));
         }
@@ -585,83 +588,6 @@ public final class SceneAnalysis {
         }
         known.put(s, t);
         return t;
-    }
-
-    /**
-     * The strongly connected components of more than one member in the graph of priorities
-     * (Tarjan's algorithm, without recursion), each in the order of the members.
-     */
-    private static List<List<Integer>> cycles(List<Solid> members, DirectedGraph<Solid> p) {
-        List<List<Integer>> out = new ArrayList<>();
-        if (p.getEdges().isEmpty()) {
-            return out;
-        }
-        Map<Solid, Integer> index = new IdentityHashMap<>();
-        for (int i = 0; i < members.size(); i++) {
-            index.put(members.get(i), i);
-        }
-        int n = members.size();
-        List<List<Integer>> next = new ArrayList<>(Collections.nCopies(n, null));
-        for (DirectedGraph.Edge<Solid> e : p.getEdges()) {
-            int a = index.get(e.getMajor());
-            if (next.get(a) == null) {
-                next.set(a, new ArrayList<>());
-            }
-            next.get(a).add(index.get(e.getMinor()));
-        }
-        int[] order = new int[n];
-        int[] low = new int[n];
-        Arrays.fill(order, -1);
-        boolean[] onStack = new boolean[n];
-        Deque<Integer> stack = new ArrayDeque<>();
-        int counter = 0;
-        for (int root = 0; root < n; root++) {
-            if (order[root] >= 0 || next.get(root) == null) {
-                continue;
-            }
-            Deque<int[]> walk = new ArrayDeque<>(); // {node, next successor to visit}
-            walk.push(new int[] {root, 0});
-            order[root] = low[root] = counter++;
-            stack.push(root);
-            onStack[root] = true;
-            while (!walk.isEmpty()) {
-                int[] top = walk.peek();
-                int v = top[0];
-                List<Integer> succ = next.get(v);
-                if (succ != null && top[1] < succ.size()) {
-                    int w = succ.get(top[1]++);
-                    if (order[w] < 0) {
-                        order[w] = low[w] = counter++;
-                        stack.push(w);
-                        onStack[w] = true;
-                        walk.push(new int[] {w, 0});
-                    } else if (onStack[w]) {
-                        low[v] = Math.min(low[v], order[w]);
-                    }
-                    continue;
-                }
-                walk.pop();
-                if (!walk.isEmpty()) {
-                    int u = walk.peek()[0];
-                    low[u] = Math.min(low[u], low[v]);
-                }
-                if (low[v] == order[v]) {
-                    List<Integer> component = new ArrayList<>();
-                    int w;
-                    do {
-                        w = stack.pop();
-                        onStack[w] = false;
-                        component.add(w);
-                    } while (w != v);
-                    if (component.size() > 1) {
-                        Collections.sort(component);
-                        out.add(component);
-                    }
-                }
-            }
-        }
-        out.sort(Comparator.comparingInt(c -> c.get(0)));
-        return out;
     }
 
     /** The most forms of one aggregate's members compared for contacts. */

@@ -1,8 +1,12 @@
 package org.raja.solid;
 
+import java.util.ArrayDeque;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Collection;
 import java.util.Collections;
+import java.util.Comparator;
+import java.util.Deque;
 import java.util.IdentityHashMap;
 import java.util.Iterator;
 import java.util.List;
@@ -136,6 +140,102 @@ public final class DirectedGraph<T> {
      */
     public Iterator<Edge<T>> edges() {
         return edges.iterator();
+    }
+
+    /**
+     * The cycles of the graph: its strongly connected components of more than one node
+     * (Tarjan's algorithm, without recursion, so a long chain cannot overflow the stack).
+     *
+     * @param nodes every node of the graph, in the order the result follows (a node listed
+     *     twice takes its last place)
+     * @return each component's nodes in the order of {@code nodes}, the components in the
+     *     order of their first node; empty when the graph has no cycle
+     * @throws IllegalArgumentException when an edge names a node not in {@code nodes}
+     */
+    public List<List<T>> cycles(List<? extends T> nodes) {
+        List<List<T>> out = new ArrayList<>();
+        if (edges.isEmpty()) {
+            return out;
+        }
+        Map<T, Integer> index = new IdentityHashMap<>();
+        for (int i = 0; i < nodes.size(); i++) {
+            index.put(nodes.get(i), i);
+        }
+        int n = nodes.size();
+        List<List<Integer>> next = new ArrayList<>(Collections.nCopies(n, null));
+        for (Edge<T> e : edges) {
+            Integer a = index.get(e.major);
+            Integer b = index.get(e.minor);
+            if (a == null || b == null) {
+                throw new IllegalArgumentException("an edge names a node not in the list: "
+                        + (a == null ? e.major : e.minor));
+            }
+            if (next.get(a) == null) {
+                next.set(a, new ArrayList<>());
+            }
+            next.get(a).add(b);
+        }
+        int[] order = new int[n];
+        int[] low = new int[n];
+        Arrays.fill(order, -1);
+        boolean[] onStack = new boolean[n];
+        Deque<Integer> stack = new ArrayDeque<>();
+        int counter = 0;
+        List<List<Integer>> components = new ArrayList<>();
+        for (int root = 0; root < n; root++) {
+            if (order[root] >= 0 || next.get(root) == null) {
+                continue;
+            }
+            Deque<int[]> walk = new ArrayDeque<>(); // {node, next successor to visit}
+            walk.push(new int[] {root, 0});
+            order[root] = low[root] = counter++;
+            stack.push(root);
+            onStack[root] = true;
+            while (!walk.isEmpty()) {
+                int[] top = walk.peek();
+                int v = top[0];
+                List<Integer> succ = next.get(v);
+                if (succ != null && top[1] < succ.size()) {
+                    int w = succ.get(top[1]++);
+                    if (order[w] < 0) {
+                        order[w] = low[w] = counter++;
+                        stack.push(w);
+                        onStack[w] = true;
+                        walk.push(new int[] {w, 0});
+                    } else if (onStack[w]) {
+                        low[v] = Math.min(low[v], order[w]);
+                    }
+                    continue;
+                }
+                walk.pop();
+                if (!walk.isEmpty()) {
+                    int u = walk.peek()[0];
+                    low[u] = Math.min(low[u], low[v]);
+                }
+                if (low[v] == order[v]) {
+                    List<Integer> component = new ArrayList<>();
+                    int w;
+                    do {
+                        w = stack.pop();
+                        onStack[w] = false;
+                        component.add(w);
+                    } while (w != v);
+                    if (component.size() > 1) {
+                        Collections.sort(component);
+                        components.add(component);
+                    }
+                }
+            }
+        }
+        components.sort(Comparator.comparingInt(c -> c.get(0)));
+        for (List<Integer> c : components) {
+            List<T> named = new ArrayList<>(c.size());
+            for (int i : c) {
+                named.add(nodes.get(i));
+            }
+            out.add(named);
+        }
+        return out;
     }
 
     /**

@@ -181,4 +181,32 @@ class DirectedGraphTest {
         assertEquals("opposite priorities #" + (n - 1 + 10_000_000) + " >> #-1000000 and #-1000000 >> #"
                 + (n - 1 + 10_000_000), x.getMessage());
     }
+
+    @Test
+    void cyclesAreTheComponentsOfMoreThanOneNodeInTheOrderGiven() {
+        List<String> nodes = List.of("a", "b", "c", "d", "e", "f", "g");
+        DirectedGraph<String> g = DirectedGraph.<String>builder().addEdge("c", "a").addEdge("a", "b")
+                .addEdge("b", "c").addEdge("c", "d").addEdge("f", "e").addEdge("e", "g").addEdge("g", "f").build();
+        assertEquals(List.of(List.of("a", "b", "c"), List.of("e", "f", "g")), g.cycles(nodes));
+        DirectedGraph<String> chain = DirectedGraph.<String>builder().addEdge("a", "b").addEdge("b", "c").build();
+        assertEquals(List.of(), chain.cycles(nodes));
+        assertEquals(List.of(), DirectedGraph.<String>empty().cycles(nodes));
+        assertThrows(IllegalArgumentException.class, () -> g.cycles(List.of("a", "b")));
+    }
+
+    @Test
+    void aLongCycleIsFoundWithoutRecursion() {
+        List<Integer> nodes = new ArrayList<>();
+        DirectedGraph.Builder<Integer> b = DirectedGraph.builder();
+        int n = 200_000;
+        for (int i = 0; i < n; i++) {
+            nodes.add(i);
+        }
+        for (int i = 0; i < n; i++) {
+            b.addEdge(nodes.get(i), nodes.get((i + 1) % n));
+        }
+        List<List<Integer>> cycles = b.build().cycles(nodes);
+        assertEquals(1, cycles.size());
+        assertEquals(nodes, cycles.get(0));
+    }
 }
