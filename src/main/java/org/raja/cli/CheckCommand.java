@@ -14,7 +14,7 @@ import picocli.CommandLine.Parameters;
 
 /**
  * {@code raja check SCENE...}: parses and validates scene files, summarises each, and prints
- * what can be told of it without rendering ({@link org.raja.io.SceneAnalysis}: the depth of its
+ * what can be told of it without rendering ({@link org.raja.check.SceneCheck}: the depth of its
  * graph, copies of one form that show acne, overlaps without a priority, cycles of priorities).
  * Each file gets its report, or its error, in the order given; the exit code is the worst of
  * theirs ({@link #worse}).

@@ -1,11 +1,16 @@
 package org.raja.cli;
 
-import java.util.ArrayDeque;
-import java.util.Deque;
+import java.util.Collections;
 import java.util.IdentityHashMap;
 import java.util.Map;
+import java.util.Set;
 import java.util.TreeMap;
-import org.raja.io.SceneAnalysis;
+import org.raja.check.Contact;
+import org.raja.check.Copies;
+import org.raja.check.Cycle;
+import org.raja.check.Overlap;
+import org.raja.check.SceneCheck;
+import org.raja.form.Form;
 import org.raja.light.DirectionalLightSource;
 import org.raja.light.LightSource;
 import org.raja.light.PointLightSource;
@@ -14,15 +19,13 @@ import org.raja.scene.HorizontalCamera;
 import org.raja.scene.Scene;
 import org.raja.solid.Aggregate;
 import org.raja.solid.BasicSolid;
+import org.raja.solid.SceneGraph;
 import org.raja.solid.Solid;
 import org.raja.texturedform.BasicTexturedForm;
-import org.raja.texturedform.Complement;
-import org.raja.texturedform.CompositeForm;
-import org.raja.texturedform.TexturedForm;
 
 /**
- * Counts what a scene holds, for {@code raja check}, and prints what the library's
- * {@link SceneAnalysis} can tell of it without rendering (depth, copies of one form, priorities).
+ * Counts what a scene holds, for {@code raja check}, in one walk ({@link SceneGraph}), and prints
+ * what {@link SceneCheck} tells of it without rendering (depth, copies of one form, priorities).
  */
 final class SceneSummary {
     private int solids;
@@ -34,45 +37,42 @@ final class SceneSummary {
     private int directionalLights;
     private int otherLights;
     private String camera;
-    private SceneAnalysis analysis;
+    private SceneCheck analysis;
 
     static SceneSummary of(Scene scene) {
         SceneSummary s = new SceneSummary();
-        s.analysis = SceneAnalysis.of(scene);
-        Map<Object, Boolean> seen = new IdentityHashMap<>();
-        Deque<Object> todo = new ArrayDeque<>();
-        todo.push(scene.getWorld().getSolid());
-        while (!todo.isEmpty()) {
-            Object o = todo.pop();
-            if (seen.put(o, Boolean.TRUE) != null) {
-                continue;
-            }
-            if (o instanceof Aggregate) {
-                Aggregate a = (Aggregate) o;
+        s.analysis = SceneCheck.of(scene);
+        Set<Form> seen = Collections.newSetFromMap(new IdentityHashMap<>());
+        SceneGraph.walk(scene.getWorld().getSolid(), new SceneGraph.Visitor() {
+            @Override
+            public boolean aggregate(Aggregate a) {
                 s.aggregates++;
                 s.priorities += a.getPriorities().getEdges().size();
-                for (Solid m : a.getSolids()) {
-                    todo.push(m);
-                }
-            } else if (o instanceof BasicSolid) {
+                return true;
+            }
+
+            @Override
+            public boolean basicSolid(BasicSolid solid) {
                 s.solids++;
-                todo.push(((BasicSolid) o).getTexturedForm());
-            } else if (o instanceof CompositeForm) {
-                for (TexturedForm m : ((CompositeForm) o).getTexturedForms()) {
-                    todo.push(m);
-                }
-            } else if (o instanceof Complement) {
-                todo.push(((Complement) o).getTexturedForm());
-            } else if (o instanceof BasicTexturedForm) {
-                Object f = ((BasicTexturedForm) o).getForm();
-                if (seen.put(f, Boolean.TRUE) == null) {
+                return true;
+            }
+
+            @Override
+            public boolean otherSolid(Solid solid) {
+                s.solids++;
+                return true;
+            }
+
+            @Override
+            public boolean leaf(BasicTexturedForm leaf, BasicSolid in) {
+                Form f = leaf.getForm();
+                if (seen.add(f)) {
                     s.formCount++;
                     s.forms.merge(f.getClass().getSimpleName(), 1, Integer::sum);
                 }
-            } else if (o instanceof Solid) {
-                s.solids++;
+                return true;
             }
-        }
+        });
         for (LightSource l : scene.getWorld().getLights()) {
             if (l instanceof PointLightSource) {
                 s.pointLights++;
@@ -133,20 +133,20 @@ final class SceneSummary {
         b.append("  camera: ").append(camera).append('\n');
         b.append("  depth: ").append(analysis.getDepth()).append(analysis.getDepth() == 1 ? " level" : " levels")
                 .append(" of solids and textured forms (at most ").append(analysis.getMaxDepth()).append(")\n");
-        for (SceneAnalysis.Copies c : analysis.getCopies()) {
+        for (Copies c : analysis.getCopies()) {
             b.append("  acne: ").append(c.form()).append(" is written ").append(c.objects())
                     .append(" times, as different objects: where the copies coincide, a ray leaving one meets"
                             + " another at once (acne, as in the original); write it once with a label and refer"
                             + " to it\n");
         }
-        for (SceneAnalysis.Contact c : analysis.getContacts()) {
+        for (Contact c : analysis.getContacts()) {
             b.append("  contact: ").append(c.first()).append(" and ").append(c.second()).append(" touch along ")
                     .append(c.form()).append(": one boundary between them, no priority needed\n");
         }
         if (analysis.isContactSearchIncomplete()) {
             b.append("  contact: the search for contacts stopped early (too many forms): some may not be listed\n");
         }
-        for (SceneAnalysis.Overlap o : analysis.getOverlaps()) {
+        for (Overlap o : analysis.getOverlaps()) {
             b.append("  priority: ").append(o.first()).append(" and ").append(o.second()).append(" overlap")
                     .append(o.at() == null ? "" : " (at " + o.at() + ")")
                     .append(" with no priority between them: a ray meeting the overlap stops the render (")
@@ -154,14 +154,14 @@ final class SceneSummary {
                             + o.second() + " or the reverse" : "label them and state a priority").append(")\n");
         }
         if (analysis.hasMoreOverlaps()) {
-            b.append("  priority: and more such pairs (").append(SceneAnalysis.MAX_OVERLAPS)
+            b.append("  priority: and more such pairs (").append(SceneCheck.MAX_OVERLAPS)
                     .append(" are listed per aggregate)\n");
         }
         if (analysis.isSearchIncomplete()) {
-            b.append("  priority: the search for overlaps stopped early (more than ").append(SceneAnalysis.MAX_PAIRS)
+            b.append("  priority: the search for overlaps stopped early (more than ").append(SceneCheck.MAX_PAIRS)
                     .append(" pairs of solids in an aggregate): some may not be listed\n");
         }
-        for (SceneAnalysis.Cycle c : analysis.getCycles()) {
+        for (Cycle c : analysis.getCycles()) {
             b.append("  priority: the priorities of ").append(String.join(", ", c.solids()))
                     .append(" form a cycle: a ray meeting a point all of them contain stops the render\n");
         }

@@ -1,5 +1,6 @@
 package org.raja.form;
 
+import java.util.List;
 import org.raja.LightRay;
 import org.raja.Limits;
 import org.raja.Point3D;
@@ -183,6 +184,43 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      */
     public boolean isSameSurface(BasicForm other) {
         return other == this;
+    }
+
+    /**
+     * The form's class and parameters as a value, for {@code raja check}: two forms of one
+     * class with equal keys are copies of one form. The default is the form itself when its
+     * class defines {@code equals}, else null (the form cannot be compared).
+     *
+     * @return a key compared by {@code equals}, or null
+     */
+    public Object valueKey() {
+        try {
+            return getClass().getMethod("equals", Object.class).getDeclaringClass() != Object.class ? this : null;
+        } catch (NoSuchMethodException e) {
+            return null;
+        }
+    }
+
+    /**
+     * The form described for messages, by its class and parameters. The default is the
+     * class's simple name and {@link #toString()}.
+     *
+     * @return the description
+     */
+    public String describe() {
+        return getClass().getSimpleName() + " " + this;
+    }
+
+    /**
+     * For {@link #valueKey}: a point's or vector's coordinates as a value.
+     *
+     * @param x the x coordinate
+     * @param y the y coordinate
+     * @param z the z coordinate
+     * @return the list of the three
+     */
+    protected static List<Double> coordinates(double x, double y, double z) {
+        return List.of(x, y, z);
     }
 
     /**

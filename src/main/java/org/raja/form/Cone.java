@@ -1,5 +1,6 @@
 package org.raja.form;
 
+import java.util.List;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.math.Quadratic;
@@ -118,6 +119,18 @@ public final class Cone extends BasicForm {
     @Override
     protected boolean openContains(double x, double y, double z) {
         return excess(x, y, z) > 0;
+    }
+
+    /** Its class, centre or origin, unit vector and numbers, for {@code raja check}. */
+    @Override
+    public Object valueKey() {
+        return List.of("Cone", coordinates(origin.getX(), origin.getY(), origin.getZ()),
+                coordinates(direction.getX(), direction.getY(), direction.getZ()), angle);
+    }
+
+    @Override
+    public String describe() {
+        return "Cone (origin " + origin + ", direction " + direction + ", angle " + angle + ")";
     }
 
     @Override

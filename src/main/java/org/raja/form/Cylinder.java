@@ -1,5 +1,6 @@
 package org.raja.form;
 
+import java.util.List;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.shape.Bounds;
@@ -159,6 +160,18 @@ public final class Cylinder extends BasicForm {
     @Override
     protected boolean openContains(double x, double y, double z) {
         return perpendicular2(x, y, z) < radius * radius;
+    }
+
+    /** Its class, centre or origin, unit vector and numbers, for {@code raja check}. */
+    @Override
+    public Object valueKey() {
+        return List.of("Cylinder", coordinates(origin.getX(), origin.getY(), origin.getZ()),
+                coordinates(direction.getX(), direction.getY(), direction.getZ()), radius);
+    }
+
+    @Override
+    public String describe() {
+        return "Cylinder (origin " + origin + ", direction " + direction + ", radius " + radius + ")";
     }
 
     @Override

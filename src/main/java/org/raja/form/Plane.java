@@ -1,5 +1,6 @@
 package org.raja.form;
 
+import java.util.List;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.shape.Bounds;
@@ -130,6 +131,18 @@ public final class Plane extends BasicForm {
     @Override
     protected boolean openContains(double x, double y, double z) {
         return side(x, y, z) < 0;
+    }
+
+    /** Its class, centre or origin, unit vector and numbers, for {@code raja check}. */
+    @Override
+    public Object valueKey() {
+        return List.of("Plane", coordinates(origin.getX(), origin.getY(), origin.getZ()),
+                coordinates(normal.getX(), normal.getY(), normal.getZ()));
+    }
+
+    @Override
+    public String describe() {
+        return "Plane (origin " + origin + ", normal " + normal + ")";
     }
 
     @Override

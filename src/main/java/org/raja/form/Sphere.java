@@ -1,5 +1,6 @@
 package org.raja.form;
 
+import java.util.List;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.shape.Bounds;
@@ -85,6 +86,17 @@ public final class Sphere extends BasicForm {
         double fy = y - cy;
         double fz = z - cz;
         return fx * fx + fy * fy + fz * fz < radius * radius;
+    }
+
+    /** Its class, centre or origin, unit vector and numbers, for {@code raja check}. */
+    @Override
+    public Object valueKey() {
+        return List.of("Sphere", coordinates(center.getX(), center.getY(), center.getZ()), radius);
+    }
+
+    @Override
+    public String describe() {
+        return "Sphere (center " + center + ", radius " + radius + ")";
     }
 
     @Override

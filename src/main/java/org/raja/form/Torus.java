@@ -1,5 +1,6 @@
 package org.raja.form;
 
+import java.util.List;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.math.QuarticSolver;
@@ -395,6 +396,18 @@ public final class Torus extends BasicForm {
     @Override
     protected boolean openContains(double x, double y, double z) {
         return excess(x, y, z) < 0;
+    }
+
+    /** Its class, centre or origin, unit vector and numbers, for {@code raja check}. */
+    @Override
+    public Object valueKey() {
+        return List.of("Torus", coordinates(center.getX(), center.getY(), center.getZ()),
+                coordinates(axis.getX(), axis.getY(), axis.getZ()), majorRadius, minorRadius);
+    }
+
+    @Override
+    public String describe() {
+        return "Torus (center " + center + ", axis " + axis + ", radii " + majorRadius + " and " + minorRadius + ")";
     }
 
     @Override

@@ -1,16 +1,9 @@
 package org.raja.solid;
 
-import java.util.ArrayDeque;
-import java.util.Collections;
-import java.util.Deque;
-import java.util.IdentityHashMap;
-import java.util.Set;
 import org.raja.texture.DamierTexture;
 import org.raja.texture.PlainTexture;
 import org.raja.texture.Texture;
 import org.raja.texturedform.BasicTexturedForm;
-import org.raja.texturedform.Complement;
-import org.raja.texturedform.CompositeForm;
 import org.raja.texturedform.TexturedForm;
 
 /**
@@ -23,37 +16,23 @@ public final class Transparency {
     }
 
     /**
-     * Walks the form's graph, each shared part once (a graph of shared parts is walked in the
-     * number of its objects, not of its uses).
+     * Walks the form's graph ({@link SceneGraph}), each shared part once.
      *
      * @param form a textured form
      * @return false only when every leaf's textures are known to have no global transmission
      */
     public static boolean mayTransmit(TexturedForm form) {
-        Set<TexturedForm> seen = Collections.newSetFromMap(new IdentityHashMap<>());
-        Deque<TexturedForm> todo = new ArrayDeque<>();
-        todo.push(form);
-        while (!todo.isEmpty()) {
-            TexturedForm f = todo.pop();
-            if (!seen.add(f)) {
-                continue;
+        return !SceneGraph.walk(form, new SceneGraph.Visitor() {
+            @Override
+            public boolean leaf(BasicTexturedForm leaf, BasicSolid in) {
+                return !(mayTransmit(leaf.getTextureIn()) || mayTransmit(leaf.getTextureOut()));
             }
-            if (f instanceof BasicTexturedForm) {
-                BasicTexturedForm b = (BasicTexturedForm) f;
-                if (mayTransmit(b.getTextureIn()) || mayTransmit(b.getTextureOut())) {
-                    return true;
-                }
-            } else if (f instanceof Complement) {
-                todo.push(((Complement) f).getTexturedForm());
-            } else if (f instanceof CompositeForm) {
-                for (TexturedForm m : ((CompositeForm) f).getTexturedForms()) {
-                    todo.push(m);
-                }
-            } else {
-                return true;
+
+            @Override
+            public boolean otherForm(TexturedForm other, BasicSolid in) {
+                return false;
             }
-        }
-        return false;
+        });
     }
 
     private static boolean mayTransmit(Texture t) {

@@ -1,4 +1,4 @@
-package org.raja.io;
+package org.raja.check;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -8,11 +8,12 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.raja.Point3D;
+import org.raja.io.SceneReader;
 import org.raja.scene.Scene;
 import org.raja.solid.Solid;
 
-/** What {@link SceneAnalysis} tells of a scene without rendering it. */
-class SceneAnalysisTest {
+/** What {@link SceneCheck} tells of a scene without rendering it. */
+class SceneCheckTest {
     private static final String OPAQUE = "PlainTexture { localTexture = LocalTexture { kd = 0.5 } }";
     private static final String GLASS = "PlainTexture { localTexture = LocalTexture { kd = 0.1 ktg = 0.8 } }";
     private static final String CAMERA = "camera = HorizontalCamera { origin = Point3D { -5 ; 0 ; 0 }"
@@ -31,10 +32,10 @@ class SceneAnalysisTest {
         return "BasicTexturedForm { form = " + form + " texture = " + texture + " }";
     }
 
-    private static SceneAnalysis analyse(String solids, String priorities) {
+    private static SceneCheck analyse(String solids, String priorities) {
         Scene s = SceneReader.standard().read("Scene { world = World { solid = Aggregate { solids = [ " + solids
                 + " ] priorities = [[ " + priorities + " ]] } } " + CAMERA + " }", "a.raj");
-        return SceneAnalysis.of(s);
+        return SceneCheck.of(s);
     }
 
     @Test
@@ -44,7 +45,7 @@ class SceneAnalysisTest {
         // copies as one surface (BasicForm.isSameSurface): no acne, nothing to warn of.
         String cone = "Cone { origin = Point3D { 0 ; 0 ; 0 } direction = Vector3D { 0 ; 0 ; 1 } angle = 0.5 }";
         String cones = "Union { texturedForms = [ " + leaf(cone, OPAQUE) + ", " + leaf(cone, OPAQUE) + " ] }";
-        SceneAnalysis a = analyse(solid(null, cones, 1), "");
+        SceneCheck a = analyse(solid(null, cones, 1), "");
         assertEquals(1, a.getCopies().size(), a.getCopies()::toString);
         assertTrue(a.getCopies().get(0).form().startsWith("Cone"), a.getCopies()::toString);
         String shared = "Union { texturedForms = [ " + leaf("Cone (@c) { origin = Point3D { 0 ; 0 ; 0 } direction ="
@@ -66,8 +67,8 @@ class SceneAnalysisTest {
         assertEquals(List.of(), analyse(apart, "").getContacts());
         String floor = solid("floor", leaf("Plane { origin = Point3D { 5 ; 1 ; 0 } normal = Vector3D { 0 ; 0 ; 2 } }",
                 OPAQUE), 1);
-        List<SceneAnalysis.Contact> c = analyse(apart + ", " + floor, "").getContacts();
-        assertEquals(List.of("@l", "@r"), c.stream().map(SceneAnalysis.Contact::first).sorted().toList(),
+        List<Contact> c = analyse(apart + ", " + floor, "").getContacts();
+        assertEquals(List.of("@l", "@r"), c.stream().map(Contact::first).sorted().toList(),
                 c::toString);
         assertTrue(c.stream().allMatch(x -> x.second().equals("@floor")), c::toString);
         assertEquals(List.of(), analyse(apart + ", " + floor, "").getCopies(), "one surface: no acne");
@@ -77,8 +78,8 @@ class SceneAnalysisTest {
     void overlapsWithoutAPriorityAreFoundWhereLightMayEnter() {
         String a = solid("a", leaf(sphere(0, 1), GLASS), 1.5);
         String b = solid("b", leaf(sphere(1.5, 1), GLASS), 1.3);
-        SceneAnalysis x = analyse(a + ", " + b, "");
-        assertEquals(List.of(new SceneAnalysis.Overlap("@a", "@b", null)), x.getOverlaps());
+        SceneCheck x = analyse(a + ", " + b, "");
+        assertEquals(List.of(new Overlap("@a", "@b", null)), x.getOverlaps());
         assertEquals(List.of(), analyse(a + ", " + b, "@b >> @a").getOverlaps());
         assertEquals(List.of(), analyse(a + ", " + solid("b", leaf(sphere(2, 1), GLASS), 1.3), "").getOverlaps(),
                 "touching balls do not overlap");
@@ -87,7 +88,7 @@ class SceneAnalysisTest {
         // A shape that is not one sphere or plane: a point inside both is looked for, and given.
         String lens = solid("lens", "Intersection { texturedForms = [ " + leaf(sphere(-0.5, 1), GLASS) + ", "
                 + leaf(sphere(0.5, 1), GLASS) + " ] }", 1.5);
-        SceneAnalysis y = analyse(lens + ", " + solid("e", leaf(sphere(0.8, 0.5), OPAQUE), 1), "");
+        SceneCheck y = analyse(lens + ", " + solid("e", leaf(sphere(0.8, 0.5), OPAQUE), 1), "");
         assertEquals(1, y.getOverlaps().size(), y.getOverlaps()::toString);
         Point3D at = y.getOverlaps().get(0).at();
         assertNotNull(at);
@@ -101,7 +102,7 @@ class SceneAnalysisTest {
                 OPAQUE), 1);
         String sunk = solid("sunk", leaf("Sphere { center = Point3D { 0 ; 0 ; 0.5 } radius = 1 }", GLASS), 1.5);
         String resting = solid("resting", leaf("Sphere { center = Point3D { 5 ; 0 ; 1 } radius = 1 }", GLASS), 1.5);
-        assertEquals(List.of(new SceneAnalysis.Overlap("@floor", "@sunk", null)),
+        assertEquals(List.of(new Overlap("@floor", "@sunk", null)),
                 analyse(floor + ", " + sunk + ", " + resting, "").getOverlaps());
     }
 
@@ -114,13 +115,13 @@ class SceneAnalysisTest {
         for (int i = 1; i < 5_000; i++) {
             s.append(", ").append(solid("s" + i, leaf("@f", GLASS), 1.5));
         }
-        SceneAnalysis a = analyse(s.toString(), "");
-        assertEquals(SceneAnalysis.MAX_OVERLAPS, a.getOverlaps().size());
+        SceneCheck a = analyse(s.toString(), "");
+        assertEquals(SceneCheck.MAX_OVERLAPS, a.getOverlaps().size());
         assertTrue(a.hasMoreOverlaps());
         assertFalse(a.isSearchIncomplete());
         assertEquals(List.of(), a.getCopies(), "one form, shared: no copies");
         // Opaque, they need no priority: nothing is compared, nothing listed.
-        SceneAnalysis o = analyse(s.toString().replace(GLASS, OPAQUE), "");
+        SceneCheck o = analyse(s.toString().replace(GLASS, OPAQUE), "");
         assertEquals(List.of(), o.getOverlaps());
         assertFalse(o.hasMoreOverlaps() || o.isSearchIncomplete());
     }
@@ -129,15 +130,15 @@ class SceneAnalysisTest {
     void cyclesOfPrioritiesAreNamed() {
         String three = solid("a", leaf(sphere(0, 1), GLASS), 1.5) + ", " + solid("b", leaf(sphere(0.5, 1), GLASS), 1.4)
                 + ", " + solid("c", leaf(sphere(1, 1), GLASS), 1.3) + ", " + solid("d", leaf(sphere(9, 1), GLASS), 1.2);
-        SceneAnalysis a = analyse(three, "@a >> @b, @b >> @c, @c >> @a, @d >> @a");
-        assertEquals(List.of(new SceneAnalysis.Cycle(List.of("@a", "@b", "@c"))), a.getCycles());
+        SceneCheck a = analyse(three, "@a >> @b, @b >> @c, @c >> @a, @d >> @a");
+        assertEquals(List.of(new Cycle(List.of("@a", "@b", "@c"))), a.getCycles());
         assertEquals(List.of(), a.getOverlaps());
         assertEquals(List.of(), analyse(three, "@a >> @b, @b >> @c, @a >> @c").getCycles());
     }
 
     @Test
     void theDepthIsThatOfTheWorldsSolid() {
-        SceneAnalysis a = analyse(solid(null, "Complement { texturedForm = Complement { texturedForm = "
+        SceneCheck a = analyse(solid(null, "Complement { texturedForm = Complement { texturedForm = "
                 + leaf(sphere(0, 1), OPAQUE) + " } }", 1), "");
         assertEquals(5, a.getDepth());
         assertEquals(org.raja.form.ShapeDepth.MAX, a.getMaxDepth());
