@@ -16,13 +16,14 @@ import com.tngtech.archunit.library.dependencies.SliceIdentifier;
 import org.junit.jupiter.api.Test;
 
 /**
- * The package layering of the library, as rules on its compiled classes. From the bottom:
- * the root values, then {@code math}, {@code texture}, {@code volume} and {@code shape}, then
- * {@code geometry}, {@code form}, {@code intersection}, {@code texturedform}, {@code solid},
- * {@code light}, {@code scene}; beside them {@code image}; above, {@code renderer} and
- * {@code io} (which writes scene files through the image package's atomic write); at the top {@code tradeoff} and {@code cli}. A package may use only packages
- * below it, so there is no cycle; the core never uses {@code cli} or {@code io}; the command
- * line's libraries stay in the command line.
+ * The package layering of the library, as rules on its compiled classes. From the bottom: the
+ * root values and {@code file} (how any file is written); then {@code math}, {@code texture},
+ * {@code volume}, {@code shape}, {@code geometry}, {@code form}, {@code intersection},
+ * {@code texturedform}, {@code solid}, {@code light}, {@code scene}; beside them {@code image}
+ * (codecs) and {@code tile} above it; above the model {@code check}, {@code renderer} and
+ * {@code io}; at the top {@code tradeoff} (its {@code report} room the only user of xchart) and
+ * {@code cli}. A package uses only packages below it, so there is no cycle; the core never uses
+ * {@code cli} or {@code io}; the command line's libraries stay in the command line.
  */
 class ArchitectureTest {
     private static final JavaClasses MAIN = new ClassFileImporter()
@@ -73,6 +74,7 @@ class ArchitectureTest {
     void theFamiliesAreLayeredInTheirOrder() {
         layeredArchitecture().consideringOnlyDependenciesInLayers()
                 .layer("values").definedBy("org.raja")
+                .layer("file").definedBy("org.raja.file..")
                 .layer("math").definedBy("org.raja.math..")
                 .layer("texture").definedBy("org.raja.texture..")
                 .layer("volume").definedBy("org.raja.volume..")
@@ -85,11 +87,14 @@ class ArchitectureTest {
                 .layer("light").definedBy("org.raja.light..")
                 .layer("scene").definedBy("org.raja.scene..")
                 .layer("image").definedBy("org.raja.image..")
+                .layer("tile").definedBy("org.raja.tile..")
+                .layer("check").definedBy("org.raja.check..")
                 .layer("renderer").definedBy("org.raja.renderer..")
                 .layer("io").definedBy("org.raja.io..")
                 .layer("tradeoff").definedBy("org.raja.tradeoff..")
                 .layer("cli").definedBy("org.raja.cli..")
                 .whereLayer("values").mayNotAccessAnyLayer()
+                .whereLayer("file").mayNotAccessAnyLayer()
                 .whereLayer("math").mayOnlyAccessLayers("values")
                 .whereLayer("texture").mayOnlyAccessLayers("values")
                 .whereLayer("volume").mayOnlyAccessLayers("values")
@@ -105,10 +110,12 @@ class ArchitectureTest {
                 .whereLayer("light").mayOnlyAccessLayers("values", "geometry")
                 .whereLayer("scene").mayOnlyAccessLayers("values", "volume", "shape", "geometry", "solid",
                         "light")
-                .whereLayer("image").mayOnlyAccessLayers("values")
-                .whereLayer("renderer").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image"))
-                .whereLayer("io").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image"))
-                .whereLayer("tradeoff").mayOnlyAccessLayers(append(CORE_AND_SCENE, "image", "renderer", "io"))
+                .whereLayer("image").mayOnlyAccessLayers("values", "file")
+                .whereLayer("tile").mayOnlyAccessLayers("values", "file", "image")
+                .whereLayer("check").mayOnlyAccessLayers(CORE_AND_SCENE)
+                .whereLayer("renderer").mayOnlyAccessLayers(append(CORE_AND_SCENE, "file", "image"))
+                .whereLayer("io").mayOnlyAccessLayers(append(CORE_AND_SCENE, "file"))
+                .whereLayer("tradeoff").mayOnlyAccessLayers(append(CORE_AND_SCENE, "file", "image", "renderer", "io"))
                 .check(MAIN);
     }
 

@@ -10,17 +10,21 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
-import org.raja.image.ImageOutput;
-import org.raja.image.OutputFile;
+import org.raja.file.FileErrors;
+import org.raja.file.TargetFile;
+import org.raja.image.ImageEncoder;
+import org.raja.tile.Tile;
+import org.raja.tile.TileMerge;
+import org.raja.tile.TileReader;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Parameters;
 
 /**
  * {@code raja merge OUT TILE...}: assembles the PNG tiles of a split render ({@code raja
  * render --tile I/N} or {@code --region}) into the full image. Each tile carries its place
- * and the full size in PNG text entries ({@link ImageOutput#WINDOW_KEY},
- * {@link ImageOutput#SIZE_KEY}) and a fingerprint of its scene file, options and Raja version
- * ({@link ImageOutput#FINGERPRINT_KEYS}); the tiles must agree on it and cover the image
+ * and the full size in PNG text entries ({@link ImageEncoder#WINDOW_KEY},
+ * {@link ImageEncoder#SIZE_KEY}) and a fingerprint of its scene file, options and Raja version
+ * ({@link ImageEncoder#FINGERPRINT_KEYS}); the tiles must agree on it and cover the image
  * without overlapping. Every bad tile is a usage error (exit 2) naming it; OUT is checked
  * before a tile is read, its format too: PNG (in the tiles' layout) for a {@code .png} suffix,
  * none, or standard output; JPEG for {@code .jpg} and {@code .jpeg} (8-bit tiles without alpha).
@@ -40,37 +44,37 @@ final class MergeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        ImageOutput.Format format = RenderCommand.formatOfOutput(output, tiles, "tile");
-        if (format != ImageOutput.Format.PNG && format != ImageOutput.Format.JPEG) {
+        ImageEncoder.Format format = RenderCommand.formatOfOutput(output, tiles, "tile");
+        if (format != ImageEncoder.Format.PNG && format != ImageEncoder.Format.JPEG) {
             throw new UsageException("cannot write " + output + ": merge writes PNG (.png) or JPEG (.jpg, .jpeg), "
                     + "not " + format.name() + " (the tiles are PNGs)");
         }
-        Output out = Output.of(output, tiles, "tile");
-        List<ImageOutput.Tile> read = new ArrayList<>();
+        ImageDestination out = ImageDestination.of(output, tiles, "tile");
+        List<Tile> read = new ArrayList<>();
         for (Path t : tiles) {
             checkTileFile(t);
-            ImageOutput.Tile tile;
+            Tile tile;
             try {
-                tile = ImageOutput.readTile(t);
+                tile = TileReader.read(t);
             } catch (IllegalArgumentException | UncheckedIOException e) {
                 throw new UsageException(e.getMessage());
             }
             if (!tile.isTile()) {
-                throw new UsageException(t + " is not a tile of Raja: it has no " + ImageOutput.WINDOW_KEY + " and "
-                        + ImageOutput.SIZE_KEY + " text entries (render tiles with raja render --tile I/N or --region)");
+                throw new UsageException(t + " is not a tile of Raja: it has no " + ImageEncoder.WINDOW_KEY + " and "
+                        + ImageEncoder.SIZE_KEY + " text entries (render tiles with raja render --tile I/N or --region)");
             }
-            for (String key : ImageOutput.FINGERPRINT_KEYS) {
+            for (String key : Tile.FINGERPRINT_KEYS) {
                 if (!tile.getText().containsKey(key)) {
-                    throw new UsageException(t + " has no fingerprint (" + String.join(", ", ImageOutput.FINGERPRINT_KEYS)
+                    throw new UsageException(t + " has no fingerprint (" + String.join(", ", Tile.FINGERPRINT_KEYS)
                             + "): an older Raja rendered it, and it cannot be told from tiles of another scene; "
                             + "render it again");
                 }
             }
             read.add(tile);
         }
-        if (format == ImageOutput.Format.JPEG && !read.isEmpty()) {
+        if (format == ImageEncoder.Format.JPEG && !read.isEmpty()) {
             try {
-                ImageOutput.checkJpeg(read.get(0).getImage()); // merge checks that the tiles agree on it
+                ImageEncoder.checkJpeg(read.get(0).getImage()); // merge checks that the tiles agree on it
             } catch (IllegalArgumentException e) {
                 throw new UsageException("cannot write " + output + ": " + e.getMessage() + ", and the tiles are "
                         + describe(read.get(0).getImage()) + "; write a .png");
@@ -78,13 +82,13 @@ final class MergeCommand implements Callable<Integer> {
         }
         java.awt.image.BufferedImage merged;
         try {
-            merged = ImageOutput.merge(read);
+            merged = TileMerge.merge(read);
         } catch (IllegalArgumentException e) {
             throw new UsageException(e.getMessage());
         }
-        // encoded while the temporary file exists: a Ctrl-C then removes it (OutputFile)
-        out.write(stream -> stream.write(format == ImageOutput.Format.JPEG ? ImageOutput.encodeJpeg(merged)
-                : ImageOutput.encodePng(merged, Map.of())));
+        // encoded while the temporary file exists: a Ctrl-C then removes it (TargetFile)
+        out.write(stream -> stream.write(format == ImageEncoder.Format.JPEG ? ImageEncoder.encodeJpeg(merged)
+                : ImageEncoder.encodePng(merged, Map.of())));
         return Main.OK;
     }
 
@@ -101,7 +105,7 @@ final class MergeCommand implements Callable<Integer> {
         } catch (NoSuchFileException e) {
             throw new UsageException("no such tile: " + t);
         } catch (IOException e) {
-            throw new UsageException("cannot read tile " + t + ": " + OutputFile.reason(e));
+            throw new UsageException("cannot read tile " + t + ": " + FileErrors.reason(e));
         }
         if (a.isDirectory()) {
             throw new UsageException(t + " is a directory, not a tile");
@@ -109,7 +113,7 @@ final class MergeCommand implements Callable<Integer> {
         if (!a.isRegularFile()) {
             throw new UsageException(t + " is not a regular file, not a tile");
         }
-        if (ImageOutput.Format.ofFile(t) == ImageOutput.Format.PFM) {
+        if (ImageEncoder.Format.ofFile(t) == ImageEncoder.Format.PFM) {
             throw new UsageException("cannot merge " + t + ": PFM tiles carry no offset; render PNG tiles");
         }
     }

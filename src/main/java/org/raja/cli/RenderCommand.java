@@ -6,6 +6,7 @@ import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
+import org.raja.file.TargetFile;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.io.TorusSolverOverride;
@@ -154,7 +155,7 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = "--format", paramLabel = "png|png16|pfm|jpeg",
             description = "output format, whatever the suffix of -o: 8-bit PNG, 16-bit PNG (clamped), PFM (linear "
                     + "floats) or JPEG (jpg too: the 8-bit PNG's pixels, no alpha, quality "
-                    + org.raja.image.ImageOutput.JPEG_QUALITY + ", lossy) (default: by the suffix of -o, png without one)")
+                    + org.raja.image.ImageEncoder.JPEG_QUALITY + ", lossy) (default: by the suffix of -o, png without one)")
     private String format;
 
     @Option(names = "--alpha", description = "add an alpha channel: the fraction of a pixel's camera rays that hit a solid")
@@ -169,17 +170,17 @@ final class RenderCommand implements Callable<Integer> {
 
     /**
      * The output format: {@code --format} when given, else that of the output's suffix
-     * ({@link org.raja.image.ImageOutput.Format#ofOutput}: PNG without a suffix, for standard
+     * ({@link org.raja.image.ImageEncoder.Format#ofOutput}: PNG without a suffix, for standard
      * output and without {@code -o}).
      *
      * @throws UsageException for an unknown --format or an unknown suffix, naming the formats
      */
-    private org.raja.image.ImageOutput.Format outputFormat() {
+    private org.raja.image.ImageEncoder.Format outputFormat() {
         if (format == null) {
-            return output != null ? formatOfOutput(output, inputs(), "scene file") : org.raja.image.ImageOutput.Format.PNG;
+            return output != null ? formatOfOutput(output, inputs(), "scene file") : org.raja.image.ImageEncoder.Format.PNG;
         }
         try {
-            return org.raja.image.ImageOutput.Format.ofName(format);
+            return org.raja.image.ImageEncoder.Format.ofName(format);
         } catch (IllegalArgumentException e) {
             throw new UsageException("invalid value for --format: " + e.getMessage());
         }
@@ -198,25 +199,25 @@ final class RenderCommand implements Callable<Integer> {
      * @throws UsageException for an unknown suffix, naming the formats and --format, or for an
      *     output that cannot be written at all ({@link Output#of}'s errors, which say more)
      */
-    static org.raja.image.ImageOutput.Format formatOfOutput(String name, java.util.List<Path> inputs, String role) {
-        if (Output.STANDARD_OUTPUT.equals(name)) {
-            return org.raja.image.ImageOutput.Format.PNG;
+    static org.raja.image.ImageEncoder.Format formatOfOutput(String name, java.util.List<Path> inputs, String role) {
+        if (ImageDestination.STANDARD_OUTPUT.equals(name)) {
+            return org.raja.image.ImageEncoder.Format.PNG;
         }
         try {
-            return org.raja.image.ImageOutput.Format.ofOutput(Main.path(name));
+            return org.raja.image.ImageEncoder.Format.ofOutput(Main.path(name));
         } catch (IllegalArgumentException e) {
             if (e instanceof UsageException) {
                 throw e;
             }
-            Output.of(name, inputs, role); // "refusing to write the image over the scene file", "is a directory"...
+            ImageDestination.of(name, inputs, role); // "refusing to write the image over the scene file", "is a directory"...
             throw new UsageException("cannot write " + name + ": " + e.getMessage()
                     + "; or choose the format with --format png|png16|pfm|jpeg");
         }
     }
 
-    private org.raja.image.ImageOutput.Gamma outputGamma() {
+    private org.raja.image.ImageEncoder.Gamma outputGamma() {
         try {
-            return org.raja.image.ImageOutput.Gamma.ofName(gamma);
+            return org.raja.image.ImageEncoder.Gamma.ofName(gamma);
         } catch (IllegalArgumentException e) {
             throw new UsageException("invalid value for --gamma: " + e.getMessage());
         }
@@ -227,12 +228,12 @@ final class RenderCommand implements Callable<Integer> {
         if (region != null && tile != null) {
             throw new UsageException("--region and --tile cannot be combined");
         }
-        org.raja.image.ImageOutput.Format f = outputFormat();
-        org.raja.image.ImageOutput.Gamma g = outputGamma();
-        if (f == org.raja.image.ImageOutput.Format.PFM && (alpha || g != org.raja.image.ImageOutput.Gamma.LINEAR)) {
+        org.raja.image.ImageEncoder.Format f = outputFormat();
+        org.raja.image.ImageEncoder.Gamma g = outputGamma();
+        if (f == org.raja.image.ImageEncoder.Format.PFM && (alpha || g != org.raja.image.ImageEncoder.Gamma.LINEAR)) {
             throw new UsageException("PFM holds linear RGB only: --alpha and --gamma srgb need a PNG format");
         }
-        if (f == org.raja.image.ImageOutput.Format.JPEG && alpha) {
+        if (f == org.raja.image.ImageEncoder.Format.JPEG && alpha) {
             throw new UsageException("JPEG has no alpha channel: --alpha needs a PNG format (png or png16)");
         }
         org.raja.image.Region r = null;
@@ -268,18 +269,18 @@ final class RenderCommand implements Callable<Integer> {
     }
 
     /** Renders and writes the output in its format, with PNG text entries, filling the statistics. */
-    private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RenderListener progress, Output out,
+    private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RenderListener progress, ImageDestination out,
             java.util.Map<String, String> text) {
-        org.raja.image.ImageOutput.Format f = outputFormat();
-        org.raja.image.ImageOutput.Gamma g = outputGamma();
+        org.raja.image.ImageEncoder.Format f = outputFormat();
+        org.raja.image.ImageEncoder.Gamma g = outputGamma();
         RenderOptions o = renderer.getOptions();
-        boolean eightBit = f == org.raja.image.ImageOutput.Format.PNG || f == org.raja.image.ImageOutput.Format.JPEG;
-        if (eightBit && !alpha && g == org.raja.image.ImageOutput.Gamma.LINEAR) {
+        boolean eightBit = f == org.raja.image.ImageEncoder.Format.PNG || f == org.raja.image.ImageEncoder.Format.JPEG;
+        if (eightBit && !alpha && g == org.raja.image.ImageEncoder.Gamma.LINEAR) {
             // the original's 8-bit output, with no float raster in memory
             java.awt.image.BufferedImage image = renderer.render(s, rs, progress);
             long e0 = System.nanoTime();
-            byte[] encoded = f == org.raja.image.ImageOutput.Format.JPEG ? org.raja.image.ImageOutput.encodeJpeg(image)
-                    : org.raja.image.ImageOutput.encodePng(image, text);
+            byte[] encoded = f == org.raja.image.ImageEncoder.Format.JPEG ? org.raja.image.ImageEncoder.encodeJpeg(image)
+                    : org.raja.image.ImageEncoder.encodePng(image, text);
             long e1 = System.nanoTime();
             out.write(stream -> stream.write(encoded));
             rs.setOutputNanos(e1 - e0, System.nanoTime() - e1);
@@ -291,7 +292,7 @@ final class RenderCommand implements Callable<Integer> {
             }
             org.raja.image.FloatRaster raster = renderer.renderRaster(s, rs, progress);
             long e0 = System.nanoTime();
-            out.write(stream -> org.raja.image.ImageOutput.write(raster, stream, f, alpha, g, text));
+            out.write(stream -> org.raja.image.ImageEncoder.write(raster, stream, f, alpha, g, text));
             rs.setOutputNanos(System.nanoTime() - e0, 0); // encoded while written
         }
     }
@@ -312,7 +313,7 @@ final class RenderCommand implements Callable<Integer> {
         }
         String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
         // checked before the scene is read and rendered, so that a render does not fail at its end
-        Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(), inputs(),
+        ImageDestination out = ImageDestination.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(), inputs(),
                 "scene file");
         long t0 = System.nanoTime();
         long setup = Main.sinceRunMillis();
@@ -323,7 +324,7 @@ final class RenderCommand implements Callable<Integer> {
         checkExactCost(s, options);
         java.util.Map<String, String> text = tile != null || region != null
                 ? TileFingerprint.of(scene, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
-        // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (OutputFile)
+        // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (TargetFile)
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
             renderOutput(renderer, s, renderStats, progress, out, text);

@@ -13,15 +13,16 @@ import java.util.HexFormat;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
-import org.raja.image.ImageOutput;
-import org.raja.image.OutputFile;
+import org.raja.file.FileErrors;
+import org.raja.image.ImageEncoder;
 import org.raja.renderer.RenderOptions;
+import org.raja.tile.Tile;
 import org.raja.tradeoff.TradeoffStudy;
 
 /**
  * The PNG text entries of a tile of {@code raja render --tile} or {@code --region}: its window
  * and the full size, and the fingerprint {@code raja merge} compares
- * ({@link ImageOutput#FINGERPRINT_KEYS}): the SHA-256 of the scene file's bytes, the options
+ * ({@link Tile#FINGERPRINT_KEYS}): the SHA-256 of the scene file's bytes, the options
  * that decide the pixels (not the thread count), and the Raja version.
  */
 final class TileFingerprint {
@@ -37,17 +38,17 @@ final class TileFingerprint {
      * @param solver the --solver override, or null
      * @return the entries, in the order they are written
      */
-    static Map<String, String> of(Path scene, RenderOptions o, ImageOutput.Format format, boolean alpha,
-            ImageOutput.Gamma gamma, String solver) {
+    static Map<String, String> of(Path scene, RenderOptions o, ImageEncoder.Format format, boolean alpha,
+            ImageEncoder.Gamma gamma, String solver) {
         Map<String, String> m = new LinkedHashMap<>();
-        m.put(ImageOutput.WINDOW_KEY, o.getWindow().toString());
-        m.put(ImageOutput.SIZE_KEY, o.getWidth() + "," + o.getHeight());
-        m.put(ImageOutput.SCENE_KEY, "sha256:" + sceneDigest(scene));
-        m.put(ImageOutput.OPTIONS_KEY, String.format(Locale.ROOT, "%dx%d, %s, depth %d, accuracy %s, %s%s, gamma %s%s",
+        m.put(ImageEncoder.WINDOW_KEY, o.getWindow().toString());
+        m.put(ImageEncoder.SIZE_KEY, o.getWidth() + "," + o.getHeight());
+        m.put(Tile.SCENE_KEY, "sha256:" + sceneDigest(scene));
+        m.put(Tile.OPTIONS_KEY, String.format(Locale.ROOT, "%dx%d, %s, depth %d, accuracy %s, %s%s, gamma %s%s",
                 o.getWidth(), o.getHeight(), o.getSampler(), o.getDepth(), TradeoffStudy.plain(o.getAccuracy()),
                 format.name().toLowerCase(Locale.ROOT), alpha ? " with alpha" : "", gamma.name().toLowerCase(Locale.ROOT),
                 solver != null ? ", solver " + solver.trim().toLowerCase(Locale.ROOT) : ""));
-        m.put(ImageOutput.VERSION_KEY, RajaCommand.version());
+        m.put(Tile.VERSION_KEY, RajaCommand.version());
         return m;
     }
 
@@ -65,7 +66,7 @@ final class TileFingerprint {
         try (InputStream in = new DigestInputStream(Files.newInputStream(scene), sha)) {
             in.transferTo(java.io.OutputStream.nullOutputStream());
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot read " + scene + ": " + OutputFile.reason(e), e);
+            throw new UncheckedIOException("cannot read " + scene + ": " + FileErrors.reason(e), e);
         }
         return HexFormat.of().formatHex(sha.digest());
     }

@@ -11,7 +11,7 @@ import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.Callable;
-import org.raja.image.OutputFile;
+import org.raja.file.FileErrors;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.renderer.GridSampler;
@@ -201,7 +201,7 @@ final class TradeoffCommand implements Callable<Integer> {
         try {
             Files.createDirectories(out);
         } catch (IOException e) {
-            throw new UsageException("cannot create the --out directory " + out + ": " + OutputFile.reason(e));
+            throw new UsageException("cannot create the --out directory " + out + ": " + FileErrors.reason(e));
         }
         System.setProperty("java.awt.headless", "true");
         TradeoffStudy study = new TradeoffStudy(size[0], size[1], referenceLevel, referenceDepth, referenceAccuracy,

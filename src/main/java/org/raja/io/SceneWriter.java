@@ -9,7 +9,7 @@ import java.util.IdentityHashMap;
 import java.util.Map;
 import java.util.Objects;
 import java.util.Set;
-import org.raja.image.AtomicFiles;
+import org.raja.file.TargetFile;
 import org.raja.scene.Scene;
 import org.raja.solid.Solid;
 
@@ -53,7 +53,7 @@ public final class SceneWriter {
     }
 
     /**
-     * Writes a scene file through a temporary file beside the target ({@link AtomicFiles#write}):
+     * Writes a scene file through a temporary file beside the target ({@link TargetFile#write}):
      * the target is never half-written.
      *
      * @param scene the scene
@@ -62,7 +62,7 @@ public final class SceneWriter {
      */
     public void write(Scene scene, Path file) {
         String text = write(scene);
-        AtomicFiles.write(file, tmp -> Files.writeString(tmp, text, StandardCharsets.UTF_8));
+        TargetFile.write(file, tmp -> Files.writeString(tmp, text, StandardCharsets.UTF_8));
     }
 
     /** One pass over the object graph: counting uses, or emitting nodes. */

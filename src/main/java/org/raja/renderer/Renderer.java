@@ -12,7 +12,7 @@ import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.atomic.AtomicReference;
 import org.raja.image.FloatRaster;
-import org.raja.image.ImageOutput;
+import org.raja.image.ImageEncoder;
 import org.raja.image.Quantization;
 import org.raja.image.Region;
 import org.raja.scene.Camera;
@@ -252,7 +252,7 @@ public final class Renderer {
     }
 
     /**
-     * Renders to a PNG file with {@link ImageOutput#writePng(BufferedImage, Path)}: the target
+     * Renders to a PNG file with {@link ImageEncoder#writePng(BufferedImage, Path)}: the target
      * is never half-written.
      *
      * @param scene the scene
@@ -262,7 +262,7 @@ public final class Renderer {
      */
     public RenderStatistics renderToPng(Scene scene, Path file) {
         RenderStatistics stats = new RenderStatistics();
-        ImageOutput.writePng(render(scene, stats), file);
+        ImageEncoder.writePng(render(scene, stats), file);
         return stats;
     }
 

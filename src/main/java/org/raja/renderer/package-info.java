@@ -17,7 +17,7 @@
  *
  * <p>A pixel's colour is clamped to 1 per channel and quantised as
  * {@code floor(v·255 + 0.5)} in single precision, without gamma, as in the original
- * ({@link org.raja.image.Quantization}); files are written by {@link org.raja.image.ImageOutput}.
+ * ({@link org.raja.image.Quantization}); files are written by {@link org.raja.image.ImageEncoder}.
  * The pixels do not depend on the number of threads.
  *
  * <p>Scenes are immutable and may be rendered by several threads and renderers at once;

@@ -14,9 +14,10 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import org.raja.file.FileErrors;
+import org.raja.file.TargetFile;
 import org.raja.image.ImageComparison;
-import org.raja.image.ImageOutput;
-import org.raja.image.OutputFile;
+import org.raja.image.ImageEncoder;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
@@ -384,7 +385,7 @@ public final class TradeoffStudy {
                 accuracyLabel(referenceAccuracy), (System.nanoTime() - t0) / 1e9);
         Path cached = referenceFile(name, depth);
         if (cached != null) {
-            ImageOutput.writePng(image, cached);
+            ImageEncoder.writePng(image, cached);
         }
         return image;
     }
@@ -516,7 +517,7 @@ public final class TradeoffStudy {
         try {
             lines = Files.readAllLines(file, StandardCharsets.UTF_8);
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot read " + file + ": " + OutputFile.reason(e), e);
+            throw new UncheckedIOException("cannot read " + file + ": " + FileErrors.reason(e), e);
         }
         if (lines.isEmpty() || !lines.get(0).equals(CSV_HEADER)) {
             throw new IllegalArgumentException(file + " is not a tradeoff.csv of this version");
@@ -595,12 +596,12 @@ public final class TradeoffStudy {
      */
     public static void writeChart(Path file, List<Result> results, String title) {
         BufferedImage image = TradeoffChart.draw(results, title).image();
-        // by the rules of every output of Raja (OutputFile), not BitmapEncoder.saveBitmap's own write
-        OutputFile.writeStream(file, out -> out.write(ImageOutput.encodePng(image, Map.of())));
+        // by the rules of every output of Raja (TargetFile), not BitmapEncoder.saveBitmap's own write
+        TargetFile.writeStream(file, out -> out.write(ImageEncoder.encodePng(image, Map.of())));
     }
 
     private static void write(Path file, String text) {
-        OutputFile.writeStream(file, out -> out.write(text.getBytes(StandardCharsets.UTF_8)));
+        TargetFile.writeStream(file, out -> out.write(text.getBytes(StandardCharsets.UTF_8)));
     }
 
     static String psnr(double v) {

@@ -27,7 +27,9 @@ import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.cli.MainTest.Run;
-import org.raja.image.ImageOutput;
+import org.raja.image.ImageEncoder;
+import org.raja.tile.Tile;
+import org.raja.tile.TileReader;
 
 /**
  * {@code raja merge} and the fingerprint of tiles (docs/reliability.md, "Merge
@@ -69,7 +71,7 @@ class MergeFingerprintTest {
 
     /** Rewrites a tile with some of its text entries changed (null: removed). */
     private Path retext(Path tile, String name, Map<String, String> changes) {
-        ImageOutput.Tile t = ImageOutput.readTile(tile);
+        Tile t = TileReader.read(tile);
         Map<String, String> text = new LinkedHashMap<>(t.getText());
         changes.forEach((k, v) -> {
             if (v == null) {
@@ -79,24 +81,24 @@ class MergeFingerprintTest {
             }
         });
         Path out = dir.resolve(name);
-        ImageOutput.writePng(t.getImage(), out, text);
+        ImageEncoder.writePng(t.getImage(), out, text);
         return out;
     }
 
     @Test
     void aTileCarriesTheHashOfItsSceneFileItsOptionsAndTheVersion() throws Exception {
         Path t = tile(SCENE, 1, "-a", "2", "--gamma", "srgb");
-        Map<String, String> text = ImageOutput.readTile(t).getText();
+        Map<String, String> text = TileReader.read(t).getText();
         String sha = HexFormat.of().formatHex(MessageDigest.getInstance("SHA-256").digest(Files.readAllBytes(SCENE)));
-        assertEquals("sha256:" + sha, text.get(ImageOutput.SCENE_KEY));
-        assertEquals("8x6, grid 2x2, depth 8, accuracy 1, png, gamma srgb", text.get(ImageOutput.OPTIONS_KEY));
-        assertEquals(RajaCommand.version(), text.get(ImageOutput.VERSION_KEY));
-        assertEquals("0,3,8,3", text.get(ImageOutput.WINDOW_KEY));
-        assertEquals("8,6", text.get(ImageOutput.SIZE_KEY));
+        assertEquals("sha256:" + sha, text.get(Tile.SCENE_KEY));
+        assertEquals("8x6, grid 2x2, depth 8, accuracy 1, png, gamma srgb", text.get(Tile.OPTIONS_KEY));
+        assertEquals(RajaCommand.version(), text.get(Tile.VERSION_KEY));
+        assertEquals("0,3,8,3", text.get(ImageEncoder.WINDOW_KEY));
+        assertEquals("8,6", text.get(ImageEncoder.SIZE_KEY));
         // a full render carries none of it: its bytes stay those of the library's renderToPng
         Path full = dir.resolve("full.png");
         assertEquals(0, MainTest.run("render", SCENE.toString(), "-r", "8x6", "-q", "-o", full.toString()).code());
-        assertEquals(Map.of(), ImageOutput.readTile(full).getText());
+        assertEquals(Map.of(), TileReader.read(full).getText());
     }
 
     @Test
@@ -115,7 +117,7 @@ class MergeFingerprintTest {
                 + org.raja.renderer.Samplers.recommended() + ", depth 5, accuracy 1, png, gamma linear')");
         Path srgb = tile(SCENE, 1, "--gamma", "srgb");
         assertTrue(merge(t0, srgb).err().contains("were rendered with different options"), "the gamma is an option");
-        Path older = retext(tile(SCENE, 1), "older.png", Map.of(ImageOutput.VERSION_KEY, "0.4.0"));
+        Path older = retext(tile(SCENE, 1), "older.png", Map.of(Tile.VERSION_KEY, "0.4.0"));
         assertRefused(merge(t0, older), t0 + " and " + older + " were rendered by different versions of Raja (raja.version '"
                 + RajaCommand.version() + "' and '0.4.0')");
         assertEquals(0, merge(t0, tile(SCENE, 1)).code(), "the same scene, options and version merge");
@@ -134,7 +136,7 @@ class MergeFingerprintTest {
                     + "(render tiles with raja render --tile I/N or --region)");
         }
         Map<String, String> none = new LinkedHashMap<>();
-        ImageOutput.FINGERPRINT_KEYS.forEach(k -> none.put(k, null));
+        Tile.FINGERPRINT_KEYS.forEach(k -> none.put(k, null));
         Path bare = retext(tile(SCENE, 1), "bare.png", none);
         assertRefused(merge(t0, bare), bare + " has no fingerprint (raja.scene, raja.options, raja.version): an older "
                 + "Raja rendered it, and it cannot be told from tiles of another scene; render it again");

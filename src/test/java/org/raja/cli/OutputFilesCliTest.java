@@ -27,6 +27,7 @@ import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.cli.MainTest.Run;
+import org.raja.tile.Tile;
 
 /**
  * The output files of the command line (docs/reliability.md, "Output files"): checked before
@@ -204,14 +205,14 @@ class OutputFilesCliTest {
 
     @Test
     void aFifoIsWrittenThrough() throws Exception {
-        Path fifo = org.raja.image.Fifo.make(dir.resolve("pipe"));
+        Path fifo = org.raja.file.Fifo.make(dir.resolve("pipe"));
         Path file = dir.resolve("f.png");
         assertEquals(0, render(file).code());
         byte[] expected = Files.readAllBytes(file);
         try (FileChannel ch = FileChannel.open(fifo, StandardOpenOption.READ, StandardOpenOption.WRITE)) {
             Run r = render(fifo); // a PNG of 8x6 pixels fits the pipe's buffer
             assertEquals(0, r.code(), r::toString);
-            assertArrayEquals(expected, org.raja.image.Fifo.read(ch, expected.length));
+            assertArrayEquals(expected, org.raja.file.Fifo.read(ch, expected.length));
         }
         assertEquals(010000, (Integer) Files.getAttribute(fifo, "unix:mode") & 0170000, "still a FIFO");
     }
@@ -372,11 +373,11 @@ class OutputFilesCliTest {
             java.util.Map<String, String> text = new java.util.LinkedHashMap<>();
             text.put("raja.window", "0," + 1200 * i + ",2400,1200");
             text.put("raja.size", "2400,2400");
-            for (String key : org.raja.image.ImageOutput.FINGERPRINT_KEYS) {
+            for (String key : Tile.FINGERPRINT_KEYS) {
                 text.put(key, "same");
             }
             Path t = dir.resolve("t" + i + ".png");
-            org.raja.image.ImageOutput.writePng(im, t, text);
+            org.raja.image.ImageEncoder.writePng(im, t, text);
             args.add(t.toString());
         }
         Process p = new ProcessBuilder(args).redirectOutput(ProcessBuilder.Redirect.DISCARD)

@@ -14,7 +14,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.golden.Conformance;
 import org.raja.image.FloatRaster;
-import org.raja.image.ImageOutput;
+import org.raja.image.ImageEncoder;
 import org.raja.io.SceneReader;
 import org.raja.renderer.RenderJob;
 import org.raja.renderer.RenderListener;
@@ -36,10 +36,10 @@ class EmbeddingExampleTest {
                         p.getEtaNanos() / 1e9));
         FloatRaster raster = job.getResult().get(1, TimeUnit.MINUTES);
         System.err.println(job.getStatistics());                     // times, rays, rays/s, memory
-        ImageOutput.write(raster, dir.resolve("out.pfm"), ImageOutput.Format.PFM, false,
-                ImageOutput.Gamma.LINEAR);                           // linear floats
-        ImageOutput.write(raster, dir.resolve("out.png"), ImageOutput.Format.PNG, true,
-                ImageOutput.Gamma.LINEAR);                           // 8-bit + coverage alpha
+        ImageEncoder.write(raster, dir.resolve("out.pfm"), ImageEncoder.Format.PFM, false,
+                ImageEncoder.Gamma.LINEAR);                           // linear floats
+        ImageEncoder.write(raster, dir.resolve("out.png"), ImageEncoder.Format.PNG, true,
+                ImageEncoder.Gamma.LINEAR);                           // 8-bit + coverage alpha
 
         // 2. Into an image a UI shows while it fills; cancelled after the first tile.
         BufferedImage canvas = new BufferedImage(320, 240, BufferedImage.TYPE_INT_RGB);

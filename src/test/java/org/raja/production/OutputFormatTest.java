@@ -22,9 +22,9 @@ import org.raja.Vector3D;
 import org.raja.form.Sphere;
 import org.raja.golden.CsgScene;
 import org.raja.image.FloatRaster;
-import org.raja.image.ImageOutput.Format;
-import org.raja.image.ImageOutput.Gamma;
-import org.raja.image.ImageOutput;
+import org.raja.image.ImageEncoder.Format;
+import org.raja.image.ImageEncoder.Gamma;
+import org.raja.image.ImageEncoder;
 import org.raja.image.Quantization;
 import org.raja.light.PointLightSource;
 import org.raja.renderer.GridSampler;
@@ -83,7 +83,7 @@ class OutputFormatTest {
         FloatRaster raster = renderer(1).renderRaster(ball());
         for (Gamma g : Gamma.values()) {
             Path f = dir.resolve("a-" + g + ".png");
-            ImageOutput.write(raster, f, Format.PNG, true, g);
+            ImageEncoder.write(raster, f, Format.PNG, true, g);
             BufferedImage im = ImageIO.read(f.toFile());
             assertEquals(4, im.getRaster().getNumBands());
             Raster px = im.getRaster();
@@ -130,7 +130,7 @@ class OutputFormatTest {
         FloatRaster raster = renderer(3).renderRaster(CsgScene.build());
         for (boolean alpha : new boolean[] {false, true}) {
             Path f = dir.resolve("x" + alpha + ".png");
-            ImageOutput.write(raster, f, Format.PNG16, alpha, Gamma.LINEAR);
+            ImageEncoder.write(raster, f, Format.PNG16, alpha, Gamma.LINEAR);
             BufferedImage im = ImageIO.read(f.toFile());
             assertEquals(16, im.getColorModel().getComponentSize(0));
             assertEquals(alpha ? 4 : 3, im.getRaster().getNumBands());
@@ -188,7 +188,7 @@ class OutputFormatTest {
     void pfmHoldsTheLinearUnclampedFloats() throws IOException {
         FloatRaster raster = renderer(1).renderRaster(ball());
         Path f = dir.resolve("x.pfm");
-        ImageOutput.write(raster, f, Format.PFM, false, Gamma.LINEAR);
+        ImageEncoder.write(raster, f, Format.PFM, false, Gamma.LINEAR);
         String head = new String(Files.readAllBytes(f), 0, 16, StandardCharsets.US_ASCII);
         assertTrue(head.startsWith("PF\n61 43\n-1.0\n"), head);
         float[][] rows = readPfm(f);
@@ -208,7 +208,7 @@ class OutputFormatTest {
     void writersLeaveNoTemporaryFiles() throws IOException {
         FloatRaster raster = renderer(1).renderRaster(ball());
         for (Format fm : Format.values()) {
-            ImageOutput.write(raster, dir.resolve("o" + fm.suffix()), fm, false, Gamma.LINEAR);
+            ImageEncoder.write(raster, dir.resolve("o" + fm.suffix()), fm, false, Gamma.LINEAR);
         }
         try (var s = Files.list(dir)) {
             assertEquals(3, s.count()); // o.png (written twice), o.pfm and o.jpg

@@ -15,7 +15,7 @@ import org.raja.golden.Conformance;
 import org.raja.golden.CsgScene;
 import org.raja.golden.Shared;
 import org.raja.image.FloatRaster;
-import org.raja.image.ImageOutput;
+import org.raja.image.ImageEncoder;
 import org.raja.image.Region;
 import org.raja.io.SceneReader;
 import org.raja.renderer.BasicSampler;
@@ -25,6 +25,9 @@ import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.Sampler;
 import org.raja.scene.Scene;
+import org.raja.tile.Tile;
+import org.raja.tile.TileMerge;
+import org.raja.tile.TileReader;
 
 /** Regions and tiles: every pixel of a window is the same pixel of the full render. */
 class RegionTest {
@@ -133,16 +136,16 @@ class RegionTest {
         for (Sampler s : new Sampler[] {BasicSampler.INSTANCE, new GridSampler(3), DiadicSampler.INSTANCE}) {
             int[] full = pixels(new Renderer(opts(s).build()).render(csg));
             for (int n : new int[] {1, 2, 5, 8}) {
-                List<ImageOutput.Tile> tiles = new ArrayList<>();
+                List<Tile> tiles = new ArrayList<>();
                 for (int i = 0; i < n; i++) {
                     RenderOptions o = opts(s).region(Region.band(i, n, W, H)).build();
                     Path f = dir.resolve("tile-" + i + ".png");
-                    ImageOutput.writePng(new Renderer(o).render(csg), f,
-                            ImageOutput.tileText(o.getWindow(), W, H));
-                    tiles.add(ImageOutput.readTile(f));
+                    ImageEncoder.writePng(new Renderer(o).render(csg), f,
+                            ImageEncoder.tileText(o.getWindow(), W, H));
+                    tiles.add(TileReader.read(f));
                 }
                 java.util.Collections.reverse(tiles); // order does not matter
-                BufferedImage merged = ImageOutput.merge(tiles);
+                BufferedImage merged = TileMerge.merge(tiles);
                 assertArrayEquals(full, pixels(merged), s + " in " + n + " tiles");
             }
         }
@@ -151,15 +154,15 @@ class RegionTest {
     @Test
     void sixteenBitTilesWithAlphaMergeToTheFullImage() {
         FloatRaster full = new Renderer(opts(new GridSampler(3)).build()).renderRaster(csg);
-        BufferedImage expected = ImageOutput.toImage16(full, true, ImageOutput.Gamma.LINEAR);
-        List<ImageOutput.Tile> tiles = new ArrayList<>();
+        BufferedImage expected = ImageEncoder.toImage16(full, true, ImageEncoder.Gamma.LINEAR);
+        List<Tile> tiles = new ArrayList<>();
         for (Region r : new Region[] {new Region(0, 0, 40, 20), new Region(40, 0, 27, 20), new Region(0, 20, W, 25)}) {
             FloatRaster part = new Renderer(opts(new GridSampler(3)).region(r).build()).renderRaster(csg);
             Path f = dir.resolve("t" + r.getX() + "-" + r.getY() + ".png");
-            ImageOutput.write(part, f, ImageOutput.Format.PNG16, true, ImageOutput.Gamma.LINEAR);
-            tiles.add(ImageOutput.readTile(f));
+            ImageEncoder.write(part, f, ImageEncoder.Format.PNG16, true, ImageEncoder.Gamma.LINEAR);
+            tiles.add(TileReader.read(f));
         }
-        BufferedImage merged = ImageOutput.merge(tiles);
+        BufferedImage merged = TileMerge.merge(tiles);
         for (int j = 0; j < H; j++) {
             for (int i = 0; i < W; i++) {
                 for (int c = 0; c < 4; c++) {
@@ -171,13 +174,13 @@ class RegionTest {
 
     @Test
     void mergeRejectsGapsAndOverlaps() {
-        List<ImageOutput.Tile> tiles = new ArrayList<>();
+        List<Tile> tiles = new ArrayList<>();
         for (Region r : new Region[] {new Region(0, 0, W, 20), new Region(0, 19, W, 20)}) {
             BufferedImage im = new Renderer(opts(BasicSampler.INSTANCE).region(r).build()).render(csg);
-            tiles.add(new ImageOutput.Tile(im, r, W, H));
+            tiles.add(new Tile(im, r, W, H));
         }
-        assertThrows(IllegalArgumentException.class, () -> ImageOutput.merge(tiles));
+        assertThrows(IllegalArgumentException.class, () -> TileMerge.merge(tiles));
         tiles.remove(1);
-        assertThrows(IllegalArgumentException.class, () -> ImageOutput.merge(tiles));
+        assertThrows(IllegalArgumentException.class, () -> TileMerge.merge(tiles));
     }
 }

@@ -1,7 +1,7 @@
 package org.raja.examples.paraboloid;
 
 import java.nio.file.Path;
-import org.raja.image.ImageOutput;
+import org.raja.image.ImageEncoder;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.renderer.RenderOptions;
@@ -30,7 +30,7 @@ public final class RenderParaboloid {
                 RenderParaboloid.class.getClassLoader()));
         Scene s = reader.read(scene);
         Renderer renderer = new Renderer(RenderOptions.builder().size(width, height).build());
-        ImageOutput.writePng(renderer.render(s), png);
+        ImageEncoder.writePng(renderer.render(s), png);
     }
 
     /**

@@ -1,4 +1,4 @@
-package org.raja.image;
+package org.raja.file;
 
 import java.io.IOException;
 import java.nio.channels.Channels;

@@ -1,11 +1,12 @@
-package org.raja.image;
+package org.raja.file;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
+import org.raja.file.TargetFile;
 
 /**
- * An {@link OutputFile} refused to write a file because it is one of the files it was told to
+ * An {@link TargetFile} refused to write a file because it is one of the files it was told to
  * spare (a command's inputs: the scene file of a render, the tiles of a merge): the same file,
  * by its identity (device and inode), through any link. It is checked when the output is
  * checked, again when it is written, and just before the final rename, so a name that comes to

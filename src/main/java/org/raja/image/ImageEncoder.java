@@ -7,60 +7,38 @@ import java.awt.image.ComponentColorModel;
 import java.awt.image.DataBuffer;
 import java.awt.image.WritableRaster;
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.BitSet;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
-import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import javax.imageio.IIOImage;
 import javax.imageio.ImageIO;
-import javax.imageio.ImageReader;
 import javax.imageio.ImageTypeSpecifier;
 import javax.imageio.ImageWriteParam;
 import javax.imageio.ImageWriter;
 import javax.imageio.metadata.IIOMetadata;
 import javax.imageio.metadata.IIOMetadataNode;
-import javax.imageio.stream.ImageInputStream;
 import javax.imageio.stream.ImageOutputStream;
-import javax.imageio.stream.MemoryCacheImageInputStream;
-import org.w3c.dom.Node;
+import org.raja.file.TargetFile;
 
 /**
- * Writes rendered images: 8-bit PNG (the original's single-precision quantisation), 16-bit
- * PNG, PFM (linear, unclamped floats) and JPEG (the 8-bit PNG's pixels, lossy); reads back and merges the tiles of a split
- * render. Every writer to a path goes through {@link OutputFile}, so the target is never
- * half-written (and links, devices and modes are as its rules say); each has a twin writing to
- * a stream. Quantisation is {@link Quantization}'s.
- *
- * <p>A PNG of a partial raster (a {@link Region} of the image) carries two {@code tEXt}
- * entries: {@value #WINDOW_KEY} ({@code X,Y,W,H}, its place in the full image) and
- * {@value #SIZE_KEY} ({@code W,H}, the full size); {@link #merge} assembles such tiles. A
- * tile may also carry a fingerprint of what it was rendered from ({@link #FINGERPRINT_KEYS}):
- * {@link #merge} refuses tiles whose fingerprints differ.
+ * The image codecs: 8-bit PNG (the original's single-precision quantisation), 16-bit PNG, PFM
+ * (linear, unclamped floats) and JPEG (the 8-bit PNG's pixels, lossy), each to a path by the
+ * rules of {@link TargetFile} or to a stream. A PNG of a partial raster (a {@link Region})
+ * carries {@value #WINDOW_KEY} and {@value #SIZE_KEY} text entries, which {@code org.raja.tile}
+ * reads back to merge tiles.
  */
-public final class ImageOutput {
+public final class ImageEncoder {
     /** The PNG text keyword of a tile's window in the full image: {@code X,Y,W,H}. */
     public static final String WINDOW_KEY = "raja.window";
     /** The PNG text keyword of the full image size of a tile: {@code W,H}. */
     public static final String SIZE_KEY = "raja.size";
-    /** The PNG text keyword of the fingerprint of a tile's scene: a hash of the scene file's content. */
-    public static final String SCENE_KEY = "raja.scene";
-    /** The PNG text keyword of the render options of a tile that decide its pixels. */
-    public static final String OPTIONS_KEY = "raja.options";
-    /** The PNG text keyword of the Raja version that rendered a tile. */
-    public static final String VERSION_KEY = "raja.version";
-    /** The keywords of a tile's fingerprint: tiles of one image agree on every one. */
-    public static final List<String> FINGERPRINT_KEYS = List.of(SCENE_KEY, OPTIONS_KEY, VERSION_KEY);
-
     private static final String PNG_FORMAT = "javax_imageio_png_1.0";
 
     /** The quality of JPEG outputs, 0 to 1 ({@link ImageWriteParam#setCompressionQuality}). */
@@ -76,7 +54,7 @@ public final class ImageOutput {
         PFM,
         /**
          * JPEG through ImageIO: the pixels of the 8-bit PNG (same quantisation and gamma), 8-bit
-         * RGB taken as sRGB, no alpha, quality {@value ImageOutput#JPEG_QUALITY}; lossy.
+         * RGB taken as sRGB, no alpha, quality {@value ImageEncoder#JPEG_QUALITY}; lossy.
          */
         JPEG;
 
@@ -210,85 +188,7 @@ public final class ImageOutput {
         }
     }
 
-    /**
-     * A tile read back from a PNG: its image, its window and the full image size, the
-     * {@code raja.*} text entries it carries, and the file it came from (for messages).
-     */
-    public static final class Tile {
-        private final BufferedImage image;
-        private final Region window;
-        private final int fullWidth;
-        private final int fullHeight;
-        private final Map<String, String> text;
-        private final String name;
-
-        /**
-         * A tile without text entries, named by its window.
-         *
-         * @param image the pixels
-         * @param window where they lie in the full image
-         * @param fullWidth full image width
-         * @param fullHeight full image height
-         */
-        public Tile(BufferedImage image, Region window, int fullWidth, int fullHeight) {
-            this(image, window, fullWidth, fullHeight, Map.of(), "tile " + window);
-        }
-
-        /**
-         * @param image the pixels
-         * @param window where they lie in the full image
-         * @param fullWidth full image width
-         * @param fullHeight full image height
-         * @param text its {@code raja.*} text entries, the window and size included when it had them
-         * @param name what messages call it: its file
-         */
-        public Tile(BufferedImage image, Region window, int fullWidth, int fullHeight, Map<String, String> text,
-                String name) {
-            this.image = image;
-            this.window = window;
-            this.fullWidth = fullWidth;
-            this.fullHeight = fullHeight;
-            this.text = Map.copyOf(text);
-            this.name = name;
-        }
-
-        /** @return the {@code raja.*} text entries the tile carried (none for a plain image) */
-        public Map<String, String> getText() {
-            return text;
-        }
-
-        /** @return whether it carried a window and a full size: a tile written by Raja, not a plain image */
-        public boolean isTile() {
-            return text.containsKey(WINDOW_KEY) && text.containsKey(SIZE_KEY);
-        }
-
-        /** @return what messages call it: its file */
-        public String getName() {
-            return name;
-        }
-
-        /** @return the pixels */
-        public BufferedImage getImage() {
-            return image;
-        }
-
-        /** @return where they lie in the full image */
-        public Region getWindow() {
-            return window;
-        }
-
-        /** @return full image width */
-        public int getFullWidth() {
-            return fullWidth;
-        }
-
-        /** @return full image height */
-        public int getFullHeight() {
-            return fullHeight;
-        }
-    }
-
-    private ImageOutput() {
+    private ImageEncoder() {
     }
 
     /**
@@ -309,7 +209,7 @@ public final class ImageOutput {
 
     /**
      * Writes a raster in a format, with the given PNG text entries, by the rules of
-     * {@link OutputFile}.
+     * {@link TargetFile}.
      *
      * @param raster the raster
      * @param file the target
@@ -323,7 +223,7 @@ public final class ImageOutput {
     public static void write(FloatRaster raster, Path file, Format format, boolean alpha, Gamma gamma,
             Map<String, String> text) {
         checkFormat(format, alpha, gamma);
-        OutputFile.writeStream(file, out -> write(raster, out, format, alpha, gamma, text));
+        TargetFile.writeStream(file, out -> write(raster, out, format, alpha, gamma, text));
     }
 
     /**
@@ -453,7 +353,7 @@ public final class ImageOutput {
     }
 
     /**
-     * Writes a PNG by the rules of {@link OutputFile}. The bytes are those of
+     * Writes a PNG by the rules of {@link TargetFile}. The bytes are those of
      * {@code ImageIO.write(image, "png", file)}.
      *
      * @param image the image
@@ -465,7 +365,7 @@ public final class ImageOutput {
     }
 
     /**
-     * Writes a PNG with text entries by the rules of {@link OutputFile} (the image is encoded
+     * Writes a PNG with text entries by the rules of {@link TargetFile} (the image is encoded
      * while the temporary file exists, so that a stop during the encoding removes it too);
      * with no entries, the bytes are those of {@link #writePng(BufferedImage, Path)}.
      *
@@ -475,7 +375,7 @@ public final class ImageOutput {
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePng(BufferedImage image, Path file, Map<String, String> text) {
-        OutputFile.writeStream(file, out -> out.write(encodePng(image, text)));
+        TargetFile.writeStream(file, out -> out.write(encodePng(image, text)));
     }
 
     /**
@@ -572,14 +472,14 @@ public final class ImageOutput {
     }
 
     /**
-     * Writes a PFM by the rules of {@link OutputFile}: as {@link #writePfm(FloatRaster, OutputStream)}.
+     * Writes a PFM by the rules of {@link TargetFile}: as {@link #writePfm(FloatRaster, OutputStream)}.
      *
      * @param raster the raster
      * @param file the target
      * @throws UncheckedIOException when the file cannot be written
      */
     public static void writePfm(FloatRaster raster, Path file) {
-        OutputFile.writeStream(file, out -> writePfm(raster, out));
+        TargetFile.writeStream(file, out -> writePfm(raster, out));
     }
 
     /**
@@ -604,240 +504,5 @@ public final class ImageOutput {
             }
             out.write(row.array(), 0, row.position());
         }
-    }
-
-    /**
-     * Reads a PNG tile and its {@code raja.*} text entries. Its size, and the full size its
-     * entries give, are checked against {@link FloatRaster#MAX_PIXELS} and the heap from the
-     * file's header and text, before a pixel is decoded.
-     *
-     * @param file the PNG
-     * @return the tile; an image without tile entries is a tile covering a whole image, whose
-     *     {@link Tile#isTile()} is false
-     * @throws UncheckedIOException {@code cannot read FILE: REASON} when the file cannot be read
-     * @throws IllegalArgumentException when it is a directory, not an image, a damaged or
-     *     crafted one, or its tile entries are invalid (the message starts with the file)
-     */
-    public static Tile readTile(Path file) {
-        if (Files.isDirectory(file)) {
-            throw new BadTileException(file + " is a directory, not a tile");
-        }
-        try (InputStream raw = Files.newInputStream(file);
-                ImageInputStream in = new MemoryCacheImageInputStream(raw)) {
-            Iterator<ImageReader> it = ImageIO.getImageReaders(in);
-            if (!it.hasNext()) {
-                throw new BadTileException(file + " is not an image (not a PNG, nor any format ImageIO reads)");
-            }
-            ImageReader reader = it.next();
-            try {
-                return readTile(file, reader, in);
-            } catch (BadTileException e) {
-                throw e;
-            } catch (IOException | RuntimeException e) {
-                // a damaged or crafted file: ImageIO says "Invalid scanline stride", "Error reading PNG image data"...
-                throw new BadTileException(file + " is not a valid image (" + OutputFile.reason(e) + ")", e);
-            } finally {
-                reader.dispose();
-            }
-        } catch (IOException e) {
-            throw new UncheckedIOException("cannot read " + file + ": " + OutputFile.reason(e), e);
-        }
-    }
-
-    private static Tile readTile(Path file, ImageReader reader, ImageInputStream in) throws IOException {
-        reader.setInput(in, true, false);
-        int w = reader.getWidth(0);
-        int h = reader.getHeight(0);
-        checkPixels(file + ": its size", w, h);
-        Map<String, String> text = rajaText(reader.getImageMetadata(0));
-        String window = text.get(WINDOW_KEY);
-        String size = text.get(SIZE_KEY);
-        Region r = new Region(0, 0, w, h);
-        int fw = w;
-        int fh = h;
-        if (window != null && size != null) {
-            try {
-                r = Region.parse(window);
-            } catch (IllegalArgumentException e) {
-                throw new BadTileException(file + ": invalid " + WINDOW_KEY + " '" + window + "': " + e.getMessage());
-            }
-            String[] s = size.split(",", -1);
-            try {
-                fw = Integer.parseInt(s[0].trim());
-                fh = Integer.parseInt(s[1].trim());
-            } catch (NumberFormatException | ArrayIndexOutOfBoundsException e) {
-                throw new BadTileException(file + ": invalid " + SIZE_KEY + " '" + size + "'");
-            }
-            if (s.length != 2 || fw < 1 || fh < 1) {
-                throw new BadTileException(file + ": invalid " + SIZE_KEY + " '" + size + "'");
-            }
-            checkPixels(file + ": its " + SIZE_KEY, fw, fh);
-            if (!r.fitsIn(fw, fh) || r.getWidth() != w || r.getHeight() != h) {
-                throw new BadTileException(file + ": tile window " + r + " does not match its " + w + "x" + h
-                        + " pixels in a " + fw + "x" + fh + " image");
-            }
-        }
-        ImageTypeSpecifier type = reader.getRawImageType(0);
-        checkHeap(file + ": its " + w + "x" + h + " pixels", (long) w * h * bytesPerPixel(
-                type != null ? type.getSampleModel(1, 1) : null));
-        return new Tile(reader.read(0), r, fw, fh, text, file.toString());
-    }
-
-    /** The {@code raja.*} entries of a PNG's text. */
-    private static Map<String, String> rajaText(IIOMetadata meta) {
-        Map<String, String> text = new LinkedHashMap<>();
-        if (meta == null || !List.of(meta.getMetadataFormatNames()).contains(PNG_FORMAT)) {
-            return text;
-        }
-        for (Node n = meta.getAsTree(PNG_FORMAT).getFirstChild(); n != null; n = n.getNextSibling()) {
-            if ("tEXt".equals(n.getNodeName())) {
-                for (Node e = n.getFirstChild(); e != null; e = e.getNextSibling()) {
-                    IIOMetadataNode entry = (IIOMetadataNode) e;
-                    String keyword = entry.getAttribute("keyword");
-                    if (keyword.startsWith("raja.")) {
-                        text.put(keyword, entry.getAttribute("value"));
-                    }
-                }
-            }
-        }
-        return text;
-    }
-
-    /** Refuses a size beyond {@link FloatRaster#MAX_PIXELS}. */
-    private static void checkPixels(String what, long w, long h) {
-        if (w * h > FloatRaster.MAX_PIXELS) {
-            throw new BadTileException(what + " " + w + "x" + h + " exceeds " + FloatRaster.MAX_PIXELS + " pixels");
-        }
-    }
-
-    /** Refuses an allocation the heap cannot hold (with a margin), before it is tried. */
-    private static void checkHeap(String what, long bytes) {
-        Runtime rt = Runtime.getRuntime();
-        long free = rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
-        if (bytes + (16L << 20) > free) {
-            throw new BadTileException(what + " need about " + ((bytes >> 20) + 1) + " MB, more than the "
-                    + (free >> 20) + " MB the heap has free (raise -Xmx)");
-        }
-    }
-
-    /** The bytes of one pixel of a sample model (8 when unknown: 16-bit RGBA). */
-    private static int bytesPerPixel(java.awt.image.SampleModel sm) {
-        if (sm == null) {
-            return 8;
-        }
-        return Math.max(1, sm.getNumDataElements() * DataBuffer.getDataTypeSize(sm.getDataType()) / 8);
-    }
-
-    /** A tile that cannot be merged: an {@link IllegalArgumentException} whose message names it. */
-    private static final class BadTileException extends IllegalArgumentException {
-        private static final long serialVersionUID = 1L;
-
-        BadTileException(String message) {
-            super(message);
-        }
-
-        BadTileException(String message, Throwable cause) {
-            super(message, cause);
-        }
-    }
-
-    /**
-     * Assembles tiles into the full image. The tiles must agree on the full size, on their
-     * pixel layout (all 8-bit, or all 16-bit, with or without alpha) and on their fingerprint
-     * ({@link #FINGERPRINT_KEYS}: a key one tile has, every tile has, with the same value),
-     * must lie in the image without overlapping, and must cover it. All of this is checked
-     * before the image is allocated, and so is the heap.
-     *
-     * @param tiles the tiles
-     * @return the full image, of the tiles' pixel layout
-     * @throws IllegalArgumentException when the tiles do not make one image
-     */
-    public static BufferedImage merge(List<Tile> tiles) {
-        if (tiles.isEmpty()) {
-            throw new IllegalArgumentException("no tiles to merge");
-        }
-        Tile first = tiles.get(0);
-        int fw = first.getFullWidth();
-        int fh = first.getFullHeight();
-        checkPixels(first.getName() + ": the full size", fw, fh);
-        BufferedImage proto = first.getImage();
-        java.awt.image.ColorModel cm = proto.getColorModel();
-        long area = 0;
-        for (Tile t : tiles) {
-            if (t.getFullWidth() != fw || t.getFullHeight() != fh) {
-                throw new IllegalArgumentException("tiles of different images: " + first.getName() + " is a tile of a "
-                        + fw + "x" + fh + " image, " + t.getName() + " of a " + t.getFullWidth() + "x"
-                        + t.getFullHeight() + " one");
-            }
-            for (String key : FINGERPRINT_KEYS) {
-                String a = first.getText().get(key);
-                String b = t.getText().get(key);
-                if (!java.util.Objects.equals(a, b)) {
-                    throw new IllegalArgumentException(first.getName() + " and " + t.getName() + " " + difference(key)
-                            + " (" + key + " " + quoted(a) + " and " + quoted(b) + ")");
-                }
-            }
-            BufferedImage im = t.getImage();
-            if (!im.getColorModel().equals(cm) || im.getSampleModel().getNumBands() != proto.getSampleModel().getNumBands()
-                    || im.getSampleModel().getTransferType() != proto.getSampleModel().getTransferType()) {
-                throw new IllegalArgumentException("tiles of different pixel formats (mixing 8-bit, 16-bit or alpha): "
-                        + first.getName() + " and " + t.getName());
-            }
-            Region r = t.getWindow();
-            if (!r.fitsIn(fw, fh) || r.getWidth() != im.getWidth() || r.getHeight() != im.getHeight()) {
-                throw new IllegalArgumentException(t.getName() + ": tile window " + r + " does not match its "
-                        + im.getWidth() + "x" + im.getHeight() + " pixels in a " + fw + "x" + fh + " image");
-            }
-            area += (long) r.getWidth() * r.getHeight();
-        }
-        for (int i = 0; i < tiles.size(); i++) {
-            for (int k = i + 1; k < tiles.size(); k++) {
-                if (overlap(tiles.get(i).getWindow(), tiles.get(k).getWindow())) {
-                    throw new IllegalArgumentException("tiles overlap: " + tiles.get(i).getName() + " (window "
-                            + tiles.get(i).getWindow() + ") and " + tiles.get(k).getName() + " (window "
-                            + tiles.get(k).getWindow() + ")");
-                }
-            }
-        }
-        if (area != (long) fw * fh) { // the tiles lie in the image without overlapping: a gap is all that remains
-            BitSet covered = new BitSet(fw * fh);
-            for (Tile t : tiles) {
-                Region r = t.getWindow();
-                for (int j = r.getY(); j < r.getY() + r.getHeight(); j++) {
-                    covered.set(j * fw + r.getX(), j * fw + r.getX() + r.getWidth());
-                }
-            }
-            int hole = covered.nextClearBit(0);
-            throw new IllegalArgumentException("the tiles do not cover the " + fw + "x" + fh + " image: pixel ("
-                    + hole % fw + ", " + hole / fw + ") is missing");
-        }
-        checkHeap("the merged " + fw + "x" + fh + " image would", (long) fw * fh * bytesPerPixel(proto.getSampleModel()));
-        WritableRaster out = cm.createCompatibleWritableRaster(fw, fh);
-        for (Tile t : tiles) {
-            out.setDataElements(t.getWindow().getX(), t.getWindow().getY(), t.getImage().getRaster());
-        }
-        return new BufferedImage(cm, out, cm.isAlphaPremultiplied(), null);
-    }
-
-    private static boolean overlap(Region a, Region b) {
-        return a.getX() < b.getX() + b.getWidth() && b.getX() < a.getX() + a.getWidth()
-                && a.getY() < b.getY() + b.getHeight() && b.getY() < a.getY() + a.getHeight();
-    }
-
-    private static String difference(String key) {
-        switch (key) {
-            case SCENE_KEY:
-                return "come from different scene files";
-            case OPTIONS_KEY:
-                return "were rendered with different options";
-            case VERSION_KEY:
-                return "were rendered by different versions of Raja";
-            default:
-                return "differ";
-        }
-    }
-
-    private static String quoted(String v) {
-        return v == null ? "none" : "'" + v + "'";
     }
 }

@@ -6,25 +6,26 @@ import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import org.raja.image.OutputFile;
-import org.raja.image.ProtectedFileException;
+import org.raja.file.FileErrors;
+import org.raja.file.ProtectedFileException;
+import org.raja.file.TargetFile;
 
 /**
  * Where a command writes its image: a file, checked before anything is computed and written
- * by the rules of {@link OutputFile}, or standard output for {@code -} ({@code raja render
+ * by the rules of {@link TargetFile}, or standard output for {@code -} ({@code raja render
  * s.raj -o - | display}). The command's inputs are never written over: the file is checked
  * against them by identity before anything is computed, and again when it is written
- * ({@link OutputFile#of(Path, java.util.Collection)}).
+ * ({@link TargetFile#of(Path, java.util.Collection)}).
  */
-final class Output {
+final class ImageDestination {
     /** The name of standard output. */
     static final String STANDARD_OUTPUT = "-";
 
-    private final OutputFile file;
+    private final TargetFile file;
     private final String name;
     private final String role;
 
-    private Output(OutputFile file, String name, String role) {
+    private ImageDestination(TargetFile file, String name, String role) {
         this.file = file;
         this.name = name;
         this.role = role;
@@ -37,16 +38,16 @@ final class Output {
      * @return the output, checked
      * @throws UsageException when the file is an input or cannot be written, saying why
      */
-    static Output of(String name, List<Path> inputs, String role) {
+    static ImageDestination of(String name, List<Path> inputs, String role) {
         if (STANDARD_OUTPUT.equals(name)) {
-            return new Output(null, "standard output", role);
+            return new ImageDestination(null, "standard output", role);
         }
         Path p = Main.path(name);
         if (name.length() > 1 && name.endsWith("/") && !Files.isDirectory(p)) {
             throw new UsageException("cannot write " + name + ": not a directory (the name ends with '/')");
         }
         try {
-            return new Output(OutputFile.of(p, inputs), name, role);
+            return new ImageDestination(TargetFile.of(p, inputs), name, role);
         } catch (ProtectedFileException e) {
             throw new UsageException("refusing to write the image over the " + role + " " + e.getSpared());
         } catch (UncheckedIOException e) {
@@ -62,7 +63,7 @@ final class Output {
      *     refusing to write the image over the scene file ...} when the file has come to be an
      *     input since it was checked (a link switched during the render): nothing is written
      */
-    void write(OutputFile.StreamWriter writer) {
+    void write(TargetFile.StreamWriter writer) {
         if (file != null) {
             try {
                 file.writeStream(writer);
@@ -77,7 +78,7 @@ final class Output {
         try {
             writer.write(out);
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot write standard output: " + OutputFile.reason(e), e);
+            throw new UncheckedIOException("cannot write standard output: " + FileErrors.reason(e), e);
         }
         out.flush();
         if (out.checkError()) {

@@ -1,4 +1,4 @@
-package org.raja.image;
+package org.raja.file;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
@@ -26,9 +26,11 @@ import javax.imageio.IIOException;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.file.FileErrors;
+import org.raja.file.TargetFile;
 
 /**
- * The rules of {@link OutputFile}: what each kind of target becomes, the modes, the temporary
+ * The rules of {@link TargetFile}: what each kind of target becomes, the modes, the temporary
  * files and the messages. The cases that need another user than root are in
  * {@code org.raja.cli.OutputFilesCliTest}, which can run the command line as nobody.
  */
@@ -39,7 +41,7 @@ class OutputFileTest {
     private static final byte[] NEW = "new content".getBytes(StandardCharsets.UTF_8);
 
     private static void writeNew(Path file) {
-        OutputFile.of(file).writeStream(out -> out.write(NEW));
+        TargetFile.of(file).writeStream(out -> out.write(NEW));
     }
 
     private List<String> names() throws IOException {
@@ -57,15 +59,15 @@ class OutputFileTest {
     }
 
     private String failure(Path file) {
-        return assertThrows(UncheckedIOException.class, () -> OutputFile.of(file)).getMessage();
+        return assertThrows(UncheckedIOException.class, () -> TargetFile.of(file)).getMessage();
     }
 
     @Test
     void aNewFileIsCreatedThroughATemporaryFileWithTheUmasksMode() throws IOException {
         Path direct = Files.createFile(dir.resolve("direct"));
         Path out = dir.resolve("out.png");
-        OutputFile f = OutputFile.of(out);
-        assertEquals(OutputFile.Method.CREATE, f.getMethod());
+        TargetFile f = TargetFile.of(out);
+        assertEquals(TargetFile.Method.CREATE, f.getMethod());
         assertEquals(List.of("direct"), names(), "checking writes nothing");
         writeNew(out);
         assertArrayEquals(NEW, Files.readAllBytes(out));
@@ -80,7 +82,7 @@ class OutputFileTest {
             Files.write(out, "old".getBytes(StandardCharsets.UTF_8));
             Files.setPosixFilePermissions(out, PosixFilePermissions.fromString(perms));
             Object inode = Files.getAttribute(out, "unix:ino");
-            assertEquals(OutputFile.Method.REPLACE, OutputFile.of(out).getMethod());
+            assertEquals(TargetFile.Method.REPLACE, TargetFile.of(out).getMethod());
             writeNew(out);
             assertArrayEquals(NEW, Files.readAllBytes(out));
             assertEquals(perms, mode(out), "the mode is kept");
@@ -109,14 +111,14 @@ class OutputFileTest {
         Files.write(real, "old".getBytes(StandardCharsets.UTF_8));
         Path link = Files.createSymbolicLink(dir.resolve("link.png"), Path.of("images", "real.png"));
         Path chain = Files.createSymbolicLink(dir.resolve("chain.png"), Path.of("link.png"));
-        OutputFile f = OutputFile.of(chain);
+        TargetFile f = TargetFile.of(chain);
         assertEquals(real, f.getTarget());
         writeNew(chain);
         assertTrue(Files.isSymbolicLink(link) && Files.isSymbolicLink(chain), "the links stay links");
         assertArrayEquals(NEW, Files.readAllBytes(real));
         // a dangling link creates its target, as the shell's > does
         Path dangling = Files.createSymbolicLink(dir.resolve("dangling.png"), Path.of("images", "new.png"));
-        assertEquals(OutputFile.Method.CREATE, OutputFile.of(dangling).getMethod());
+        assertEquals(TargetFile.Method.CREATE, TargetFile.of(dangling).getMethod());
         writeNew(dangling);
         assertTrue(Files.isSymbolicLink(dangling));
         assertArrayEquals(NEW, Files.readAllBytes(dir.resolve("images").resolve("new.png")));
@@ -131,8 +133,8 @@ class OutputFileTest {
         Path one = dir.resolve("one.png");
         Files.write(one, "old".getBytes(StandardCharsets.UTF_8));
         Path two = Files.createLink(dir.resolve("two.png"), one);
-        OutputFile f = OutputFile.of(one);
-        assertEquals(OutputFile.Method.IN_PLACE, f.getMethod());
+        TargetFile f = TargetFile.of(one);
+        assertEquals(TargetFile.Method.IN_PLACE, f.getMethod());
         assertEquals("it has 2 hard links", f.getInPlaceReason());
         writeNew(one);
         assertTrue(Files.isSameFile(one, two), "still one file under two names");
@@ -182,16 +184,16 @@ class OutputFileTest {
 
     @Test
     void temporaryNamesAreShortAndRecognisable() {
-        assertEquals(".out.png.raja-4242.tmp", OutputFile.temporaryName("out.png", 4242, 0));
-        assertEquals(".out.png.raja-4242-2.tmp", OutputFile.temporaryName("out.png", 4242, 2));
+        assertEquals(".out.png.raja-4242.tmp", TargetFile.temporaryName("out.png", 4242, 0));
+        assertEquals(".out.png.raja-4242-2.tmp", TargetFile.temporaryName("out.png", 4242, 2));
         for (String name : new String[] {"x".repeat(255), "é".repeat(127), "x".repeat(230) + ".png"}) {
-            String t = OutputFile.temporaryName(name, 4194304, 12);
+            String t = TargetFile.temporaryName(name, 4194304, 12);
             assertTrue(t.getBytes(StandardCharsets.UTF_8).length <= 255, t);
             assertTrue(t.startsWith("." + name.substring(0, 100)), t);
             assertTrue(t.endsWith(".raja-4194304-12.tmp"), t);
             assertFalse(t.contains("\uFFFD"), "no character is cut in two: " + t);
         }
-        assertFalse(OutputFile.temporaryName("a".repeat(255), 1, 0).equals(OutputFile.temporaryName("a".repeat(254) + "b",
+        assertFalse(TargetFile.temporaryName("a".repeat(255), 1, 0).equals(TargetFile.temporaryName("a".repeat(254) + "b",
                 1, 0)), "shortened names of different targets differ");
     }
 
@@ -232,7 +234,7 @@ class OutputFileTest {
         Path out = dir.resolve("out.png");
         Files.write(out, "old".getBytes(StandardCharsets.UTF_8));
         // ImageIO's PNG writer wraps the error of its stream so
-        UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> OutputFile.of(out).writeStream(o -> {
+        UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> TargetFile.of(out).writeStream(o -> {
             o.write(NEW);
             o.flush();
             throw new IIOException("I/O error writing PNG file!", new IOException("No space left on device"));
@@ -246,8 +248,8 @@ class OutputFileTest {
     void aFullDeviceSaysSo() {
         Path full = Path.of("/dev/full");
         Assumptions.assumeTrue(Files.exists(full), "no /dev/full here");
-        OutputFile f = OutputFile.of(full);
-        assertEquals(OutputFile.Method.STREAM, f.getMethod());
+        TargetFile f = TargetFile.of(full);
+        assertEquals(TargetFile.Method.STREAM, f.getMethod());
         UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> writeNew(full));
         assertEquals("cannot write /dev/full: no space left on device", e.getMessage());
         assertFalse(Files.isRegularFile(full), "it is still a device");
@@ -255,21 +257,21 @@ class OutputFileTest {
 
     @Test
     void reasonsAreTheOperatingSystemsWords() {
-        assertEquals("permission denied", OutputFile.reason(new AccessDeniedException("/x/y")));
-        assertEquals("no such file or directory", OutputFile.reason(new NoSuchFileException("/x/y")));
-        assertEquals("file name too long", OutputFile.reason(new FileSystemException("/x", null, "File name too long")));
-        assertEquals("no space left on device", OutputFile.reason(new UncheckedIOException(
+        assertEquals("permission denied", FileErrors.reason(new AccessDeniedException("/x/y")));
+        assertEquals("no such file or directory", FileErrors.reason(new NoSuchFileException("/x/y")));
+        assertEquals("file name too long", FileErrors.reason(new FileSystemException("/x", null, "File name too long")));
+        assertEquals("no space left on device", FileErrors.reason(new UncheckedIOException(
                 new IIOException("I/O error writing PNG file!", new IOException("No space left on device")))));
-        assertEquals("invalid pixel stride", OutputFile.reason(
+        assertEquals("invalid pixel stride", FileErrors.reason(
                 new IIOException("Caught exception during read: ", new IllegalArgumentException("Invalid pixel stride"))));
-        assertEquals("unexpected end of file", OutputFile.reason(new java.io.EOFException()));
-        assertEquals("I/O error", OutputFile.reason(new IOException("I/O error")));
+        assertEquals("unexpected end of file", FileErrors.reason(new java.io.EOFException()));
+        assertEquals("I/O error", FileErrors.reason(new IOException("I/O error")));
     }
 
     @Test
     void aFifoIsWrittenThroughAndStaysAFifo() throws Exception {
         Path p = Fifo.make(dir.resolve("pipe"));
-        assertEquals(OutputFile.Method.STREAM, OutputFile.of(p).getMethod());
+        assertEquals(TargetFile.Method.STREAM, TargetFile.of(p).getMethod());
         try (FileChannel ch = FileChannel.open(p, StandardOpenOption.READ, StandardOpenOption.WRITE)) {
             writeNew(p);
             assertArrayEquals(NEW, Fifo.read(ch, NEW.length));
@@ -284,7 +286,7 @@ class OutputFileTest {
         Path dev = dir.resolve("null");
         Process mk = new ProcessBuilder("mknod", "-m", "666", dev.toString(), "c", "1", "3").inheritIO().start();
         Assumptions.assumeTrue(mk.waitFor(30, TimeUnit.SECONDS) && mk.exitValue() == 0, "mknod failed (no CAP_MKNOD?)");
-        assertEquals(OutputFile.Method.STREAM, OutputFile.of(dev).getMethod());
+        assertEquals(TargetFile.Method.STREAM, TargetFile.of(dev).getMethod());
         writeNew(dev);
         int mode = (Integer) Files.getAttribute(dev, "unix:mode");
         assertEquals(020000, mode & 0170000, "still a character device");
@@ -319,7 +321,7 @@ class OutputFileTest {
                     + "of the kernel, not a file to hold an image)", failure(sys));
         }
         // the descriptors of the process stay writable: /dev/stdout is a link into /proc
-        assertEquals(OutputFile.Method.STREAM, OutputFile.of(Path.of("/dev/stdout")).getMethod());
+        assertEquals(TargetFile.Method.STREAM, TargetFile.of(Path.of("/dev/stdout")).getMethod());
         assertEquals(List.of("adj.png"), names());
     }
 
@@ -376,12 +378,12 @@ class OutputFileTest {
         for (Path name : List.of(scene, hard, soft, dir.resolve("dlink").resolve("ng.raj"),
                 dir.resolve("other").resolve("..").resolve("scenes").resolve("ng.raj"))) {
             ProtectedFileException e = assertThrows(ProtectedFileException.class,
-                    () -> OutputFile.of(name, List.of(scene)), name::toString);
+                    () -> TargetFile.of(name, List.of(scene)), name::toString);
             assertEquals("cannot write " + name + ": it is " + scene + ", which must not be written over", e.getMessage());
             assertEquals(scene, e.getSpared());
             assertFalse(e.isWhileWriting());
         }
-        assertEquals(OutputFile.Method.CREATE, OutputFile.of(dir.resolve("x.png"), List.of(scene, dir.resolve("gone")))
+        assertEquals(TargetFile.Method.CREATE, TargetFile.of(dir.resolve("x.png"), List.of(scene, dir.resolve("gone")))
                 .getMethod(), "another file is written; a missing input is no obstacle");
         assertArrayEquals(SCENE, Files.readAllBytes(scene));
     }
@@ -395,8 +397,8 @@ class OutputFileTest {
     void aDirectoryLinkSwitchedAfterTheCheckCannotWriteOverTheFileToSpare() throws IOException {
         Path scene = sceneAndLink();
         Path out = dir.resolve("dlink").resolve("ng.raj");
-        OutputFile f = OutputFile.of(out, List.of(scene));
-        assertEquals(OutputFile.Method.CREATE, f.getMethod(), "dlink/ng.raj does not exist yet");
+        TargetFile f = TargetFile.of(out, List.of(scene));
+        assertEquals(TargetFile.Method.CREATE, f.getMethod(), "dlink/ng.raj does not exist yet");
         switchLink("scenes");
         ProtectedFileException e = assertThrows(ProtectedFileException.class, () -> f.writeStream(o -> o.write(NEW)));
         assertTrue(e.isWhileWriting());
@@ -415,7 +417,7 @@ class OutputFileTest {
     void aDirectoryLinkSwitchedDuringTheWriteCannotRedirectTheRename() throws IOException {
         Path scene = sceneAndLink();
         Path out = dir.resolve("dlink").resolve("ng.raj");
-        OutputFile f = OutputFile.of(out, List.of(scene));
+        TargetFile f = TargetFile.of(out, List.of(scene));
         f.write(tmp -> {
             Files.write(tmp, NEW);
             switchLink("scenes");
@@ -433,7 +435,7 @@ class OutputFileTest {
     void theIdentityIsCheckedAgainJustBeforeTheRename() throws IOException {
         Path scene = sceneAndLink();
         Path out = dir.resolve("other").resolve("ng.raj");
-        OutputFile f = OutputFile.of(out, List.of(scene));
+        TargetFile f = TargetFile.of(out, List.of(scene));
         ProtectedFileException e = assertThrows(ProtectedFileException.class, () -> f.write(tmp -> {
             Files.write(tmp, NEW);
             Files.move(scene, out);
@@ -449,8 +451,8 @@ class OutputFileTest {
         Path scene = sceneAndLink();
         Path out = Files.write(dir.resolve("other").resolve("out.png"), "old".getBytes(StandardCharsets.UTF_8));
         Files.createLink(dir.resolve("other").resolve("out2.png"), out);
-        OutputFile f = OutputFile.of(out, List.of(scene));
-        assertEquals(OutputFile.Method.IN_PLACE, f.getMethod());
+        TargetFile f = TargetFile.of(out, List.of(scene));
+        assertEquals(TargetFile.Method.IN_PLACE, f.getMethod());
         Files.delete(out);
         Files.createLink(out, scene);
         assertThrows(ProtectedFileException.class, () -> f.writeStream(o -> o.write(NEW)));

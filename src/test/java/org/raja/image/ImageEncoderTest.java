@@ -36,15 +36,15 @@ class ImageOutputTest {
     @Test
     void pngBytesAreThoseOfImageIoWrite() throws Exception {
         FloatRaster r = raster(37, 23, 3);
-        BufferedImage[] images = {r.toImage(), ImageOutput.toImage8(r, true, ImageOutput.Gamma.SRGB),
-            ImageOutput.toImage16(r, false, ImageOutput.Gamma.LINEAR), ImageOutput.toImage16(r, true, ImageOutput.Gamma.LINEAR)};
+        BufferedImage[] images = {r.toImage(), ImageEncoder.toImage8(r, true, ImageEncoder.Gamma.SRGB),
+            ImageEncoder.toImage16(r, false, ImageEncoder.Gamma.LINEAR), ImageEncoder.toImage16(r, true, ImageEncoder.Gamma.LINEAR)};
         for (int k = 0; k < images.length; k++) {
             Path viaImageIo = dir.resolve("imageio-" + k + ".png");
             ImageIO.write(images[k], "png", viaImageIo.toFile());
             Path viaOutput = dir.resolve("output-" + k + ".png");
-            ImageOutput.writePng(images[k], viaOutput);
+            ImageEncoder.writePng(images[k], viaOutput);
             Path viaText = dir.resolve("text-" + k + ".png");
-            ImageOutput.writePng(images[k], viaText, Map.of());
+            ImageEncoder.writePng(images[k], viaText, Map.of());
             byte[] expected = Files.readAllBytes(viaImageIo);
             assertArrayEquals(expected, Files.readAllBytes(viaOutput), "image " + k);
             assertArrayEquals(expected, Files.readAllBytes(viaText), "image " + k);

@@ -1,19 +1,16 @@
-package org.raja.image;
+package org.raja.file;
 
 import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.Charset;
-import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.DirectoryStream;
 import java.nio.file.FileAlreadyExistsException;
-import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.NoSuchFileException;
-import java.nio.file.NotDirectoryException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
@@ -69,7 +66,7 @@ import java.util.regex.Pattern;
  * REASON}, the reason in the operating system's words ("permission denied", "no space left
  * on device"), never a temporary file's name.
  */
-public final class OutputFile {
+public final class TargetFile {
     /** The most symbolic links followed, as Linux's {@code open} does. */
     public static final int MAX_LINKS = 40;
     /** The longest file name, in bytes, on the usual file systems (ext4, xfs, btrfs, tmpfs). */
@@ -106,7 +103,17 @@ public final class OutputFile {
         STREAM
     }
 
-    /** Writes the content of a file to the path it is given. */
+    /** Writes the content of a file to the path it is given (a temporary file, or the file itself). */
+    @FunctionalInterface
+    public interface FileWriter {
+        /**
+         * @param file the file to write
+         * @throws IOException on failure
+         */
+        void write(Path file) throws IOException;
+    }
+
+    /** Writes the content of a file to a stream. */
     @FunctionalInterface
     public interface StreamWriter {
         /**
@@ -130,7 +137,7 @@ public final class OutputFile {
      */
     private final Path at;
 
-    private OutputFile(Path file, Path target, Method method, String why, Path temporary, Spared spared, Path at) {
+    private TargetFile(Path file, Path target, Method method, String why, Path temporary, Spared spared, Path at) {
         this.file = file;
         this.target = target;
         this.method = method;
@@ -147,7 +154,7 @@ public final class OutputFile {
      * @return the file and how it will be written
      * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be
      */
-    public static OutputFile of(Path file) {
+    public static TargetFile of(Path file) {
         return plan(file, false, Spared.NONE);
     }
 
@@ -165,7 +172,7 @@ public final class OutputFile {
      * @throws ProtectedFileException when the file is one of {@code spared}
      * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be written
      */
-    public static OutputFile of(Path file, Collection<Path> spared) {
+    public static TargetFile of(Path file, Collection<Path> spared) {
         return plan(file, false, Spared.of(spared));
     }
 
@@ -198,7 +205,7 @@ public final class OutputFile {
      * @throws UncheckedIOException {@code cannot write FILE: REASON} on failure; a file
      *     written through a temporary file is then as it was, the temporary file removed
      */
-    public void write(AtomicFiles.FileWriter writer) {
+    public void write(FileWriter writer) {
         plan(file, true, spared.again()).execute(writer);
     }
 
@@ -220,12 +227,12 @@ public final class OutputFile {
      * @param writer writes the content to the path it is given
      * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be written
      */
-    public static void write(Path file, AtomicFiles.FileWriter writer) {
+    public static void write(Path file, FileWriter writer) {
         plan(file, true, Spared.NONE).execute(writer);
     }
 
     /**
-     * {@link #write(Path, AtomicFiles.FileWriter)} through a buffered stream.
+     * {@link #write(Path, FileWriter)} through a buffered stream.
      *
      * @param file the file, as the user named it
      * @param writer writes the content
@@ -235,7 +242,7 @@ public final class OutputFile {
         write(file, buffered(writer));
     }
 
-    private static AtomicFiles.FileWriter buffered(StreamWriter writer) {
+    private static FileWriter buffered(StreamWriter writer) {
         return path -> {
             try (OutputStream out = new BufferedOutputStream(
                     Files.newOutputStream(path, StandardOpenOption.WRITE, StandardOpenOption.TRUNCATE_EXISTING), 1 << 16)) {
@@ -244,13 +251,13 @@ public final class OutputFile {
         };
     }
 
-    private void execute(AtomicFiles.FileWriter writer) {
+    private void execute(FileWriter writer) {
         if (temporary == null) {
             spared.check(file, key(at, true), true); // what opening the file would write
             try {
                 writer.write(at);
             } catch (IOException | UncheckedIOException e) {
-                throw failure(file, reason(e) + (method == Method.IN_PLACE ? " (written in place: the file may be incomplete)" : ""), e);
+                throw failure(file, FileErrors.reason(e) + (method == Method.IN_PLACE ? " (written in place: the file may be incomplete)" : ""), e);
             }
             return;
         }
@@ -268,7 +275,7 @@ public final class OutputFile {
         } catch (ProtectedFileException e) {
             throw e;
         } catch (IOException | UncheckedIOException e) {
-            throw failure(file, reason(e), e);
+            throw failure(file, FileErrors.reason(e), e);
         } finally {
             if (!moved) {
                 delete(temporary);
@@ -284,7 +291,7 @@ public final class OutputFile {
      *     to create it only to prove that it can be, and remove it
      * @param spared the files not to write over
      */
-    private static OutputFile plan(Path file, boolean keep, Spared spared) {
+    private static TargetFile plan(Path file, boolean keep, Spared spared) {
         if (file.toString().isEmpty()) {
             throw failure(file, "the file name is empty", null);
         }
@@ -296,7 +303,7 @@ public final class OutputFile {
             } catch (NoSuchFileException e) {
                 a = null;
             } catch (IOException e) {
-                throw failure(file, reason(e), e);
+                throw failure(file, FileErrors.reason(e), e);
             }
             if (a == null || !a.symbolicLink) {
                 break;
@@ -312,11 +319,11 @@ public final class OutputFile {
                         throw failure(file, "permission denied", null);
                     }
                     spared.check(file, key(target, true), keep); // the file the descriptor is open on
-                    return new OutputFile(file, target, Method.STREAM, null, null, spared, target);
+                    return new TargetFile(file, target, Method.STREAM, null, null, spared, target);
                 }
                 target = target.resolveSibling(Files.readSymbolicLink(target));
             } catch (IOException e) {
-                throw failure(file, reason(e), e);
+                throw failure(file, FileErrors.reason(e), e);
             }
         }
         if (a != null) {
@@ -336,9 +343,9 @@ public final class OutputFile {
             try {
                 tmp = createTemporary(real, name.toString());
             } catch (IOException e) {
-                throw failure(file, reason(e) + " (creating a file in " + shownDirectory(file, target) + ")", e);
+                throw failure(file, FileErrors.reason(e) + " (creating a file in " + shownDirectory(file, target) + ")", e);
             }
-            return new OutputFile(file, target, Method.CREATE, null, kept(tmp, keep), spared, real.resolve(name));
+            return new TargetFile(file, target, Method.CREATE, null, kept(tmp, keep), spared, real.resolve(name));
         }
         if (a.directory) {
             throw failure(file, "is a directory", null);
@@ -359,7 +366,7 @@ public final class OutputFile {
             if (!Files.isWritable(target)) {
                 throw failure(file, "permission denied", null);
             }
-            return new OutputFile(file, target, Method.STREAM, null, null, spared, target);
+            return new TargetFile(file, target, Method.STREAM, null, null, spared, target);
         }
         if (a.mode >= 0 && (a.mode & 0222) == 0) {
             throw failure(file, "the file is not writable (mode " + Integer.toOctalString(a.mode & 07777)
@@ -371,22 +378,22 @@ public final class OutputFile {
         Path real = realDirectory(dir);
         Path at = real.resolve(name);
         if (a.links > 1) {
-            return new OutputFile(file, target, Method.IN_PLACE, "it has " + a.links + " hard links", null, spared, at);
+            return new TargetFile(file, target, Method.IN_PLACE, "it has " + a.links + " hard links", null, spared, at);
         }
         Path tmp;
         try {
             tmp = createTemporary(real, name.toString());
         } catch (IOException e) {
-            return new OutputFile(file, target, Method.IN_PLACE, "no file can be created in its directory ("
-                    + reason(e) + ")", null, spared, at);
+            return new TargetFile(file, target, Method.IN_PLACE, "no file can be created in its directory ("
+                    + FileErrors.reason(e) + ")", null, spared, at);
         }
         try {
             a.copyTo(tmp);
         } catch (IOException | UnsupportedOperationException e) {
             discard(tmp);
-            return new OutputFile(file, target, Method.IN_PLACE, "its owner or group cannot be kept", null, spared, at);
+            return new TargetFile(file, target, Method.IN_PLACE, "its owner or group cannot be kept", null, spared, at);
         }
-        return new OutputFile(file, target, Method.REPLACE, null, kept(tmp, keep), spared, at);
+        return new TargetFile(file, target, Method.REPLACE, null, kept(tmp, keep), spared, at);
     }
 
     /**
@@ -508,7 +515,7 @@ public final class OutputFile {
         } catch (NoSuchFileException e) {
             throw failure(file, "directory " + shownDirectory(file, target) + " does not exist", e);
         } catch (IOException e) {
-            throw failure(file, reason(e), e);
+            throw failure(file, FileErrors.reason(e), e);
         }
     }
 
@@ -649,7 +656,7 @@ public final class OutputFile {
     private static void installHook() {
         if (HOOK.compareAndSet(false, true)) {
             try {
-                Runtime.getRuntime().addShutdownHook(new Thread(OutputFile::deleteTemporaries, "raja-temporary-files"));
+                Runtime.getRuntime().addShutdownHook(new Thread(TargetFile::deleteTemporaries, "raja-temporary-files"));
             } catch (IllegalStateException shuttingDown) {
                 // the JVM is stopping: a temporary file left now is removed by a later write
             }
@@ -714,51 +721,5 @@ public final class OutputFile {
         String message = "cannot write " + (file.toString().isEmpty() ? "''" : file) + ": " + reason;
         return new UncheckedIOException(message,
                 cause instanceof IOException ? (IOException) cause : new IOException(message, cause));
-    }
-
-    /**
-     * The reason of an I/O failure in the operating system's words, without the file names
-     * Java puts in some messages: "permission denied", "no space left on device", "file name
-     * too long". The innermost I/O exception is the one asked (ImageIO, for one, wraps the
-     * error of its stream in "I/O error writing PNG file!"), or the runtime exception it wraps
-     * (ImageIO's "Caught exception during read: " wraps "Invalid scanline stride").
-     *
-     * @param e the failure (an {@link IOException} or an {@link UncheckedIOException})
-     * @return its reason, lower case first
-     */
-    public static String reason(Exception e) {
-        Throwable t = e instanceof UncheckedIOException && e.getCause() != null ? e.getCause() : e;
-        while (t.getCause() instanceof IOException) {
-            t = t.getCause();
-        }
-        if (t instanceof AccessDeniedException) {
-            return "permission denied";
-        } else if (t instanceof NoSuchFileException) {
-            return "no such file or directory";
-        } else if (t instanceof NotDirectoryException) {
-            return "not a directory";
-        } else if (t instanceof FileAlreadyExistsException) {
-            return "file exists";
-        } else if (t instanceof FileSystemException) {
-            String r = ((FileSystemException) t).getReason();
-            return r != null ? lowerFirst(r) : t.getClass().getSimpleName();
-        }
-        if (t instanceof java.io.EOFException) {
-            return "unexpected end of file";
-        }
-        if (t.getCause() instanceof RuntimeException) {
-            t = t.getCause(); // ImageIO's "Caught exception during read: " says nothing of its cause
-        }
-        String m = t.getMessage();
-        return m == null || m.isBlank() ? t.getClass().getSimpleName() : lowerFirst(m);
-    }
-
-    /** "No space left on device" becomes "no space left on device"; "I/O error" and "PNG..." stay. */
-    private static String lowerFirst(String s) {
-        if (s.length() > 1 && Character.isUpperCase(s.charAt(0))
-                && (Character.isLowerCase(s.charAt(1)) || s.charAt(1) == ' ')) {
-            return Character.toLowerCase(s.charAt(0)) + s.substring(1);
-        }
-        return s;
     }
 }

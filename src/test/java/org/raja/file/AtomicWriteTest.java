@@ -1,4 +1,4 @@
-package org.raja.image;
+package org.raja.file;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -14,6 +14,7 @@ import java.util.stream.Collectors;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.file.TargetFile;
 
 class AtomicFilesTest {
     @TempDir
@@ -30,7 +31,7 @@ class AtomicFilesTest {
         // Not owner-only, as a temporary file from Files.createTempFile would leave it.
         Path direct = Files.createFile(dir.resolve("direct.txt"));
         Path out = dir.resolve("out.txt");
-        AtomicFiles.write(out, tmp -> Files.write(tmp, "x".getBytes(StandardCharsets.UTF_8)));
+        TargetFile.write(out, tmp -> Files.write(tmp, "x".getBytes(StandardCharsets.UTF_8)));
         if (Files.getFileStore(dir).supportsFileAttributeView("posix")) {
             assertEquals(Files.getPosixFilePermissions(direct), Files.getPosixFilePermissions(out));
         }
@@ -39,7 +40,7 @@ class AtomicFilesTest {
     @Test
     void writesThroughAHiddenTemporaryFileNamedAfterTheTarget() throws IOException {
         Path target = dir.resolve("a.txt");
-        AtomicFiles.write(target, tmp -> {
+        TargetFile.write(target, tmp -> {
             assertEquals(dir, tmp.getParent());
             assertEquals(".a.txt.raja-" + ProcessHandle.current().pid() + ".tmp", tmp.getFileName().toString());
             Files.writeString(tmp, "new", StandardCharsets.UTF_8);
@@ -52,7 +53,7 @@ class AtomicFilesTest {
     void aFailedWriteLeavesTheOldFileAndNoTemporary() throws IOException {
         Path target = dir.resolve("a.txt");
         Files.writeString(target, "old");
-        UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> AtomicFiles.write(target, tmp -> {
+        UncheckedIOException e = assertThrows(UncheckedIOException.class, () -> TargetFile.write(target, tmp -> {
             Files.writeString(tmp, "half");
             throw new IOException("disk full");
         }));
@@ -65,7 +66,7 @@ class AtomicFilesTest {
     void aMissingDirectoryIsSaid() {
         Path target = dir.resolve("no/a.txt");
         UncheckedIOException e = assertThrows(UncheckedIOException.class,
-                () -> AtomicFiles.write(target, tmp -> Files.writeString(tmp, "x")));
+                () -> TargetFile.write(target, tmp -> Files.writeString(tmp, "x")));
         assertEquals("cannot write " + target + ": directory " + dir.resolve("no") + " does not exist", e.getMessage());
     }
 }
