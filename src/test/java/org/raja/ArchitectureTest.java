@@ -91,7 +91,8 @@ class ArchitectureTest {
                 .layer("check").definedBy("org.raja.check..")
                 .layer("renderer").definedBy("org.raja.renderer..")
                 .layer("io").definedBy("org.raja.io..")
-                .layer("tradeoff").definedBy("org.raja.tradeoff..")
+                .layer("tradeoff").definedBy("org.raja.tradeoff")
+                .layer("report").definedBy("org.raja.tradeoff.report..")
                 .layer("cli").definedBy("org.raja.cli..")
                 .whereLayer("values").mayNotAccessAnyLayer()
                 .whereLayer("file").mayNotAccessAnyLayer()
@@ -116,6 +117,7 @@ class ArchitectureTest {
                 .whereLayer("renderer").mayOnlyAccessLayers(append(CORE_AND_SCENE, "file", "image"))
                 .whereLayer("io").mayOnlyAccessLayers(append(CORE_AND_SCENE, "file"))
                 .whereLayer("tradeoff").mayOnlyAccessLayers(append(CORE_AND_SCENE, "file", "image", "renderer", "io"))
+                .whereLayer("report").mayOnlyAccessLayers("values", "file", "image", "renderer", "tradeoff")
                 .check(MAIN);
     }
 
@@ -131,7 +133,7 @@ class ArchitectureTest {
         noClasses().that().resideOutsideOfPackages("org.raja.cli..")
                 .should().dependOnClassesThat().resideInAnyPackage("picocli..", "me.tongfei..")
                 .check(MAIN);
-        noClasses().that().resideOutsideOfPackages("org.raja.cli..", "org.raja.tradeoff..")
+        noClasses().that().resideOutsideOfPackages("org.raja.tradeoff.report..")
                 .should().dependOnClassesThat().resideInAnyPackage("org.knowm..")
                 .check(MAIN);
     }

@@ -6,6 +6,7 @@ import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
+import org.raja.Numbers;
 import org.raja.file.TargetFile;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
@@ -21,7 +22,6 @@ import org.raja.renderer.SamplerSettingException;
 import org.raja.renderer.Samplers;
 import org.raja.scene.Scene;
 import org.raja.tradeoff.ExactModeGuard;
-import org.raja.tradeoff.TradeoffStudy;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -309,7 +309,7 @@ final class RenderCommand implements Callable<Integer> {
         RenderOptions options = withWindow(options(size));
         if (!(exactBudget >= 0) || Double.isInfinite(exactBudget)) {
             throw new UsageException("invalid value for --exact-budget: must be a finite number of seconds, at least 0 "
-                    + "(0: no limit), was " + TradeoffStudy.plain(exactBudget));
+                    + "(0: no limit), was " + Numbers.plain(exactBudget));
         }
         String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
         // checked before the scene is read and rendered, so that a render does not fail at its end
@@ -363,7 +363,7 @@ final class RenderCommand implements Callable<Integer> {
         }
         ExactModeGuard.Estimate e = ExactModeGuard.estimate(s, options, exactBudget);
         if (!e.fits()) {
-            throw new UsageException(e.describe() + ", over --exact-budget " + TradeoffStudy.plain(exactBudget) + " s. "
+            throw new UsageException(e.describe() + ", over --exact-budget " + Numbers.plain(exactBudget) + " s. "
                     + (e.getFittingDepth() > 0 ? "Lower the depth (-d " + e.getFittingDepth() + " fits the budget), "
                             + "leave" : "Leave")
                     + " exact mode (without -e, rays that weigh less than 1/255 of the light are not traced), "

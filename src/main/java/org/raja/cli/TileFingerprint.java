@@ -13,11 +13,11 @@ import java.util.HexFormat;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
+import org.raja.Numbers;
 import org.raja.file.FileErrors;
 import org.raja.image.ImageEncoder;
 import org.raja.renderer.RenderOptions;
 import org.raja.tile.Tile;
-import org.raja.tradeoff.TradeoffStudy;
 
 /**
  * The PNG text entries of a tile of {@code raja render --tile} or {@code --region}: its window
@@ -45,7 +45,7 @@ final class TileFingerprint {
         m.put(ImageEncoder.SIZE_KEY, o.getWidth() + "," + o.getHeight());
         m.put(Tile.SCENE_KEY, "sha256:" + sceneDigest(scene));
         m.put(Tile.OPTIONS_KEY, String.format(Locale.ROOT, "%dx%d, %s, depth %d, accuracy %s, %s%s, gamma %s%s",
-                o.getWidth(), o.getHeight(), o.getSampler(), o.getDepth(), TradeoffStudy.plain(o.getAccuracy()),
+                o.getWidth(), o.getHeight(), o.getSampler(), o.getDepth(), Numbers.plain(o.getAccuracy()),
                 format.name().toLowerCase(Locale.ROOT), alpha ? " with alpha" : "", gamma.name().toLowerCase(Locale.ROOT),
                 solver != null ? ", solver " + solver.trim().toLowerCase(Locale.ROOT) : ""));
         m.put(Tile.VERSION_KEY, RajaCommand.version());

@@ -11,13 +11,20 @@ import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.Callable;
+import org.raja.Numbers;
 import org.raja.file.FileErrors;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.renderer.GridSampler;
 import org.raja.renderer.RenderOptions;
 import org.raja.scene.Scene;
+import org.raja.tradeoff.Reference;
+import org.raja.tradeoff.Result;
+import org.raja.tradeoff.Setting;
+import org.raja.tradeoff.StudyParameters;
+import org.raja.tradeoff.Sweeps;
 import org.raja.tradeoff.TradeoffStudy;
+import org.raja.tradeoff.report.TradeoffReport;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -116,9 +123,9 @@ final class TradeoffCommand implements Callable<Integer> {
             if (!Files.exists(csv)) {
                 throw new UsageException("no " + csv + ": --redraw draws the charts of a study that wrote it");
             }
-            List<TradeoffStudy.Result> all;
+            List<Result> all;
             try {
-                all = TradeoffStudy.readCsv(csv);
+                all = TradeoffReport.readCsv(csv);
             } catch (IllegalArgumentException | UncheckedIOException e) {
                 throw new UsageException(e.getMessage());
             }
@@ -128,19 +135,19 @@ final class TradeoffCommand implements Callable<Integer> {
             System.setProperty("java.awt.headless", "true");
             List<String> names = new ArrayList<>();
             all.forEach(r -> {
-                if (!names.contains(r.getScene())) {
-                    names.add(r.getScene());
+                if (!names.contains(r.scene())) {
+                    names.add(r.scene());
                 }
             });
             for (String name : names) {
-                List<TradeoffStudy.Result> results = new ArrayList<>();
-                all.stream().filter(r -> r.getScene().equals(name)).forEach(results::add);
+                List<Result> results = new ArrayList<>();
+                all.stream().filter(r -> r.scene().equals(name)).forEach(results::add);
                 String title = size != null
                         ? String.format(Locale.ROOT, "%s, %dx%d: filtered PSNR against time", name, size[0], size[1])
                         : name + ": filtered PSNR against time";
-                TradeoffStudy.writeChart(out.resolve("tradeoff-" + name + ".png"), results, title);
+                TradeoffReport.writeChart(out.resolve("tradeoff-" + name + ".png"), results, title);
                 if (name.equals(names.get(0))) {
-                    TradeoffStudy.writeChart(out.resolve("tradeoff.png"), results, title);
+                    TradeoffReport.writeChart(out.resolve("tradeoff.png"), results, title);
                 }
             }
             return Main.OK;
@@ -160,11 +167,11 @@ final class TradeoffCommand implements Callable<Integer> {
         }
         if (!(referenceAccuracy >= 0) || Double.isInfinite(referenceAccuracy)) {
             throw new UsageException("invalid value for --reference-accuracy: must be a finite number, at least 0 "
-                    + "(0: exact), was " + TradeoffStudy.plain(referenceAccuracy));
+                    + "(0: exact), was " + Numbers.plain(referenceAccuracy));
         }
         if (!(referenceBudget >= 0) || Double.isInfinite(referenceBudget)) {
             throw new UsageException("invalid value for --reference-budget: must be a finite number of seconds, at "
-                    + "least 0 (0: no cost guard), was " + TradeoffStudy.plain(referenceBudget));
+                    + "least 0 (0: no cost guard), was " + Numbers.plain(referenceBudget));
         }
         try {
             // the image and the threads of every render, checked before the first (the reference)
@@ -177,19 +184,19 @@ final class TradeoffCommand implements Callable<Integer> {
             throw new UsageException(e.getMessage());
         }
         // every setting is parsed and checked (sampler, depth, accuracy) before anything is rendered
-        List<TradeoffStudy.Setting> list = new ArrayList<>();
+        List<Setting> list = new ArrayList<>();
         if (settings != null && !settings.isEmpty()) {
             for (String s : settings) {
                 try {
-                    list.add(TradeoffStudy.Setting.parse(s));
+                    list.add(Setting.parse(s));
                 } catch (IllegalArgumentException e) {
                     throw new UsageException(e.getMessage());
                 }
             }
         } else if (sweep.equals("full")) {
-            list.addAll(TradeoffStudy.fullSweep());
+            list.addAll(Sweeps.fullSweep());
         } else if (sweep.equals("quick")) {
-            list.addAll(TradeoffStudy.quickSweep());
+            list.addAll(Sweeps.quickSweep());
         } else {
             throw new UsageException("invalid value for --sweep: expected full or quick, found '" + sweep + "'");
         }
@@ -204,27 +211,27 @@ final class TradeoffCommand implements Callable<Integer> {
             throw new UsageException("cannot create the --out directory " + out + ": " + FileErrors.reason(e));
         }
         System.setProperty("java.awt.headless", "true");
-        TradeoffStudy study = new TradeoffStudy(size[0], size[1], referenceLevel, referenceDepth, referenceAccuracy,
-                referenceBudget, repeats, threads, System.err).referenceCache(out, reuseReference);
-        List<TradeoffStudy.Result> all = new ArrayList<>();
+        TradeoffStudy study = new TradeoffStudy(new StudyParameters(size[0], size[1], referenceLevel, referenceDepth,
+                referenceAccuracy, referenceBudget, repeats, threads, out, reuseReference), System.err);
+        List<Result> all = new ArrayList<>();
         for (int k = 0; k < read.size(); k++) {
             String name = RenderCommand.baseName(scenes.get(k).getFileName().toString());
-            List<TradeoffStudy.Result> results = study.run(name, read.get(k), list);
+            List<Result> results = study.run(name, read.get(k), list);
             all.addAll(results);
             String title = String.format(Locale.ROOT, "%s, %dx%d: filtered PSNR against time", name, size[0], size[1]);
-            TradeoffStudy.writeChart(out.resolve("tradeoff-" + name + ".png"), results, title);
+            TradeoffReport.writeChart(out.resolve("tradeoff-" + name + ".png"), results, title);
             if (k == 0) {
-                TradeoffStudy.writeChart(out.resolve("tradeoff.png"), results, title);
+                TradeoffReport.writeChart(out.resolve("tradeoff.png"), results, title);
             }
             // written after each scene, so that a long study leaves its finished part
-            TradeoffStudy.writeCsv(out.resolve("tradeoff.csv"), all);
-            TradeoffStudy.writeMarkdown(out.resolve("tradeoff.md"), all, header(size, study.references()));
+            TradeoffReport.writeCsv(out.resolve("tradeoff.csv"), all);
+            TradeoffReport.writeMarkdown(out.resolve("tradeoff.md"), all, header(size, study.references()));
         }
         System.err.println("wrote " + out.resolve("tradeoff.csv") + ", " + out.resolve("tradeoff.md") + " and charts");
         return Main.OK;
     }
 
-    private String header(int[] size, Map<String, TradeoffStudy.Reference> references) {
+    private String header(int[] size, Map<String, Reference> references) {
         return String.format(Locale.ROOT, "# Speed against accuracy%n%n%dx%d, %d threads; reference: %dx%d grid, %s, "
                 + "%s. Time: median of %d in-process renders after a warm-up, settings interleaved. PSNR after "
                 + "a 2x2 box filter; \"off\": some channel differs by more than 2/255.%n", size[0], size[1],
@@ -236,7 +243,7 @@ final class TradeoffCommand implements Callable<Integer> {
      * The reference depths of the header: "depth 16" when every scene used the requested depth,
      * else each scene's, and why they are lower.
      */
-    private String depths(Map<String, TradeoffStudy.Reference> references) {
+    private String depths(Map<String, Reference> references) {
         Set<Integer> used = new TreeSet<>();
         references.values().forEach(r -> used.add(r.getDepth()));
         boolean lowered = references.values().stream().anyMatch(r -> r.getDepth() != r.getRequestedDepth());
@@ -244,7 +251,7 @@ final class TradeoffCommand implements Callable<Integer> {
             return "depth " + referenceDepth;
         }
         String why = String.format(Locale.ROOT, " (lowered from %d by the cost guard: estimated over "
-                + "--reference-budget %s s)", referenceDepth, TradeoffStudy.plain(referenceBudget));
+                + "--reference-budget %s s)", referenceDepth, Numbers.plain(referenceBudget));
         if (used.size() == 1) {
             return "depth " + used.iterator().next() + why;
         }

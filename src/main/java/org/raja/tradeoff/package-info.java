@@ -1,10 +1,5 @@
 /**
- * The speed-for-accuracy study behind {@code raja tradeoff} and docs/tradeoff.md:
- * {@link org.raja.tradeoff.TradeoffStudy} renders a reference of each scene (its cost kept
- * within a budget by {@link org.raja.tradeoff.ReferenceGuard}), times a sweep of settings
- * against it and writes a CSV, a markdown table and a chart; {@link org.raja.tradeoff.ExactModeGuard}
- * estimates the cost of an exact render the same way, for {@code raja render -e}. The chart needs the optional
- * {@code org.knowm.xchart:xchart} dependency. Invalid input is an
- * {@link java.lang.IllegalArgumentException} with a message for the user.
+ * The speed-for-accuracy study behind {@code raja tradeoff}: its settings and sweeps, the study
+ * ({@link org.raja.tradeoff.TradeoffStudy}) and the cost guards of references and exact renders.
  */
 package org.raja.tradeoff;

@@ -19,7 +19,8 @@ import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.golden.Conformance;
-import org.raja.tradeoff.TradeoffStudy;
+import org.raja.tradeoff.Sweeps;
+import org.raja.tradeoff.report.TradeoffReport;
 
 /** {@code raja tradeoff} on a tiny image with the quick sweep. */
 @Tag("slow")
@@ -36,10 +37,10 @@ class TradeoffCommandTest {
                 "--reference-depth", "8", "--threads", "2");
         assertEquals(0, r.code(), r::toString);
         List<String> csv = Files.readAllLines(out.resolve("tradeoff.csv"), StandardCharsets.UTF_8);
-        assertEquals(TradeoffStudy.CSV_HEADER, csv.get(0));
-        int n = TradeoffStudy.quickSweep().size();
+        assertEquals(TradeoffReport.CSV_HEADER, csv.get(0));
+        int n = Sweeps.quickSweep().size();
         assertEquals(1 + 2 * n, csv.size());
-        int columns = TradeoffStudy.CSV_HEADER.split(",").length;
+        int columns = TradeoffReport.CSV_HEADER.split(",").length;
         List<String> scenes = new ArrayList<>();
         boolean anyPareto = false;
         for (String line : csv.subList(1, csv.size())) {
@@ -254,13 +255,13 @@ class TradeoffCommandTest {
         Path out = Files.createDirectories(dir.resolve("study"));
         Path csv = out.resolve("tradeoff.csv");
         String row = "csg,grid 2 d5 acc 1,grid,grid,2,,5,1,0.1000,0.0900,30.00,12,0.01000,100,50,2.00,true";
-        Files.writeString(csv, TradeoffStudy.CSV_HEADER + "\n" + row + "\ncsg,grid 2,grid\n");
+        Files.writeString(csv, TradeoffReport.CSV_HEADER + "\n" + row + "\ncsg,grid 2,grid\n");
         MainTest.Run r = run("tradeoff", "--redraw", "--out", out.toString());
         assertEquals(2, r.code(), r::toString);
-        assertEquals("raja: " + csv + ":3: expected 17 comma-separated fields (" + TradeoffStudy.CSV_HEADER
+        assertEquals("raja: " + csv + ":3: expected 17 comma-separated fields (" + TradeoffReport.CSV_HEADER
                 + "), found 3", r.err().strip(), r::toString);
         r.assertNoStackTrace();
-        Files.writeString(csv, TradeoffStudy.CSV_HEADER + "\n" + row.replace(",0.1000,", ",fast,") + "\n");
+        Files.writeString(csv, TradeoffReport.CSV_HEADER + "\n" + row.replace(",0.1000,", ",fast,") + "\n");
         MainTest.Run n = run("tradeoff", "--redraw", "--out", out.toString());
         assertEquals(2, n.code(), n::toString);
         assertEquals("raja: " + csv + ":2: bad number in column 9 (median_s): 'fast'", n.err().strip(), n::toString);

@@ -8,6 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.raja.tradeoff.report.TradeoffReport;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.image.ImageComparison;
 import org.raja.renderer.RenderStatistics;
@@ -19,11 +20,11 @@ class TradeoffStudyTest {
 
     @Test
     void settingsParseWithTheRecommendedDefaults() {
-        assertEquals("adaptive 2 t0.1 d5 acc 1", TradeoffStudy.Setting.parse("adaptive").label());
-        assertEquals("grid 2 d5 acc 1", TradeoffStudy.Setting.parse("grid").label());
-        assertEquals("basic d3 acc 0", TradeoffStudy.Setting.parse("basic:d3:a0").label());
-        assertEquals("adaptive 8 t0.05 d8 acc 4", TradeoffStudy.Setting.parse("adaptive:8:t0.05:d8:a4").label());
-        assertEquals("grid 4x4", TradeoffStudy.Setting.parse("grid:4").toSampler().toString());
+        assertEquals("adaptive 2 t0.1 d5 acc 1", Setting.parse("adaptive").label());
+        assertEquals("grid 2 d5 acc 1", Setting.parse("grid").label());
+        assertEquals("basic d3 acc 0", Setting.parse("basic:d3:a0").label());
+        assertEquals("adaptive 8 t0.05 d8 acc 4", Setting.parse("adaptive:8:t0.05:d8:a4").label());
+        assertEquals("grid 4x4", Setting.parse("grid:4").toSampler().toString());
     }
 
     @Test
@@ -31,7 +32,7 @@ class TradeoffStudyTest {
         for (String bad : new String[] {"nope:2", "grid:x", "adaptive:t2", "grid:-1", ":::", "", "basic:", "basic::d3",
             "basic:d0", "basic:d1001", "basic:dx", "basic:a-1", "basic:aNaN", "adaptive:tx"}) {
             IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                    () -> TradeoffStudy.Setting.parse(bad));
+                    () -> Setting.parse(bad));
             assertTrue(e.getMessage().startsWith("invalid setting '" + bad + "': "), e.getMessage());
             assertTrue(e.getMessage().endsWith("(expected SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY])"),
                     e.getMessage());
@@ -54,31 +55,30 @@ class TradeoffStudyTest {
         };
         for (String[] c : cases) {
             IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-                    () -> TradeoffStudy.Setting.parse(c[0]));
+                    () -> Setting.parse(c[0]));
             assertEquals("invalid setting '" + c[0] + "': " + c[1]
                     + " (expected SAMPLER[:LEVEL][:tTHRESHOLD][:dDEPTH][:aACCURACY])", e.getMessage());
         }
-        assertThrows(IllegalArgumentException.class, () -> new TradeoffStudy.Setting("x", "basic", 1, 0, 0, 1),
+        assertThrows(IllegalArgumentException.class, () -> new Setting("x", "basic", 1, 0, 0, 1),
                 "the constructor checks the depth too");
-        assertEquals("basic d1000 acc 0", TradeoffStudy.Setting.parse(" basic : d1000 : a0 ").label(), "the bounds pass");
+        assertEquals("basic d1000 acc 0", Setting.parse(" basic : d1000 : a0 ").label(), "the bounds pass");
     }
 
     @Test
     void theCsvReadsBack() throws Exception {
-        TradeoffStudy.Result r = new TradeoffStudy.Result("csg", TradeoffStudy.Setting.parse("sobol:2"), 0.5, 0.4,
-                ImageComparison.of(31.25, 7, 0.125), new RenderStatistics(), 100);
-        r.pareto = true;
+        Result r = new Result("csg", Setting.parse("sobol:2"), 0.5, 0.4, ImageComparison.of(31.25, 7, 0.125),
+                new RenderStatistics(), 100, true);
         Path csv = dir.resolve("tradeoff.csv");
-        TradeoffStudy.writeCsv(csv, List.of(r));
-        List<TradeoffStudy.Result> back = TradeoffStudy.readCsv(csv);
+        TradeoffReport.writeCsv(csv, List.of(r));
+        List<Result> back = TradeoffReport.readCsv(csv);
         assertEquals(1, back.size());
-        TradeoffStudy.Result b = back.get(0);
-        assertEquals("csg", b.getScene());
-        assertEquals(r.setting.label(), b.setting.label());
-        assertEquals(0.5, b.medianSeconds);
-        assertEquals(31.25, b.comparison.getFilteredPsnr());
-        assertTrue(b.pareto);
+        Result b = back.get(0);
+        assertEquals("csg", b.scene());
+        assertEquals(r.setting().label(), b.setting().label());
+        assertEquals(0.5, b.medianSeconds());
+        assertEquals(31.25, b.comparison().getFilteredPsnr());
+        assertTrue(b.pareto());
         Files.writeString(csv, "not,a,study\n");
-        assertThrows(IllegalArgumentException.class, () -> TradeoffStudy.readCsv(csv));
+        assertThrows(IllegalArgumentException.class, () -> TradeoffReport.readCsv(csv));
     }
 }

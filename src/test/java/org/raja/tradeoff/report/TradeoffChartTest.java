@@ -1,4 +1,4 @@
-package org.raja.tradeoff;
+package org.raja.tradeoff.report;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -11,6 +11,8 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.raja.tradeoff.Result;
+import org.raja.tradeoff.Setting;
 
 /**
  * The study's chart (issue 30): the time axis had the single tick label "1" and the labels of
@@ -35,11 +37,11 @@ class TradeoffChartTest {
 
     @Test
     void labelsDropTheSweepsDefaultsOnly() {
-        assertEquals("adaptive 4 t0.1", TradeoffChart.label(TradeoffStudy.Setting.parse("adaptive:4:t0.1")));
-        assertEquals("basic d8", TradeoffChart.label(TradeoffStudy.Setting.parse("basic:d8")));
+        assertEquals("adaptive 4 t0.1", TradeoffChart.label(Setting.parse("adaptive:4:t0.1")));
+        assertEquals("basic d8", TradeoffChart.label(Setting.parse("basic:d8")));
         // "basic d5 acc 16" became "basic6" when " d5 acc 1" was cut out of it
-        assertEquals("basic acc 16", TradeoffChart.label(TradeoffStudy.Setting.parse("basic:a16")));
-        assertEquals("sobol 4 d3 acc 0", TradeoffChart.label(TradeoffStudy.Setting.parse("sobol:4:d3:a0")));
+        assertEquals("basic acc 16", TradeoffChart.label(Setting.parse("basic:a16")));
+        assertEquals("sobol 4 d3 acc 0", TradeoffChart.label(Setting.parse("sobol:4:d3:a0")));
     }
 
     @Test
@@ -98,15 +100,15 @@ class TradeoffChartTest {
     }
 
     private static TradeoffChart.Drawing draw(String csv, String scene) {
-        List<TradeoffStudy.Result> results = new ArrayList<>();
-        for (TradeoffStudy.Result r : TradeoffStudy.readCsv(DOCS.resolve(csv))) {
-            if (r.getScene().equals(scene)) {
+        List<Result> results = new ArrayList<>();
+        for (Result r : TradeoffReport.readCsv(DOCS.resolve(csv))) {
+            if (r.scene().equals(scene)) {
                 results.add(r);
             }
         }
         assertFalse(results.isEmpty(), csv + " " + scene);
         TradeoffChart.Drawing d = TradeoffChart.draw(results, scene);
-        assertEquals(results.stream().filter(r -> r.pareto).count(), d.labels().size(), "every front point labelled");
+        assertEquals(results.stream().filter(Result::pareto).count(), d.labels().size(), "every front point labelled");
         assertEquals(TradeoffChart.WIDTH, d.image().getWidth());
         return d;
     }

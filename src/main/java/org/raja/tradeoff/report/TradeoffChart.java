@@ -1,4 +1,4 @@
-package org.raja.tradeoff;
+package org.raja.tradeoff.report;
 
 import java.awt.BasicStroke;
 import java.awt.Color;
@@ -19,6 +19,9 @@ import org.knowm.xchart.XYChartBuilder;
 import org.knowm.xchart.XYSeries;
 import org.knowm.xchart.style.Styler;
 import org.knowm.xchart.style.markers.SeriesMarkers;
+import org.raja.Numbers;
+import org.raja.tradeoff.Result;
+import org.raja.tradeoff.Setting;
 
 /**
  * The chart of a study: filtered PSNR against median time, one series per family, the Pareto
@@ -96,17 +99,17 @@ final class TradeoffChart {
      * @param title the chart's title
      * @return the drawing
      */
-    static Drawing draw(List<TradeoffStudy.Result> results, String title) {
+    static Drawing draw(List<Result> results, String title) {
         XYChart chart = new XYChartBuilder().width(WIDTH).height(HEIGHT).title(title).xAxisTitle("median render time (s)")
                 .yAxisTitle("filtered PSNR against the reference (dB)").build();
         chart.getStyler().setMarkerSize(MARKER);
         chart.getStyler().setLegendPosition(Styler.LegendPosition.OutsideS);
         chart.getStyler().setLegendLayout(Styler.LegendLayout.Horizontal);
         chart.getStyler().setLegendFont(chart.getStyler().getLegendFont().deriveFont(12f));
-        double lo = results.stream().mapToDouble(r -> r.medianSeconds).min().orElse(1);
-        double hi = results.stream().mapToDouble(r -> r.medianSeconds).max().orElse(1);
-        double ylo = results.stream().mapToDouble(TradeoffStudy.Result::plottedPsnr).min().orElse(0);
-        double yhi = results.stream().mapToDouble(TradeoffStudy.Result::plottedPsnr).max().orElse(1);
+        double lo = results.stream().mapToDouble(r -> r.medianSeconds()).min().orElse(1);
+        double hi = results.stream().mapToDouble(r -> r.medianSeconds()).max().orElse(1);
+        double ylo = results.stream().mapToDouble(Result::plottedPsnr).min().orElse(0);
+        double yhi = results.stream().mapToDouble(Result::plottedPsnr).max().orElse(1);
         boolean log = lo > 0 && hi / lo >= 3;
         if (log) {
             double pad = Math.pow(hi / lo, 0.04);
@@ -126,9 +129,9 @@ final class TradeoffChart {
         for (String family : new String[] {"basic", "depth", "accuracy", "grid", "adaptive", "sobol", "default"}) {
             List<Double> x = new ArrayList<>();
             List<Double> y = new ArrayList<>();
-            for (TradeoffStudy.Result r : results) {
-                if (r.setting.family.equals(family)) {
-                    x.add(r.medianSeconds);
+            for (Result r : results) {
+                if (r.setting().family().equals(family)) {
+                    x.add(r.medianSeconds());
                     y.add(r.plottedPsnr());
                 }
             }
@@ -139,16 +142,16 @@ final class TradeoffChart {
                 s.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Scatter);
             }
         }
-        List<TradeoffStudy.Result> front = new ArrayList<>();
-        for (TradeoffStudy.Result r : results) {
-            if (r.pareto) {
+        List<Result> front = new ArrayList<>();
+        for (Result r : results) {
+            if (r.pareto()) {
                 front.add(r);
             }
         }
-        front.sort((a, b) -> Double.compare(a.medianSeconds, b.medianSeconds));
+        front.sort((a, b) -> Double.compare(a.medianSeconds(), b.medianSeconds()));
         if (!front.isEmpty()) {
-            XYSeries s = chart.addSeries("Pareto front", front.stream().mapToDouble(r -> r.medianSeconds).toArray(),
-                    front.stream().mapToDouble(TradeoffStudy.Result::plottedPsnr).toArray());
+            XYSeries s = chart.addSeries("Pareto front", front.stream().mapToDouble(r -> r.medianSeconds()).toArray(),
+                    front.stream().mapToDouble(Result::plottedPsnr).toArray());
             s.setXYSeriesRenderStyle(XYSeries.XYSeriesRenderStyle.Line);
             s.setMarker(SeriesMarkers.NONE);
         }
@@ -171,16 +174,16 @@ final class TradeoffChart {
             }
         }
         List<Rectangle2D> markers = new ArrayList<>();
-        for (TradeoffStudy.Result r : results) {
+        for (Result r : results) {
             Point2D p = screen(chart, r);
             markers.add(new Rectangle2D.Double(p.getX() - MARKER / 2.0 - 1, p.getY() - MARKER / 2.0 - 1, MARKER + 2,
                     MARKER + 2));
         }
         List<Point2D> line = new ArrayList<>();
         List<String> texts = new ArrayList<>();
-        for (TradeoffStudy.Result r : front) {
+        for (Result r : front) {
             line.add(screen(chart, r));
-            texts.add(label(r.setting));
+            texts.add(label(r.setting()));
         }
         Font font = chart.getStyler().getAnnotationTextFont();
         g.setFont(font);
@@ -213,22 +216,22 @@ final class TradeoffChart {
 
     /**
      * @param s a setting
-     * @return its label on the chart: {@link TradeoffStudy.Setting#label()} without the sweep's
+     * @return its label on the chart: {@link Setting#label()} without the sweep's
      *     defaults, depth 5 and accuracy 1 ("adaptive 4 t0.1", "basic d8", "basic acc 16")
      */
-    static String label(TradeoffStudy.Setting s) {
-        StringBuilder b = new StringBuilder(s.sampler);
-        if (!s.sampler.equals("basic")) {
-            b.append(' ').append(s.level);
+    static String label(Setting s) {
+        StringBuilder b = new StringBuilder(s.sampler());
+        if (!s.sampler().equals("basic")) {
+            b.append(' ').append(s.level());
         }
-        if (s.sampler.equals("adaptive")) {
-            b.append(" t").append(TradeoffStudy.fmt(s.threshold));
+        if (s.sampler().equals("adaptive")) {
+            b.append(" t").append(Numbers.brief(s.threshold()));
         }
-        if (s.depth != 5) {
-            b.append(" d").append(s.depth);
+        if (s.depth() != 5) {
+            b.append(" d").append(s.depth());
         }
-        if (s.accuracy != 1) {
-            b.append(" acc ").append(TradeoffStudy.fmt(s.accuracy));
+        if (s.accuracy() != 1) {
+            b.append(" acc ").append(Numbers.brief(s.accuracy()));
         }
         return b.toString();
     }
@@ -245,8 +248,8 @@ final class TradeoffChart {
         return new Rectangle2D.Double(x0 - w * (1 - c) / 2, y1 - h * (1 - c) / 2, w, h);
     }
 
-    private static Point2D screen(XYChart chart, TradeoffStudy.Result r) {
-        return new Point2D.Double(chart.getScreenXFromChart(r.medianSeconds), chart.getScreenYFromChart(r.plottedPsnr()));
+    private static Point2D screen(XYChart chart, Result r) {
+        return new Point2D.Double(chart.getScreenXFromChart(r.medianSeconds()), chart.getScreenYFromChart(r.plottedPsnr()));
     }
 
     /**
