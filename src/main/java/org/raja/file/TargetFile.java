@@ -26,45 +26,12 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 /**
- * A file that Raja is about to write: checked by {@link #of} before anything is computed
- * (so that a render does not run for an hour to fail at its end), then written by
- * {@link #write} or {@link #writeStream}, which check it again. The rules (also in
- * docs/reliability.md, "Output files"):
- * <ul>
- * <li>A symbolic link is followed (up to {@value #MAX_LINKS} links) and the rules apply to
- * the file it leads to: the link stays, its target is written.</li>
- * <li>A new file ({@link Method#CREATE}) is written to a temporary file beside it, then moved
- * into place; it has the mode the process's umask gives any new file.</li>
- * <li>An existing regular file is refused when it is not writable, or when its mode grants
- * no write permission to anyone (a file made read-only on purpose is not replaced, even by
- * root, as {@code rm} asks before removing one). Otherwise it is replaced atomically
- * ({@link Method#REPLACE}) by a temporary file given its mode, owner and group first, or,
- * when a replacement would lose something, written in place ({@link Method#IN_PLACE}), as
- * the shell's {@code >} writes it: when it has other hard links, when its directory lets
- * no new file be created (a writable file in a read-only directory), or when its owner or
- * group cannot be given to a new file.</li>
- * <li>A character device or a FIFO is written through as a stream ({@link Method#STREAM}), never
- * replaced: {@code /dev/null} stays a device. So is a descriptor of the process
- * ({@code /dev/stdout}, {@code /dev/fd/N}: links into {@code /proc}), whatever it is open on.</li>
- * <li>A directory, a socket, a block device (a disk), a file or directory of the kernel's
- * file systems ({@code /proc}, {@code /sys}, cgroups...: settings of the kernel, not files),
- * an empty name, a missing directory, a name too long for the file system are refused, with
- * the reason.</li>
- * <li>Files to spare ({@link #of(Path, Collection)}: a command's inputs) are never written
- * over: a target that is one of them by its identity (device and inode, {@link
- * BasicFileAttributes#fileKey()}), through links and hard links, is refused with a {@link
- * ProtectedFileException} when checked, when written, and just before the final rename. The
- * rename goes into the directory the temporary file was created in (its real path), so a
- * directory link switched during a render cannot redirect it.</li>
- * <li>Temporary files are named {@code .NAME.raja-PID.tmp} (NAME shortened, with a hash,
- * when the name would not fit the 255-byte limit of a file name). One is removed when the
- * write fails, by a shutdown hook when the JVM stops during the write (Ctrl-C), and, when
- * the process was killed ({@code kill -9}), by any later write into the same directory once
- * process PID has ended.</li>
- * </ul>
- * Failures are {@link UncheckedIOException}s whose message is {@code cannot write FILE:
- * REASON}, the reason in the operating system's words ("permission denied", "no space left
- * on device"), never a temporary file's name.
+ * A file Raja is about to write: checked by {@link #of} before any work is done, then written
+ * by {@link #write} or {@link #writeStream}, which check it again, through a temporary file
+ * moved into place where that loses nothing ({@link Method}). The rules for links (at most
+ * {@value #MAX_LINKS}), devices, the kernel's files, modes, hard links, the inputs to spare
+ * ({@link ProtectedFileException}) and temporary files are in docs/reliability.md, "Output
+ * files". Failures are {@link UncheckedIOException}s: {@code cannot write FILE: REASON}.
  */
 public final class TargetFile {
     /** The most symbolic links followed, as Linux's {@code open} does. */

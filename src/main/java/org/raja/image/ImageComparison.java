@@ -3,9 +3,15 @@ package org.raja.image;
 import java.awt.image.BufferedImage;
 
 /**
- * Measures of how far an image is from a reference of the same size: the PSNR after a 2x2
- * box filter (as {@code ../shared/reference/README.md} defines it), the largest channel
- * difference and the share of pixels off by more than a tolerance. Immutable.
+ * Measures of how far an image is from a reference of the same size, in 8-bit RGB: the
+ * filtered PSNR, the largest channel difference and the share of pixels off by more than a
+ * tolerance. Immutable.
+ *
+ * <p>Filtered PSNR: both images are box-filtered 2x2 (each 2x2 block of pixels averaged per
+ * channel, an odd last row or column dropped), and {@code 10 log10(255^2 / MSE)} is taken of
+ * the mean squared difference of the filtered channels, infinite when they are equal. The
+ * filter forgives a chaotic pixel (a checker edge on a pixel centre flips with the last bits of
+ * a ray) that a per-pixel measure would count in full.
  */
 public final class ImageComparison {
     private final double filteredPsnr;

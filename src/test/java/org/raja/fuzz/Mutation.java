@@ -422,7 +422,7 @@ sealed interface Mutation {
     }
 
     /**
-     * Many solids sharing one form, as in the 50,000 solids of issue 16: the {@code which}-th
+     * Many solids sharing one form (a file of 50,000 such solids once took minutes): the {@code which}-th
      * {@code form} value gets a label (its own, if it has one), and {@code count} solids of that
      * form are added at the start of the first {@code solids} list: opaque (style even) or glass
      * (odd, so that their overlaps reach the priority rules).
@@ -558,7 +558,7 @@ sealed interface Mutation {
 
     /**
      * Aggregates nested {@code levels} deep around the {@code which}-th {@code solid} value V,
-     * as in {@code ../shared/repro/03-nested-aggregates}: each level is
+     * each level is
      * {@code Aggregate { solids = [ inner, ball ] priorities = [[ inner >> ball ]] }} with a
      * small ball, the priority given (style even) or left out (odd, so that an overlap is an
      * unknown priority). Before the memo kept member hits, each level asked its inner

@@ -3,8 +3,10 @@ package org.raja.golden;
 import java.awt.image.BufferedImage;
 
 /**
- * The two measures of faithfulness of {@code ../shared/reference/README.md}, implemented
- * once for every golden test.
+ * The two measures of faithfulness to the original's images, implemented once for every golden
+ * test: at most {@value #MAX_NEIGHBOURHOOD_MISMATCH} of the pixels with some channel more than
+ * {@value #NEIGHBOURHOOD_TOLERANCE}/255 from every pixel of the reference's 3x3 neighbourhood,
+ * and a filtered PSNR (after a 2x2 box filter) of at least {@value #MIN_FILTERED_PSNR} dB.
  */
 public final class ImageMetrics {
     /** Largest share of pixels allowed off their reference neighbourhood. */

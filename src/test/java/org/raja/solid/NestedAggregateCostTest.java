@@ -22,8 +22,7 @@ import org.junit.jupiter.api.Test;
 /**
  * Nested aggregates cost what a ray meets, not 2^depth: each level
  * {@code [inner aggregate, ball in front]} with {@code inner >> ball} asks its inner
- * aggregate once per ray (step 1), and the priority walk reuses that answer
- * ({@code ../shared/repro/03-nested-aggregates}).
+ * aggregate once per ray (step 1), and the priority walk reuses that answer.
  */
 class NestedAggregateCostTest {
 
