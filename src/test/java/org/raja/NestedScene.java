@@ -18,7 +18,7 @@ import org.raja.texturedform.BasicTexturedForm;
 import org.raja.volume.IsotropicVolume;
 
 /**
- * {@code shared/scenes/original/nested.raj} built through the Java API: a glass ball
+ * The original's nested.raj scene (a conformance scene) built through the Java API: a glass ball
  * (r 1.5, n 1.5) holding water (centre (0, 0, -0.2), r 1.25, n 1.33), with an air bubble
  * (centre (-0.5, 0.4, 0.5), r 0.45, n 1.0) crossing the water's surface, over a
  * checkered floor; priorities water >> glass, bubble >> water, bubble >> glass. Not a test.

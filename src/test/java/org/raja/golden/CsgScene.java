@@ -28,7 +28,7 @@ import org.raja.texturedform.Intersection;
 import org.raja.texturedform.Union;
 import org.raja.volume.IsotropicVolume;
 
-/** {@code ../shared/scenes/original/csg.raj}, built through the Java API. */
+/** The original's csg.raj scene (a conformance scene), built through the Java API. */
 public final class CsgScene {
     private CsgScene() {
     }

@@ -40,7 +40,7 @@ import org.raja.texturedform.Union;
 import org.raja.volume.IsotropicVolume;
 
 /**
- * {@code ../shared/scenes/original/csg.raj} under the similarity {@code p -> s p + (T, T, T)}:
+ * The original's csg.raj scene under the similarity {@code p -> s p + (T, T, T)}:
  * every point (form origins and centres, the point light, the eye) is mapped, every length
  * (radii, the checker's step, focal and screen size) is multiplied by {@code s}, and the
  * checker's corner (x, y) is mapped too so that the checkerboard stays on the scene; directions
