@@ -3,7 +3,6 @@ package org.raja.file;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
-import org.raja.file.TargetFile;
 
 /**
  * An {@link TargetFile} refused to write a file because it is one of the files it was told to

@@ -14,9 +14,9 @@ import java.util.stream.Collectors;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.raja.file.TargetFile;
 
-class AtomicFilesTest {
+/** {@link TargetFile#write(java.nio.file.Path, TargetFile.FileWriter)}: the target is never half-written. */
+class AtomicWriteTest {
     @TempDir
     Path dir;
 

@@ -26,15 +26,13 @@ import javax.imageio.IIOException;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.raja.file.FileErrors;
-import org.raja.file.TargetFile;
 
 /**
  * The rules of {@link TargetFile}: what each kind of target becomes, the modes, the temporary
  * files and the messages. The cases that need another user than root are in
  * {@code org.raja.cli.OutputFilesCliTest}, which can run the command line as nobody.
  */
-class OutputFileTest {
+class TargetFileTest {
     @TempDir
     Path dir;
 

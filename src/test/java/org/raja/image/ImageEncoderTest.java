@@ -11,7 +11,7 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-class ImageOutputTest {
+class ImageEncoderTest {
     @TempDir
     Path dir;
 
