@@ -1,14 +1,18 @@
 package org.raja.check;
 
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.HashSet;
+import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Set;
 import org.raja.form.BasicForm;
 import org.raja.solid.Aggregate;
 import org.raja.solid.BasicSolid;
+import org.raja.solid.SceneGraph;
 import org.raja.solid.Solid;
-import org.raja.texturedform.BasicForms;
+import org.raja.texturedform.BasicTexturedForm;
+import org.raja.texturedform.TexturedForm;
 
 /**
  * Solids that touch: a basic form of one member is the same surface as a basic form of another,
@@ -29,9 +33,8 @@ final class ContactCheck {
         List<BasicForm> forms = new ArrayList<>();
         List<Integer> owner = new ArrayList<>();
         for (int i = 0; i < members.size() && forms.size() <= MAX_CONTACT_FORMS; i++) {
-            if (members.get(i) instanceof BasicSolid) {
-                List<BasicForm> own = BasicForms.of(((BasicSolid) members.get(i)).getTexturedForm());
-                for (BasicForm f : own == null ? List.<BasicForm>of() : own) {
+            if (members.get(i) instanceof BasicSolid s) {
+                for (BasicForm f : basicForms(s.getTexturedForm())) {
                     forms.add(f);
                     owner.add(i);
                 }
@@ -62,6 +65,30 @@ final class ContactCheck {
                 }
             }
         }
+    }
+
+    /**
+     * The distinct basic forms of a textured form, in the order of the walk ({@link SceneGraph});
+     * none when it holds a textured form of another kind, whose forms are not known.
+     */
+    private static List<BasicForm> basicForms(TexturedForm root) {
+        List<BasicForm> out = new ArrayList<>();
+        Set<BasicForm> seen = Collections.newSetFromMap(new IdentityHashMap<>());
+        boolean known = SceneGraph.walk(root, new SceneGraph.Visitor() {
+            @Override
+            public boolean leaf(BasicTexturedForm leaf, BasicSolid in) {
+                if (leaf.getForm() instanceof BasicForm f && seen.add(f)) {
+                    out.add(f);
+                }
+                return true;
+            }
+
+            @Override
+            public boolean otherForm(TexturedForm form, BasicSolid in) {
+                return false;
+            }
+        });
+        return known ? out : List.of();
     }
 
     /** The pairs of solids that touch, in the order found. */
