@@ -6,6 +6,8 @@ import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
+import org.raja.Numbers;
+import org.raja.file.TargetFile;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.io.TorusSolverOverride;
@@ -20,7 +22,6 @@ import org.raja.renderer.Sampler;
 import org.raja.renderer.SamplerSettingException;
 import org.raja.renderer.Samplers;
 import org.raja.scene.Scene;
-import org.raja.tradeoff.TradeoffStudy;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
@@ -154,7 +155,7 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = "--format", paramLabel = "png|png16|pfm|jpeg",
             description = "output format, whatever the suffix of -o: 8-bit PNG, 16-bit PNG (clamped), PFM (linear "
                     + "floats) or JPEG (jpg too: the 8-bit PNG's pixels, no alpha, quality "
-                    + org.raja.image.ImageOutput.JPEG_QUALITY + ", lossy) (default: by the suffix of -o, png without one)")
+                    + org.raja.image.ImageEncoder.JPEG_QUALITY + ", lossy) (default: by the suffix of -o, png without one)")
     private String format;
 
     @Option(names = "--alpha", description = "add an alpha channel: the fraction of a pixel's camera rays that hit a solid")
@@ -169,17 +170,17 @@ final class RenderCommand implements Callable<Integer> {
 
     /**
      * The output format: {@code --format} when given, else that of the output's suffix
-     * ({@link org.raja.image.ImageOutput.Format#ofOutput}: PNG without a suffix, for standard
+     * ({@link org.raja.image.ImageEncoder.Format#ofOutput}: PNG without a suffix, for standard
      * output and without {@code -o}).
      *
      * @throws UsageException for an unknown --format or an unknown suffix, naming the formats
      */
-    private org.raja.image.ImageOutput.Format outputFormat() {
+    private org.raja.image.ImageEncoder.Format outputFormat() {
         if (format == null) {
-            return output != null ? formatOfOutput(output, inputs(), "scene file") : org.raja.image.ImageOutput.Format.PNG;
+            return output != null ? formatOfOutput(output, inputs(), "scene file") : org.raja.image.ImageEncoder.Format.PNG;
         }
         try {
-            return org.raja.image.ImageOutput.Format.ofName(format);
+            return org.raja.image.ImageEncoder.Format.ofName(format);
         } catch (IllegalArgumentException e) {
             throw new UsageException("invalid value for --format: " + e.getMessage());
         }
@@ -198,25 +199,25 @@ final class RenderCommand implements Callable<Integer> {
      * @throws UsageException for an unknown suffix, naming the formats and --format, or for an
      *     output that cannot be written at all ({@link Output#of}'s errors, which say more)
      */
-    static org.raja.image.ImageOutput.Format formatOfOutput(String name, java.util.List<Path> inputs, String role) {
-        if (Output.STANDARD_OUTPUT.equals(name)) {
-            return org.raja.image.ImageOutput.Format.PNG;
+    static org.raja.image.ImageEncoder.Format formatOfOutput(String name, java.util.List<Path> inputs, String role) {
+        if (ImageDestination.STANDARD_OUTPUT.equals(name)) {
+            return org.raja.image.ImageEncoder.Format.PNG;
         }
         try {
-            return org.raja.image.ImageOutput.Format.ofOutput(Main.path(name));
+            return org.raja.image.ImageEncoder.Format.ofOutput(Main.path(name));
         } catch (IllegalArgumentException e) {
             if (e instanceof UsageException) {
                 throw e;
             }
-            Output.of(name, inputs, role); // "refusing to write the image over the scene file", "is a directory"...
+            ImageDestination.of(name, inputs, role); // "refusing to write the image over the scene file", "is a directory"...
             throw new UsageException("cannot write " + name + ": " + e.getMessage()
                     + "; or choose the format with --format png|png16|pfm|jpeg");
         }
     }
 
-    private org.raja.image.ImageOutput.Gamma outputGamma() {
+    private org.raja.image.ImageEncoder.Gamma outputGamma() {
         try {
-            return org.raja.image.ImageOutput.Gamma.ofName(gamma);
+            return org.raja.image.ImageEncoder.Gamma.ofName(gamma);
         } catch (IllegalArgumentException e) {
             throw new UsageException("invalid value for --gamma: " + e.getMessage());
         }
@@ -227,12 +228,12 @@ final class RenderCommand implements Callable<Integer> {
         if (region != null && tile != null) {
             throw new UsageException("--region and --tile cannot be combined");
         }
-        org.raja.image.ImageOutput.Format f = outputFormat();
-        org.raja.image.ImageOutput.Gamma g = outputGamma();
-        if (f == org.raja.image.ImageOutput.Format.PFM && (alpha || g != org.raja.image.ImageOutput.Gamma.LINEAR)) {
+        org.raja.image.ImageEncoder.Format f = outputFormat();
+        org.raja.image.ImageEncoder.Gamma g = outputGamma();
+        if (f == org.raja.image.ImageEncoder.Format.PFM && (alpha || g != org.raja.image.ImageEncoder.Gamma.LINEAR)) {
             throw new UsageException("PFM holds linear RGB only: --alpha and --gamma srgb need a PNG format");
         }
-        if (f == org.raja.image.ImageOutput.Format.JPEG && alpha) {
+        if (f == org.raja.image.ImageEncoder.Format.JPEG && alpha) {
             throw new UsageException("JPEG has no alpha channel: --alpha needs a PNG format (png or png16)");
         }
         org.raja.image.Region r = null;
@@ -269,17 +270,17 @@ final class RenderCommand implements Callable<Integer> {
 
     /** Renders and writes the output in its format, with PNG text entries, filling the statistics. */
     private void renderOutput(Renderer renderer, Scene s, RenderStatistics rs, RunTimes times, RenderListener progress,
-            Output out, java.util.Map<String, String> text) {
-        org.raja.image.ImageOutput.Format f = outputFormat();
-        org.raja.image.ImageOutput.Gamma g = outputGamma();
+            ImageDestination out, java.util.Map<String, String> text) {
+        org.raja.image.ImageEncoder.Format f = outputFormat();
+        org.raja.image.ImageEncoder.Gamma g = outputGamma();
         RenderOptions o = renderer.getOptions();
-        boolean eightBit = f == org.raja.image.ImageOutput.Format.PNG || f == org.raja.image.ImageOutput.Format.JPEG;
-        if (eightBit && !alpha && g == org.raja.image.ImageOutput.Gamma.LINEAR) {
+        boolean eightBit = f == org.raja.image.ImageEncoder.Format.PNG || f == org.raja.image.ImageEncoder.Format.JPEG;
+        if (eightBit && !alpha && g == org.raja.image.ImageEncoder.Gamma.LINEAR) {
             // the original's 8-bit output, with no float raster in memory
             java.awt.image.BufferedImage image = renderer.render(s, rs, progress);
             long e0 = System.nanoTime();
-            byte[] encoded = f == org.raja.image.ImageOutput.Format.JPEG ? org.raja.image.ImageOutput.encodeJpeg(image)
-                    : org.raja.image.ImageOutput.encodePng(image, text);
+            byte[] encoded = f == org.raja.image.ImageEncoder.Format.JPEG ? org.raja.image.ImageEncoder.encodeJpeg(image)
+                    : org.raja.image.ImageEncoder.encodePng(image, text);
             long e1 = System.nanoTime();
             out.write(stream -> stream.write(encoded));
             times.encodeNanos = e1 - e0;
@@ -292,7 +293,7 @@ final class RenderCommand implements Callable<Integer> {
             }
             org.raja.image.FloatRaster raster = renderer.renderRaster(s, rs, progress);
             long e0 = System.nanoTime();
-            out.write(stream -> org.raja.image.ImageOutput.write(raster, stream, f, alpha, g, text));
+            out.write(stream -> org.raja.image.ImageEncoder.write(raster, stream, f, alpha, g, text));
             times.encodeNanos = System.nanoTime() - e0; // encoded while written
             times.writeNanos = 0;
         }
@@ -310,11 +311,11 @@ final class RenderCommand implements Callable<Integer> {
         RenderOptions options = withWindow(options(size));
         if (!(exactBudget >= 0) || Double.isInfinite(exactBudget)) {
             throw new UsageException("invalid value for --budget: must be a finite number of seconds, at least 0 "
-                    + "(0: no limit), was " + TradeoffStudy.plain(exactBudget));
+                    + "(0: no limit), was " + Numbers.plain(exactBudget));
         }
         String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
         // checked before the scene is read and rendered, so that a render does not fail at its end
-        Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(), inputs(),
+        ImageDestination out = ImageDestination.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(), inputs(),
                 "scene file");
         long t0 = System.nanoTime();
         long setup = Main.sinceRunMillis();
@@ -326,7 +327,7 @@ final class RenderCommand implements Callable<Integer> {
         checkCost(s, options);
         java.util.Map<String, String> text = tile != null || region != null
                 ? TileFingerprint.of(scene, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
-        // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (OutputFile)
+        // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (TargetFile)
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
             renderOutput(renderer, s, renderStats, times, progress, out, text);
@@ -372,8 +373,8 @@ final class RenderCommand implements Callable<Integer> {
             }
             if (e.getFittingAccuracy() > 0) {
                 ways.add((options.getAccuracy() == 0 ? "without -e, " : "") + "--accuracy "
-                        + TradeoffStudy.plain(e.getFittingAccuracy()) + " fits the budget (rays that weigh less than "
-                        + TradeoffStudy.plain(e.getFittingAccuracy()) + "/255 of the light are not traced)");
+                        + Numbers.plain(e.getFittingAccuracy()) + " fits the budget (rays that weigh less than "
+                        + Numbers.plain(e.getFittingAccuracy()) + "/255 of the light are not traced)");
             }
             if (e.getSamplesPerPixel() > 1) {
                 ways.add("a lower -a level (up to " + CostGuard.count(e.getSamplesPerPixel()) + " rays per pixel now)");
@@ -382,7 +383,7 @@ final class RenderCommand implements Callable<Integer> {
                 ways.add("a smaller -r (about " + CostGuard.count(Math.ceil(e.getOverBudget())) + " times fewer pixels)");
             }
             ways.add("--budget 0 renders anyway");
-            throw new UsageException(e.describe() + ", over --budget " + TradeoffStudy.plain(exactBudget) + " s. "
+            throw new UsageException(e.describe() + ", over --budget " + Numbers.plain(exactBudget) + " s. "
                     + "Ways on: " + String.join("; ", ways));
         }
         if (!quiet && e.getSeconds() >= 10) {

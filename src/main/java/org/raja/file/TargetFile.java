@@ -1,19 +1,16 @@
-package org.raja.image;
+package org.raja.file;
 
 import java.io.BufferedOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.Charset;
-import java.nio.file.AccessDeniedException;
 import java.nio.file.AtomicMoveNotSupportedException;
 import java.nio.file.DirectoryStream;
 import java.nio.file.FileAlreadyExistsException;
-import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
 import java.nio.file.NoSuchFileException;
-import java.nio.file.NotDirectoryException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
@@ -29,47 +26,14 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 /**
- * A file that Raja is about to write: checked by {@link #of} before anything is computed
- * (so that a render does not run for an hour to fail at its end), then written by
- * {@link #write} or {@link #writeStream}, which check it again. The rules (also in
- * docs/reliability.md, "Output files"):
- * <ul>
- * <li>A symbolic link is followed (up to {@value #MAX_LINKS} links) and the rules apply to
- * the file it leads to: the link stays, its target is written.</li>
- * <li>A new file ({@link Method#CREATE}) is written to a temporary file beside it, then moved
- * into place; it has the mode the process's umask gives any new file.</li>
- * <li>An existing regular file is refused when it is not writable, or when its mode grants
- * no write permission to anyone (a file made read-only on purpose is not replaced, even by
- * root, as {@code rm} asks before removing one). Otherwise it is replaced atomically
- * ({@link Method#REPLACE}) by a temporary file given its mode, owner and group first, or,
- * when a replacement would lose something, written in place ({@link Method#IN_PLACE}), as
- * the shell's {@code >} writes it: when it has other hard links, when its directory lets
- * no new file be created (a writable file in a read-only directory), or when its owner or
- * group cannot be given to a new file.</li>
- * <li>A character device or a FIFO is written through as a stream ({@link Method#STREAM}), never
- * replaced: {@code /dev/null} stays a device. So is a descriptor of the process
- * ({@code /dev/stdout}, {@code /dev/fd/N}: links into {@code /proc}), whatever it is open on.</li>
- * <li>A directory, a socket, a block device (a disk), a file or directory of the kernel's
- * file systems ({@code /proc}, {@code /sys}, cgroups...: settings of the kernel, not files),
- * an empty name, a missing directory, a name too long for the file system are refused, with
- * the reason.</li>
- * <li>Files to spare ({@link #of(Path, Collection)}: a command's inputs) are never written
- * over: a target that is one of them by its identity (device and inode, {@link
- * BasicFileAttributes#fileKey()}), through links and hard links, is refused with a {@link
- * ProtectedFileException} when checked, when written, and just before the final rename. The
- * rename goes into the directory the temporary file was created in (its real path), so a
- * directory link switched during a render cannot redirect it.</li>
- * <li>Temporary files are named {@code .NAME.raja-PID.tmp} (NAME shortened, with a hash,
- * when the name would not fit the 255-byte limit of a file name). One is removed when the
- * write fails, by a shutdown hook when the JVM stops during the write (Ctrl-C), and, when
- * the process was killed ({@code kill -9}), by any later write into the same directory once
- * process PID has ended.</li>
- * </ul>
- * Failures are {@link UncheckedIOException}s whose message is {@code cannot write FILE:
- * REASON}, the reason in the operating system's words ("permission denied", "no space left
- * on device"), never a temporary file's name.
+ * A file Raja is about to write: checked by {@link #of} before any work is done, then written
+ * by {@link #write} or {@link #writeStream}, which check it again, through a temporary file
+ * moved into place where that loses nothing ({@link Method}). The rules for links (at most
+ * {@value #MAX_LINKS}), devices, the kernel's files, modes, hard links, the inputs to spare
+ * ({@link ProtectedFileException}) and temporary files are in docs/reliability.md, "Output
+ * files". Failures are {@link UncheckedIOException}s: {@code cannot write FILE: REASON}.
  */
-public final class OutputFile {
+public final class TargetFile {
     /** The most symbolic links followed, as Linux's {@code open} does. */
     public static final int MAX_LINKS = 40;
     /** The longest file name, in bytes, on the usual file systems (ext4, xfs, btrfs, tmpfs). */
@@ -106,7 +70,17 @@ public final class OutputFile {
         STREAM
     }
 
-    /** Writes the content of a file to the path it is given. */
+    /** Writes the content of a file to the path it is given (a temporary file, or the file itself). */
+    @FunctionalInterface
+    public interface FileWriter {
+        /**
+         * @param file the file to write
+         * @throws IOException on failure
+         */
+        void write(Path file) throws IOException;
+    }
+
+    /** Writes the content of a file to a stream. */
     @FunctionalInterface
     public interface StreamWriter {
         /**
@@ -130,7 +104,7 @@ public final class OutputFile {
      */
     private final Path at;
 
-    private OutputFile(Path file, Path target, Method method, String why, Path temporary, Spared spared, Path at) {
+    private TargetFile(Path file, Path target, Method method, String why, Path temporary, Spared spared, Path at) {
         this.file = file;
         this.target = target;
         this.method = method;
@@ -147,7 +121,7 @@ public final class OutputFile {
      * @return the file and how it will be written
      * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be
      */
-    public static OutputFile of(Path file) {
+    public static TargetFile of(Path file) {
         return plan(file, false, Spared.NONE);
     }
 
@@ -165,7 +139,7 @@ public final class OutputFile {
      * @throws ProtectedFileException when the file is one of {@code spared}
      * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be written
      */
-    public static OutputFile of(Path file, Collection<Path> spared) {
+    public static TargetFile of(Path file, Collection<Path> spared) {
         return plan(file, false, Spared.of(spared));
     }
 
@@ -198,7 +172,7 @@ public final class OutputFile {
      * @throws UncheckedIOException {@code cannot write FILE: REASON} on failure; a file
      *     written through a temporary file is then as it was, the temporary file removed
      */
-    public void write(AtomicFiles.FileWriter writer) {
+    public void write(FileWriter writer) {
         plan(file, true, spared.again()).execute(writer);
     }
 
@@ -220,12 +194,12 @@ public final class OutputFile {
      * @param writer writes the content to the path it is given
      * @throws UncheckedIOException {@code cannot write FILE: REASON} when it cannot be written
      */
-    public static void write(Path file, AtomicFiles.FileWriter writer) {
+    public static void write(Path file, FileWriter writer) {
         plan(file, true, Spared.NONE).execute(writer);
     }
 
     /**
-     * {@link #write(Path, AtomicFiles.FileWriter)} through a buffered stream.
+     * {@link #write(Path, FileWriter)} through a buffered stream.
      *
      * @param file the file, as the user named it
      * @param writer writes the content
@@ -235,7 +209,7 @@ public final class OutputFile {
         write(file, buffered(writer));
     }
 
-    private static AtomicFiles.FileWriter buffered(StreamWriter writer) {
+    private static FileWriter buffered(StreamWriter writer) {
         return path -> {
             try (OutputStream out = new BufferedOutputStream(
                     Files.newOutputStream(path, StandardOpenOption.WRITE, StandardOpenOption.TRUNCATE_EXISTING), 1 << 16)) {
@@ -244,13 +218,13 @@ public final class OutputFile {
         };
     }
 
-    private void execute(AtomicFiles.FileWriter writer) {
+    private void execute(FileWriter writer) {
         if (temporary == null) {
             spared.check(file, key(at, true), true); // what opening the file would write
             try {
                 writer.write(at);
             } catch (IOException | UncheckedIOException e) {
-                throw failure(file, reason(e) + (method == Method.IN_PLACE ? " (written in place: the file may be incomplete)" : ""), e);
+                throw failure(file, FileErrors.reason(e) + (method == Method.IN_PLACE ? " (written in place: the file may be incomplete)" : ""), e);
             }
             return;
         }
@@ -268,7 +242,7 @@ public final class OutputFile {
         } catch (ProtectedFileException e) {
             throw e;
         } catch (IOException | UncheckedIOException e) {
-            throw failure(file, reason(e), e);
+            throw failure(file, FileErrors.reason(e), e);
         } finally {
             if (!moved) {
                 delete(temporary);
@@ -284,7 +258,7 @@ public final class OutputFile {
      *     to create it only to prove that it can be, and remove it
      * @param spared the files not to write over
      */
-    private static OutputFile plan(Path file, boolean keep, Spared spared) {
+    private static TargetFile plan(Path file, boolean keep, Spared spared) {
         if (file.toString().isEmpty()) {
             throw failure(file, "the file name is empty", null);
         }
@@ -296,7 +270,7 @@ public final class OutputFile {
             } catch (NoSuchFileException e) {
                 a = null;
             } catch (IOException e) {
-                throw failure(file, reason(e), e);
+                throw failure(file, FileErrors.reason(e), e);
             }
             if (a == null || !a.symbolicLink) {
                 break;
@@ -312,11 +286,11 @@ public final class OutputFile {
                         throw failure(file, "permission denied", null);
                     }
                     spared.check(file, key(target, true), keep); // the file the descriptor is open on
-                    return new OutputFile(file, target, Method.STREAM, null, null, spared, target);
+                    return new TargetFile(file, target, Method.STREAM, null, null, spared, target);
                 }
                 target = target.resolveSibling(Files.readSymbolicLink(target));
             } catch (IOException e) {
-                throw failure(file, reason(e), e);
+                throw failure(file, FileErrors.reason(e), e);
             }
         }
         if (a != null) {
@@ -336,9 +310,9 @@ public final class OutputFile {
             try {
                 tmp = createTemporary(real, name.toString());
             } catch (IOException e) {
-                throw failure(file, reason(e) + " (creating a file in " + shownDirectory(file, target) + ")", e);
+                throw failure(file, FileErrors.reason(e) + " (creating a file in " + shownDirectory(file, target) + ")", e);
             }
-            return new OutputFile(file, target, Method.CREATE, null, kept(tmp, keep), spared, real.resolve(name));
+            return new TargetFile(file, target, Method.CREATE, null, kept(tmp, keep), spared, real.resolve(name));
         }
         if (a.directory) {
             throw failure(file, "is a directory", null);
@@ -359,7 +333,7 @@ public final class OutputFile {
             if (!Files.isWritable(target)) {
                 throw failure(file, "permission denied", null);
             }
-            return new OutputFile(file, target, Method.STREAM, null, null, spared, target);
+            return new TargetFile(file, target, Method.STREAM, null, null, spared, target);
         }
         if (a.mode >= 0 && (a.mode & 0222) == 0) {
             throw failure(file, "the file is not writable (mode " + Integer.toOctalString(a.mode & 07777)
@@ -371,22 +345,22 @@ public final class OutputFile {
         Path real = realDirectory(dir);
         Path at = real.resolve(name);
         if (a.links > 1) {
-            return new OutputFile(file, target, Method.IN_PLACE, "it has " + a.links + " hard links", null, spared, at);
+            return new TargetFile(file, target, Method.IN_PLACE, "it has " + a.links + " hard links", null, spared, at);
         }
         Path tmp;
         try {
             tmp = createTemporary(real, name.toString());
         } catch (IOException e) {
-            return new OutputFile(file, target, Method.IN_PLACE, "no file can be created in its directory ("
-                    + reason(e) + ")", null, spared, at);
+            return new TargetFile(file, target, Method.IN_PLACE, "no file can be created in its directory ("
+                    + FileErrors.reason(e) + ")", null, spared, at);
         }
         try {
             a.copyTo(tmp);
         } catch (IOException | UnsupportedOperationException e) {
             discard(tmp);
-            return new OutputFile(file, target, Method.IN_PLACE, "its owner or group cannot be kept", null, spared, at);
+            return new TargetFile(file, target, Method.IN_PLACE, "its owner or group cannot be kept", null, spared, at);
         }
-        return new OutputFile(file, target, Method.REPLACE, null, kept(tmp, keep), spared, at);
+        return new TargetFile(file, target, Method.REPLACE, null, kept(tmp, keep), spared, at);
     }
 
     /**
@@ -508,7 +482,7 @@ public final class OutputFile {
         } catch (NoSuchFileException e) {
             throw failure(file, "directory " + shownDirectory(file, target) + " does not exist", e);
         } catch (IOException e) {
-            throw failure(file, reason(e), e);
+            throw failure(file, FileErrors.reason(e), e);
         }
     }
 
@@ -649,7 +623,7 @@ public final class OutputFile {
     private static void installHook() {
         if (HOOK.compareAndSet(false, true)) {
             try {
-                Runtime.getRuntime().addShutdownHook(new Thread(OutputFile::deleteTemporaries, "raja-temporary-files"));
+                Runtime.getRuntime().addShutdownHook(new Thread(TargetFile::deleteTemporaries, "raja-temporary-files"));
             } catch (IllegalStateException shuttingDown) {
                 // the JVM is stopping: a temporary file left now is removed by a later write
             }
@@ -714,51 +688,5 @@ public final class OutputFile {
         String message = "cannot write " + (file.toString().isEmpty() ? "''" : file) + ": " + reason;
         return new UncheckedIOException(message,
                 cause instanceof IOException ? (IOException) cause : new IOException(message, cause));
-    }
-
-    /**
-     * The reason of an I/O failure in the operating system's words, without the file names
-     * Java puts in some messages: "permission denied", "no space left on device", "file name
-     * too long". The innermost I/O exception is the one asked (ImageIO, for one, wraps the
-     * error of its stream in "I/O error writing PNG file!"), or the runtime exception it wraps
-     * (ImageIO's "Caught exception during read: " wraps "Invalid scanline stride").
-     *
-     * @param e the failure (an {@link IOException} or an {@link UncheckedIOException})
-     * @return its reason, lower case first
-     */
-    public static String reason(Exception e) {
-        Throwable t = e instanceof UncheckedIOException && e.getCause() != null ? e.getCause() : e;
-        while (t.getCause() instanceof IOException) {
-            t = t.getCause();
-        }
-        if (t instanceof AccessDeniedException) {
-            return "permission denied";
-        } else if (t instanceof NoSuchFileException) {
-            return "no such file or directory";
-        } else if (t instanceof NotDirectoryException) {
-            return "not a directory";
-        } else if (t instanceof FileAlreadyExistsException) {
-            return "file exists";
-        } else if (t instanceof FileSystemException) {
-            String r = ((FileSystemException) t).getReason();
-            return r != null ? lowerFirst(r) : t.getClass().getSimpleName();
-        }
-        if (t instanceof java.io.EOFException) {
-            return "unexpected end of file";
-        }
-        if (t.getCause() instanceof RuntimeException) {
-            t = t.getCause(); // ImageIO's "Caught exception during read: " says nothing of its cause
-        }
-        String m = t.getMessage();
-        return m == null || m.isBlank() ? t.getClass().getSimpleName() : lowerFirst(m);
-    }
-
-    /** "No space left on device" becomes "no space left on device"; "I/O error" and "PNG..." stay. */
-    private static String lowerFirst(String s) {
-        if (s.length() > 1 && Character.isUpperCase(s.charAt(0))
-                && (Character.isLowerCase(s.charAt(1)) || s.charAt(1) == ' ')) {
-            return Character.toLowerCase(s.charAt(0)) + s.substring(1);
-        }
-        return s;
     }
 }
