@@ -16,6 +16,7 @@ import org.raja.file.FileErrors;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
 import org.raja.renderer.GridSampler;
+import org.raja.renderer.CostGuard;
 import org.raja.renderer.RenderOptions;
 import org.raja.scene.Scene;
 import org.raja.tradeoff.Reference;
@@ -93,6 +94,12 @@ final class TradeoffCommand implements Callable<Integer> {
                     + "(default: ${DEFAULT-VALUE})")
     private double referenceBudget;
 
+    @Option(names = "--budget", paramLabel = "SECONDS", defaultValue = "" + CostGuard.DEFAULT_BUDGET,
+            description = "cost guard of the settings, as render --budget: every setting's render is estimated before "
+                    + "the study starts, and one estimated over these seconds is refused (exit 2); 0 disables it "
+                    + "(default: ${DEFAULT-VALUE})")
+    private double budget;
+
     @Option(names = "--reuse-reference",
             description = "read the reference from DIR/reference-SCENE-WxH-aL-dD[-accX].png when it exists (it is "
                     + "always written there): first at the requested depth, without a probe; else the guard "
@@ -169,6 +176,10 @@ final class TradeoffCommand implements Callable<Integer> {
             throw new UsageException("invalid value for --reference-accuracy: must be a finite number, at least 0 "
                     + "(0: exact), was " + Numbers.plain(referenceAccuracy));
         }
+        if (!(budget >= 0) || Double.isInfinite(budget)) {
+            throw new UsageException("invalid value for --budget: must be a finite number of seconds, at least 0 "
+                    + "(0: no cost guard), was " + Numbers.plain(budget));
+        }
         if (!(referenceBudget >= 0) || Double.isInfinite(referenceBudget)) {
             throw new UsageException("invalid value for --reference-budget: must be a finite number of seconds, at "
                     + "least 0 (0: no cost guard), was " + Numbers.plain(referenceBudget));
@@ -204,6 +215,27 @@ final class TradeoffCommand implements Callable<Integer> {
         List<Scene> read = new ArrayList<>();
         for (Path p : scenes) {
             read.add(reader.read(p));
+        }
+        if (budget != 0) {
+            // every setting's render estimated before anything is rendered (the reference has its own guard)
+            for (int k = 0; k < read.size(); k++) {
+                for (Setting st : list) {
+                    RenderOptions.Builder b = RenderOptions.builder().size(size[0], size[1]).depth(st.depth())
+                            .accuracy(st.accuracy()).sampler(st.toSampler());
+                    if (threads != null) {
+                        b.threads(threads);
+                    }
+                    CostGuard.Estimate e = CostGuard.estimate(read.get(k), b.build(), budget);
+                    if (!e.fits()) {
+                        throw new UsageException("setting " + st.label() + " on " + scenes.get(k).getFileName() + ": "
+                                + e.describe() + ", over --budget " + Numbers.plain(budget) + " s. Ways on: "
+                                + (e.getFittingDepth() > 0 ? "depth d" + e.getFittingDepth() + " fits the budget; " : "")
+                                + (e.getFittingAccuracy() > 0 ? "accuracy a" + Numbers.plain(e.getFittingAccuracy())
+                                        + " fits the budget; " : "")
+                                + "--budget 0 renders anyway");
+                    }
+                }
+            }
         }
         try {
             Files.createDirectories(out);

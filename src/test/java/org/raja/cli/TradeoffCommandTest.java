@@ -338,4 +338,22 @@ class TradeoffCommandTest {
         assertTrue(bad.err().startsWith("raja: invalid value for -r: expected WxH"), bad::toString);
         bad.assertNoStackTrace();
     }
+
+    @Test
+    void aSettingThatWouldNeverEndIsRefusedBeforeTheReference() throws Exception {
+        Path out = dir.resolve("never");
+        Path scene = Path.of("scenes", "nested-glass.raj").toAbsolutePath();
+        MainTest.Run r = run("tradeoff", scene.toString(), "-r", "16x12", "--setting", "basic:d1000:a0", "--repeats",
+                "1", "--reference-depth", "2", "--reference-level", "1", "--out", out.toString());
+        assertEquals(2, r.code(), r::toString);
+        assertTrue(r.err().startsWith("raja: setting basic d1000 acc 0 on nested-glass.raj: this render would trace "
+                + "about "), r::toString);
+        assertTrue(r.err().matches("(?s).*Ways on: depth d\\d+ fits the budget; accuracy a1 fits the budget; "
+                + "--budget 0 renders anyway.*"), r::toString);
+        assertFalse(Files.exists(out), "refused before anything is written");
+        r.assertNoStackTrace();
+        MainTest.Run bad = run("tradeoff", scene.toString(), "--budget", "-1", "--out", out.toString());
+        assertEquals(2, bad.code(), bad::toString);
+        assertTrue(bad.err().contains("invalid value for --budget"), bad::toString);
+    }
 }
