@@ -60,23 +60,24 @@ public final class TileMerge {
             }
             area += (long) r.getWidth() * r.getHeight();
         }
+        // one bit per pixel: a tile whose rows meet bits already set overlaps an earlier tile
+        // (found by a scan on failure only), so the check is linear in the pixels and the tiles
+        BitSet covered = new BitSet(fw * fh);
         for (int i = 0; i < tiles.size(); i++) {
-            for (int k = i + 1; k < tiles.size(); k++) {
-                if (overlap(tiles.get(i).getWindow(), tiles.get(k).getWindow())) {
-                    throw new IllegalArgumentException("tiles overlap: " + tiles.get(i).getName() + " (window "
-                            + tiles.get(i).getWindow() + ") and " + tiles.get(k).getName() + " (window "
-                            + tiles.get(k).getWindow() + ")");
+            Region r = tiles.get(i).getWindow();
+            for (int j = r.getY(); j < r.getY() + r.getHeight(); j++) {
+                int from = j * fw + r.getX();
+                int to = from + r.getWidth();
+                int taken = covered.nextSetBit(from);
+                if (taken >= 0 && taken < to) {
+                    Tile other = firstCovering(tiles, i, taken % fw, taken / fw);
+                    throw new IllegalArgumentException("tiles overlap: " + other.getName() + " (window "
+                            + other.getWindow() + ") and " + tiles.get(i).getName() + " (window " + r + ")");
                 }
+                covered.set(from, to);
             }
         }
         if (area != (long) fw * fh) { // the tiles lie in the image without overlapping: a gap is all that remains
-            BitSet covered = new BitSet(fw * fh);
-            for (Tile t : tiles) {
-                Region r = t.getWindow();
-                for (int j = r.getY(); j < r.getY() + r.getHeight(); j++) {
-                    covered.set(j * fw + r.getX(), j * fw + r.getX() + r.getWidth());
-                }
-            }
             int hole = covered.nextClearBit(0);
             throw new IllegalArgumentException("the tiles do not cover the " + fw + "x" + fh + " image: pixel ("
                     + hole % fw + ", " + hole / fw + ") is missing");
@@ -89,9 +90,15 @@ public final class TileMerge {
         return new BufferedImage(cm, out, cm.isAlphaPremultiplied(), null);
     }
 
-    private static boolean overlap(Region a, Region b) {
-        return a.getX() < b.getX() + b.getWidth() && b.getX() < a.getX() + a.getWidth()
-                && a.getY() < b.getY() + b.getHeight() && b.getY() < a.getY() + a.getHeight();
+    /** The first of the tiles before {@code end} whose window holds pixel (x, y). */
+    private static Tile firstCovering(List<Tile> tiles, int end, int x, int y) {
+        for (int k = 0; k < end; k++) {
+            Region r = tiles.get(k).getWindow();
+            if (x >= r.getX() && x < r.getX() + r.getWidth() && y >= r.getY() && y < r.getY() + r.getHeight()) {
+                return tiles.get(k);
+            }
+        }
+        throw new IllegalStateException("no tile holds pixel (" + x + ", " + y + ")");
     }
 
     private static String difference(String key) {
