@@ -296,6 +296,13 @@ final class RenderCommand implements Callable<Integer> {
         }
     }
 
+    @Option(names = "--frames", paramLabel = "A..B",
+            description = "render frames A to B (or one frame, A) of the scene's camera path (a CameraPath: "
+                    + "docs/scene-format.md), frame F with the camera of time F, each to its own file: -o is a pattern "
+                    + "with one %%d conversion, e.g. -o frame-%%04d.png (default: the scene's base name, -%%04d and "
+                    + "the format's suffix)")
+    private String frames;
+
     @Option(names = {"-q", "--quiet"}, description = "no progress bar and no summary")
     private boolean quiet;
 
@@ -304,12 +311,12 @@ final class RenderCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        if (frames != null) {
+            return renderFrames();
+        }
         int[] size = parseResolution(resolution);
         RenderOptions options = withWindow(options(size));
-        if (!(exactBudget >= 0) || Double.isInfinite(exactBudget)) {
-            throw new UsageException("invalid value for --exact-budget: must be a finite number of seconds, at least 0 "
-                    + "(0: no limit), was " + TradeoffStudy.plain(exactBudget));
-        }
+        checkBudget();
         String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
         // checked before the scene is read and rendered, so that a render does not fail at its end
         Output out = Output.of(output != null ? output : baseName(sceneName) + outputFormat().suffix(), inputs(),
@@ -349,6 +356,120 @@ final class RenderCommand implements Callable<Integer> {
                     (t2 - t1) / 1e9, (t1 - t0) / 1e9, out);
         }
         return Main.OK;
+    }
+
+    private void checkBudget() {
+        if (!(exactBudget >= 0) || Double.isInfinite(exactBudget)) {
+            throw new UsageException("invalid value for --exact-budget: must be a finite number of seconds, at least 0 "
+                    + "(0: no limit), was " + TradeoffStudy.plain(exactBudget));
+        }
+    }
+
+    /**
+     * {@code --frames A..B}: frame by frame, each rendered with the camera of its time on the
+     * scene's {@link org.raja.scene.CameraPath} and written as one image is (progress, summary,
+     * statistics and output-file rules), to the name -o's pattern gives it. Every frame's
+     * output is checked before the scene is read; a frame that fails stops the run (exit 1),
+     * the frames before it written, its own file untouched.
+     */
+    private Integer renderFrames() {
+        int[] range = parseFrames(frames);
+        int[] size = parseResolution(resolution);
+        RenderOptions options = withWindow(options(size));
+        checkBudget();
+        if (Output.STANDARD_OUTPUT.equals(output)) {
+            throw new UsageException("--frames writes one file a frame: give -o a pattern such as frame-%04d.png, not -");
+        }
+        String sceneName = scene != null ? scene.getFileName().toString() : DEFAULT_SCENE;
+        String pattern = output != null ? output : baseName(sceneName) + "-%04d" + outputFormat().suffix();
+        java.util.List<Output> outs = new java.util.ArrayList<>();
+        java.util.Set<String> names = new java.util.HashSet<>();
+        for (int f = range[0]; f <= range[1]; f++) {
+            String name = frameName(pattern, f);
+            if (!names.add(name)) {
+                throw new UsageException("-o " + pattern + " gives frame " + f + " the name of another frame, " + name
+                        + ": give a pattern with one %d conversion, e.g. frame-%04d.png");
+            }
+            outs.add(Output.of(name, inputs(), "scene file"));
+        }
+        long t0 = System.nanoTime();
+        Scene s = readScene();
+        long t1 = System.nanoTime();
+        if (!(s.getCamera() instanceof org.raja.scene.CameraPath)) {
+            throw new UsageException("--frames needs a scene whose camera is a CameraPath (docs/scene-format.md, "
+                    + "\"Camera paths\"); the camera of " + sceneName + " is a " + s.getCamera().getClass().getSimpleName());
+        }
+        org.raja.scene.CameraPath path = (org.raja.scene.CameraPath) s.getCamera();
+        checkExactCost(new Scene(s.getWorld(), path.at(range[0])), options);
+        Renderer renderer = new Renderer(options);
+        for (int f = range[0]; f <= range[1]; f++) {
+            Output out = outs.get(f - range[0]);
+            Scene frame = new Scene(s.getWorld(), path.at(f));
+            RenderStatistics stats = new RenderStatistics();
+            if (f == range[0]) {
+                stats.setParseNanos(t1 - t0);
+            }
+            java.util.Map<String, String> text = java.util.Map.of();
+            if (tile != null || region != null) {
+                // merge must not mix the tiles of two frames: the frame is one of the options
+                text = new java.util.LinkedHashMap<>(TileFingerprint.of(scene, options, outputFormat(), alpha,
+                        outputGamma(), solver));
+                text.put(org.raja.image.ImageOutput.OPTIONS_KEY, text.get(org.raja.image.ImageOutput.OPTIONS_KEY)
+                        + ", frame " + f);
+            }
+            long f0 = System.nanoTime();
+            try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName + " frame " + f)) {
+                renderOutput(renderer, frame, stats, progress, out, text);
+            }
+            long f1 = System.nanoTime();
+            if (printStats) {
+                System.err.println("frame " + f + ":");
+                System.err.println(stats);
+            }
+            if (!quiet) {
+                System.err.printf("%s frame %d of %d..%d: %dx%d, %s, depth %d, %s in %.2f s -> %s%n", sceneName, f,
+                        range[0], range[1], size[0], size[1], options.getSampler(), options.getDepth(),
+                        options.getAccuracy() == 0 ? "exact" : "accuracy " + options.getAccuracy(), (f1 - f0) / 1e9, out);
+            }
+        }
+        return Main.OK;
+    }
+
+    /**
+     * @param text {@code A..B} with 0 &lt;= A &lt;= B, or {@code A} alone
+     * @return {A, B}
+     * @throws UsageException otherwise
+     */
+    static int[] parseFrames(String text) {
+        String[] p = text.split("\\.\\.", -1);
+        try {
+            if (p.length == 1 || p.length == 2) {
+                int a = Integer.parseInt(p[0].trim());
+                int b = p.length == 2 ? Integer.parseInt(p[1].trim()) : a;
+                if (a >= 0 && a <= b) {
+                    return new int[] {a, b};
+                }
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new UsageException("invalid value for --frames: expected A..B with integers 0 <= A <= B, e.g. 0..47, "
+                + "or one frame, found '" + text + "'");
+    }
+
+    /**
+     * @param pattern an output pattern, e.g. {@code frame-%04d.png}
+     * @param frame a frame
+     * @return the frame's file name
+     * @throws UsageException when the pattern is not one integer conversion
+     */
+    static String frameName(String pattern, int frame) {
+        try {
+            return String.format(java.util.Locale.ROOT, pattern, frame);
+        } catch (java.util.IllegalFormatException e) {
+            throw new UsageException("invalid value for -o: '" + pattern + "' is not a pattern with one %d conversion ("
+                    + e.getMessage() + ")");
+        }
     }
 
     /**

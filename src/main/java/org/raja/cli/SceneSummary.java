@@ -87,10 +87,19 @@ final class SceneSummary {
             HorizontalCamera h = (HorizontalCamera) c;
             s.camera = "HorizontalCamera at " + h.getOrigin() + " looking along " + h.getDirection() + ", focal "
                     + h.getFocal() + ", screen " + h.getScreenWidth() + " x " + h.getScreenHeight();
+        } else if (c instanceof org.raja.scene.CameraPath) {
+            org.raja.scene.CameraPath p = (org.raja.scene.CameraPath) c;
+            s.camera = "CameraPath of " + p.getKeys().size() + " keys, times " + plain(p.getStart())
+                    + " to " + plain(p.getEnd()) + (p.isLoop() ? " (a loop)" : "")
+                    + " (raja render --frames A..B)";
         } else {
             s.camera = c.getClass().getSimpleName();
         }
         return s;
+    }
+
+    private static String plain(double v) {
+        return java.math.BigDecimal.valueOf(v).stripTrailingZeros().toPlainString();
     }
 
     int getSolids() {

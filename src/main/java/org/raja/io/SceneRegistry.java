@@ -14,7 +14,13 @@ import java.util.ServiceLoader;
  * {@link SceneExtension}. A file can name nothing else: nothing is loaded by reflection.
  */
 public final class SceneRegistry {
-    private static final SceneRegistry STANDARD = new SceneRegistry(StandardTypes.all());
+    private static final SceneRegistry STANDARD = new SceneRegistry(concat(StandardTypes.all(), CameraPathTypes.all()));
+
+    private static List<ObjectType<?>> concat(List<ObjectType<?>> a, List<ObjectType<?>> b) {
+        List<ObjectType<?>> all = new ArrayList<>(a);
+        all.addAll(b);
+        return all;
+    }
 
     private final Map<String, ObjectType<?>> byName = new LinkedHashMap<>();
     private final Map<String, List<ObjectType<?>>> byShortName = new LinkedHashMap<>();
@@ -30,7 +36,10 @@ public final class SceneRegistry {
         }
     }
 
-    /** @return the registry of the original's classes, plus the built-in {@code raja.shape.Torus} */
+    /**
+     * @return the registry of the original's classes, plus the built-in {@code raja.shape.Torus}
+     *     and the camera path ({@code raja.renderer.CameraPath}, {@code raja.renderer.CameraKey})
+     */
     public static SceneRegistry standard() {
         return STANDARD;
     }

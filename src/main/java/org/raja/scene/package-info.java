@@ -3,7 +3,8 @@
  * top solid, the light sources, the background and ambient lights, the ambient volume)
  * seen through a {@link org.raja.scene.Camera}, such as the original's
  * {@link org.raja.scene.HorizontalCamera} or its side-by-side stereo pair
- * {@link org.raja.scene.StereoCamera}. Immutable and thread-safe; what the scene
- * reader builds and the renderer draws.
+ * {@link org.raja.scene.StereoCamera}, or a camera that moves, the keyframed
+ * {@link org.raja.scene.CameraPath} (each of whose frames is a {@code HorizontalCamera}).
+ * Immutable and thread-safe; what the scene reader builds and the renderer draws.
  */
 package org.raja.scene;

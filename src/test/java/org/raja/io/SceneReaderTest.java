@@ -1120,6 +1120,14 @@ class SceneReaderTest {
                     .append(c.getScreenWidth()).append(c.getScreenHeight()).append(c.getStep());
             return b.toString();
         }
+        if (s.getCamera() instanceof org.raja.scene.CameraPath) {
+            for (org.raja.scene.CameraPath.Key k : ((org.raja.scene.CameraPath) s.getCamera()).getKeys()) {
+                HorizontalCamera c = k.getCamera();
+                b.append("|key").append(k.getTime()).append(c.getOrigin()).append(c.getDirection()).append(c.getFocal())
+                        .append(c.getScreenWidth()).append(c.getScreenHeight());
+            }
+            return b.toString();
+        }
         HorizontalCamera c = (HorizontalCamera) s.getCamera();
         b.append("|cam").append(c.getOrigin()).append(c.getDirection()).append(c.getFocal())
                 .append(c.getScreenWidth()).append(c.getScreenHeight());

@@ -145,8 +145,9 @@ public class SceneRegistryTest {
             "raja.test.DamierTexture", "raja.light.PointLightSource", "raja.light.DirectionalLightSource",
             "raja.Point3D", "raja.Vector3D", "raja.RGB", "raja.renderer.StereoCamera", "raja.test.HamierTexture",
             "raja.test.MamierTexture");
-    /** The standard registry: the original's classes and the torus, which it did not have. */
-    static final Set<String> STANDARD_CLASSES = new TreeSet<>(List.of("raja.shape.Torus"));
+    /** The standard registry: the original's classes, and the torus and camera path, which it did not have. */
+    static final Set<String> STANDARD_CLASSES = new TreeSet<>(List.of("raja.shape.Torus", "raja.renderer.CameraPath",
+            "raja.renderer.CameraKey"));
 
     static {
         STANDARD_CLASSES.addAll(ORIGINAL_CLASSES);
