@@ -17,6 +17,7 @@ import org.raja.io.SceneRegistry;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.Samplers;
+import org.raja.scene.CameraPath;
 import org.raja.scene.Scene;
 
 /**
@@ -188,6 +189,19 @@ public final class RenderSpec implements Serializable {
             }
         }
         return s;
+    }
+
+    /**
+     * @param frame a frame of the job
+     * @return the scene of that frame: for an animation, the world seen by the camera of the
+     *     frame's time on the scene's {@link CameraPath}; else the scene
+     */
+    public Scene sceneAt(int frame) {
+        Scene s = scene();
+        if (!isAnimation()) {
+            return s;
+        }
+        return new Scene(s.getWorld(), ((CameraPath) s.getCamera()).at(frame));
     }
 
     /**

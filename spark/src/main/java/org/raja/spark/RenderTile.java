@@ -36,7 +36,7 @@ final class RenderTile extends AbstractFunction1<Iterator<Integer>, TileResult> 
             if (task == s.getFailFirstAttemptOf() && tc != null && tc.attemptNumber() == 0) {
                 throw new IllegalStateException("test hook: attempt 0 of task " + task + " fails");
             }
-            Scene scene = s.scene();
+            Scene scene = s.sceneAt(frame);
             Renderer renderer = new Renderer(s.options().toBuilder().region(band).build());
             BufferedImage image = renderer.render(scene);
             int[] rgb = image.getRGB(0, 0, band.getWidth(), band.getHeight(), null, 0, band.getWidth());

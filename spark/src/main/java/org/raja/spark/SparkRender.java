@@ -33,6 +33,7 @@ import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.SamplerSettingException;
 import org.raja.renderer.Samplers;
+import org.raja.scene.CameraPath;
 import org.raja.scene.Scene;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -115,6 +116,11 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
             description = "render threads of each task (default: spark.task.cpus, 1 unless set)")
     private Integer threads;
 
+    @Option(names = "--frames", paramLabel = "A..B",
+            description = "render frames A to B (or frame A) of the scene's camera path (a CameraPath), as raja "
+                    + "render --frames: -o is then a pattern with one %%d conversion")
+    private String frameRange;
+
     // a test hook, not for users: the first attempt of this task fails (RealEngineTest)
     @Option(names = "--fail-first-attempt-of", hidden = true, defaultValue = "-1")
     private int failFirstAttemptOf;
@@ -172,6 +178,18 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
         Scene parsed = RenderSpec.readScene(scenePath, bytes, SparkRender.class.getClassLoader());
         int[] frames = null;
         int frameCount = 1;
+        if (frameRange != null) {
+            if (!(parsed.getCamera() instanceof CameraPath)) {
+                throw new UsageException("--frames needs a scene whose camera is a CameraPath; the camera of " + scenePath
+                        + " is a " + parsed.getCamera().getClass().getSimpleName());
+            }
+            int[] range = parseFrames(frameRange);
+            frameCount = range[1] - range[0] + 1;
+            frames = new int[frameCount];
+            for (int i = 0; i < frameCount; i++) {
+                frames[i] = range[0] + i;
+            }
+        }
         int parallelism = jsc.defaultParallelism();
         int bands = tiles != null ? tiles
                 : Math.max(1, Math.min(size[1], (4 * parallelism + frameCount - 1) / frameCount));
@@ -186,15 +204,17 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
         } catch (IllegalArgumentException e) {
             throw new UsageException(e.getMessage());
         }
-        if (parsed == null) {
-            throw new IllegalStateException("no scene");
-        }
         List<Path> outputs = outputs(spec, hadoop, scene);
         render(spec, outputs, hadoop);
         return OK;
     }
 
-    /** Renders the job's tasks and writes each image once all its bands are in. */
+    /**
+     * Renders the job's tasks and writes each image once all its bands are in. The frames go in
+     * batches, one Spark job each, so that no job's results exceed half of
+     * {@code spark.driver.maxResultSize} even if the pixels did not compress at all (3 bytes a
+     * pixel); with {@code spark.driver.maxResultSize=0} (no limit) all frames are one job.
+     */
     private void render(RenderSpec spec, List<Path> outputs, Configuration hadoop) {
         Broadcast<RenderSpec> b = jsc.broadcast(spec);
         int n = spec.getTaskCount();
@@ -204,48 +224,80 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
         }
         // one task per partition, in frame-major order: frames complete one after the other
         JavaRDD<Integer> tasks = jsc.parallelize(ids, n);
+        int width = spec.options().getWidth();
+        int height = spec.options().getHeight();
+        int[] frames = spec.getFrames();
+        long frameBytes = 3L * width * height;
+        long maxResult = jsc.sc().conf().getSizeAsBytes("spark.driver.maxResultSize", "1g");
+        int batch = maxResult <= 0 ? frames.length
+                : (int) Math.max(1, Math.min(frames.length, maxResult / 2 / frameBytes));
+        if (batch == 1 && frameBytes > maxResult) {
+            err.println("raja-spark: warning: an image of " + width + "x" + height + " may exceed "
+                    + "spark.driver.maxResultSize (" + (maxResult >> 20) + " MB) if its pixels compress badly; "
+                    + "raise it (e.g. --conf spark.driver.maxResultSize=0)");
+        }
+        long t0 = System.nanoTime();
+        int[] done = {0};
+        try {
+            for (int first = 0; first < frames.length; first += batch) {
+                int last = Math.min(frames.length, first + batch);
+                renderBatch(spec, tasks, b, first * spec.getTiles(), last * spec.getTiles(), outputs, hadoop, t0, done);
+            }
+        } finally {
+            b.destroy();
+        }
+        if (frames.length > 1) {
+            err.printf(Locale.ROOT, "raja-spark: %d frames in %.1f s%n", frames.length, (System.nanoTime() - t0) / 1e9);
+        }
+    }
+
+    /** One Spark job: tasks [from, to), whole frames, each image written as soon as its bands are in. */
+    private void renderBatch(RenderSpec spec, JavaRDD<Integer> tasks, Broadcast<RenderSpec> b, int from, int to,
+            List<Path> outputs, Configuration hadoop, long t0, int[] done) {
         LinkedBlockingQueue<TileResult> results = new LinkedBlockingQueue<>();
-        List<Object> partitions = new ArrayList<>(ids);
+        List<Object> partitions = new ArrayList<>(to - from);
+        for (int i = from; i < to; i++) {
+            partitions.add(i);
+        }
         SimpleFutureAction<BoxedUnit> job = jsc.sc().submitJob(tasks.rdd(), new RenderTile(b),
                 JavaConverters.asScalaBuffer(partitions).toSeq(), new Collect(results), new Done());
         String options = spec.optionsFingerprint();
         String version = RenderSpec.libraryVersion();
         int width = spec.options().getWidth();
         int height = spec.options().getHeight();
-        int[] frames = spec.getFrames();
+        int n = spec.getTaskCount();
         Map<Integer, int[]> open = new HashMap<>();
         Map<Integer, Integer> received = new HashMap<>();
-        boolean[] seen = new boolean[n];
-        int done = 0;
-        long t0 = System.nanoTime();
+        boolean[] seen = new boolean[to - from];
+        int got = 0;
         try {
-            while (done < n) {
+            while (got < to - from) {
                 TileResult r = results.poll(200, TimeUnit.MILLISECONDS);
                 if (r == null) {
                     if (job.isCompleted()) {
                         job.get(); // throws the job's failure
                         if (results.isEmpty()) {
-                            throw new IllegalStateException("the job ended with " + (n - done) + " of " + n
-                                    + " tiles missing");
+                            throw new IllegalStateException("the job ended with " + (to - from - got) + " of "
+                                    + (to - from) + " tiles missing");
                         }
                     }
                     continue;
                 }
-                if (seen[r.getTask()]) {
+                if (r.getTask() < from || r.getTask() >= to || seen[r.getTask() - from]) {
                     continue;
                 }
                 check(spec, r, options, version);
-                seen[r.getTask()] = true;
-                done++;
+                seen[r.getTask() - from] = true;
+                got++;
+                done[0]++;
                 int fi = spec.frameIndexOf(r.getTask());
                 int[] image = open.computeIfAbsent(fi, k -> new int[width * height]);
                 r.copyInto(image, width);
-                int got = received.merge(fi, 1, Integer::sum);
-                if (got == spec.getTiles()) {
+                if (received.merge(fi, 1, Integer::sum) == spec.getTiles()) {
                     open.remove(fi);
                     received.remove(fi);
                     write(image, width, height, outputs.get(fi), hadoop);
-                    err.printf(Locale.ROOT, "raja-spark: %s (%d of %d tasks, %.1f s)%n", outputs.get(fi), done, n,
+                    err.printf(Locale.ROOT, "raja-spark: %s (%d of %d tasks, %.1f s)%n", outputs.get(fi), done[0], n,
                             (System.nanoTime() - t0) / 1e9);
                 }
             }
@@ -261,11 +313,6 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
                 job.cancel();
             }
             throw e;
-        } finally {
-            b.destroy();
-        }
-        if (frames.length > 1) {
-            err.printf(Locale.ROOT, "raja-spark: %d frames in %.1f s%n", frames.length, (System.nanoTime() - t0) / 1e9);
         }
     }
 
@@ -283,6 +330,9 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
         if (!r.getVersion().equals(version)) {
             throw new IllegalStateException(what + " was rendered by Raja " + r.getVersion() + ", the driver has Raja "
                     + version + ": ship one raja jar to the whole job");
+        }
+        if (r.getFrame() != spec.getFrames()[spec.frameIndexOf(r.getTask())]) {
+            throw new IllegalStateException(what + " came back as frame " + r.getFrame());
         }
         if (!r.getWindow().equals(spec.band(r.getTile()))) {
             throw new IllegalStateException(what + " came back as window " + r.getWindow());
@@ -333,8 +383,14 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
 
     /** Encodes and writes an image: to a temporary file beside the output, renamed into place. */
     static void write(int[] rgb, int width, int height, Path out, Configuration hadoop) {
-        BufferedImage image = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
-        image.setRGB(0, 0, width, height, rgb, 0, width);
+        // an image of TYPE_INT_RGB over the pixels themselves: no copy of a large image
+        java.awt.image.DirectColorModel cm = new java.awt.image.DirectColorModel(24, 0xff0000, 0xff00, 0xff);
+        java.awt.image.WritableRaster raster = java.awt.image.Raster.createPackedRaster(
+                new java.awt.image.DataBufferInt(rgb, rgb.length), width, height, width, cm.getMasks(), null);
+        BufferedImage image = new BufferedImage(cm, raster, false, null);
+        if (image.getType() != BufferedImage.TYPE_INT_RGB) {
+            throw new IllegalStateException("not an RGB image: " + image.getType());
+        }
         // raja render's encoding of the same pixels (an 8-bit PNG without text entries)
         byte[] png = ImageOutput.encodePng(image, Map.of());
         writeAtomically(png, out, hadoop);
@@ -477,6 +533,23 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
             default:
                 return "-a";
         }
+    }
+
+    static int[] parseFrames(String text) {
+        String[] p = text.split("\\.\\.", -1);
+        try {
+            if (p.length == 1 || p.length == 2) {
+                int a = Integer.parseInt(p[0].trim());
+                int b = p.length == 2 ? Integer.parseInt(p[1].trim()) : a;
+                if (a >= 0 && a <= b) {
+                    return new int[] {a, b};
+                }
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new UsageException("invalid value for --frames: expected A..B with integers 0 <= A <= B, e.g. 0..47, "
+                + "or one frame, found '" + text + "'");
     }
 
     static int[] parseResolution(String r) {

@@ -34,6 +34,7 @@ import org.raja.image.ImageOutput;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.Samplers;
+import org.raja.scene.CameraPath;
 import org.raja.scene.Scene;
 
 /**
@@ -50,6 +51,13 @@ class RealEngineTest {
     static byte[] oneMachine(Path scene, RenderOptions o) throws IOException {
         Scene s = RenderSpec.readScene(scene.toString(), Files.readAllBytes(scene), RealEngineTest.class.getClassLoader());
         return ImageOutput.encodePng(new Renderer(o).render(s), Map.of());
+    }
+
+    /** The PNG of frame f of a scene with a camera path, rendered by the library here. */
+    static byte[] oneMachineFrame(Path scene, RenderOptions o, int f) throws IOException {
+        Scene s = RenderSpec.readScene(scene.toString(), Files.readAllBytes(scene), RealEngineTest.class.getClassLoader());
+        Scene frame = new Scene(s.getWorld(), ((CameraPath) s.getCamera()).at(f));
+        return ImageOutput.encodePng(new Renderer(o).render(frame), Map.of());
     }
 
     static int run(JavaSparkContext jsc, ByteArrayOutputStream err, String... args) {
@@ -209,6 +217,18 @@ class RealEngineTest {
         }
 
         @Test
+        void framesNeedACameraPath(@TempDir Path dir) {
+            ByteArrayOutputStream err = new ByteArrayOutputStream();
+            assertEquals(2, run(jsc, err, SCENES.resolve("nested-glass.raj").toString(), "--frames", "0..3", "-o",
+                    dir.resolve("f-%02d.png").toString()));
+            assertTrue(err.toString().contains("--frames needs a scene whose camera is a CameraPath"), err::toString);
+            err.reset();
+            assertEquals(2, run(jsc, err, SCENES.resolve("turn.raj").toString(), "--frames", "0..3", "-o",
+                    dir.resolve("same.png").toString()));
+            assertTrue(err.toString().contains("names frame 1 as another frame"), err::toString);
+        }
+
+        @Test
         void usageErrorsBeforeAnyTask(@TempDir Path dir) {
             Path scene = SCENES.resolve("nested-glass.raj");
             ByteArrayOutputStream err = new ByteArrayOutputStream();
@@ -267,6 +287,22 @@ class RealEngineTest {
                     Files.readAllBytes(out));
             assertEquals(1, counts.failed.get(), "attempt 0 of task 4 failed, and was retried");
             assertEquals(List.of(), leftovers(dir));
+        }
+
+        @Test
+        void framesTimesTilesMakeTheFramesOfOneMachine(@TempDir Path dir) throws Exception {
+            Path scene = SCENES.resolve("turn.raj");
+            ByteArrayOutputStream err = new ByteArrayOutputStream();
+            assertEquals(0, run(jsc, err, scene.toString(), "-r", "48x36", "-a", "1", "-d", "4", "--frames", "9..12",
+                    "--tiles", "2", "-o", dir.resolve("frame-%04d.png").toString()), err::toString);
+            RenderOptions o = RenderOptions.builder().size(48, 36).depth(4).build();
+            for (int f = 9; f <= 12; f++) {
+                assertArrayEquals(oneMachineFrame(scene, o, f),
+                        Files.readAllBytes(dir.resolve(String.format("frame-%04d.png", f))), "frame " + f);
+            }
+            try (var files = Files.list(dir)) {
+                assertEquals(4, files.count(), "four frames and nothing else");
+            }
         }
     }
 
