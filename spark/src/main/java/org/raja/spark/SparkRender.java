@@ -402,13 +402,14 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
      * Checksum side files ({@code .crc}) of the local file system are not written.
      *
      * @param bytes the content
-     * @param out the target
+     * @param target the target
      * @param hadoop the configuration
      * @throws UncheckedIOException {@code cannot write OUT: REASON}, leaving no temporary file
      */
-    public static void writeAtomically(byte[] bytes, Path out, Configuration hadoop) {
-        Path tmp = new Path(out.getParent(), "." + out.getName() + ".raja-" + UUID.randomUUID() + ".tmp");
-        try (FileSystem fs = FileSystem.newInstance(out.toUri(), hadoop)) {
+    public static void writeAtomically(byte[] bytes, Path target, Configuration hadoop) {
+        try (FileSystem fs = FileSystem.newInstance(target.toUri(), hadoop)) {
+            Path out = fs.makeQualified(target); // a relative name has a parent once qualified
+            Path tmp = new Path(out.getParent(), "." + out.getName() + ".raja-" + UUID.randomUUID() + ".tmp");
             fs.setWriteChecksum(false);
             try {
                 try (FSDataOutputStream s = fs.create(tmp, false)) {
@@ -432,7 +433,7 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
                 throw e;
             }
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot write " + out + ": " + e.getMessage(), e);
+            throw new UncheckedIOException("cannot write " + target + ": " + e.getMessage(), e);
         }
     }
 
