@@ -71,7 +71,7 @@ class ReadmeExampleTest {
                 new Sphere(new Point3D(0, 0, 1), 1), new PlainTexture(redGlass)), new IsotropicVolume(1.5));
         Scene scene = Scene.builder()
                 .world(World.builder()
-                        .solid(new Aggregate(List.of(floor, ball), DirectedGraph.empty()))
+                        .solid(Aggregate.builder().solid(floor).solid(ball).build())
                         .light(new PointLightSource(new Point3D(-5, 5, 8), RGB.WHITE))
                         .backgroundLight(new RGB(0.2, 0.3, 0.5))
                         .ambiantLight(RGB.grey(0.1))

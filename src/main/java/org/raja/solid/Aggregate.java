@@ -132,6 +132,80 @@ public final class Aggregate implements Solid {
         this(solids, priorities, null);
     }
 
+    /**
+     * A builder of aggregates, for Java: members added in order and priorities given as pairs
+     * of them, typed as {@code Solid} so that members of any kind mix without a type witness.
+     * <pre>{@code
+     * Aggregate glassOfWater = Aggregate.builder().solid(glass).solid(water)
+     *         .priority(water, glass)   // water >> glass where they overlap
+     *         .build();
+     * }</pre>
+     *
+     * @return an empty builder
+     */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** Builds an {@link Aggregate}: its members, in order, and its priorities. */
+    public static final class Builder {
+        private final List<Solid> solids = new java.util.ArrayList<>();
+        private final DirectedGraph.Builder<Solid> priorities = DirectedGraph.builder();
+        private String label;
+
+        private Builder() {
+        }
+
+        /**
+         * @param solid the next member
+         * @return this builder
+         */
+        public Builder solid(Solid solid) {
+            solids.add(solid);
+            return this;
+        }
+
+        /**
+         * @param members the next members, in order
+         * @return this builder
+         */
+        public Builder solids(List<? extends Solid> members) {
+            solids.addAll(members);
+            return this;
+        }
+
+        /**
+         * The priority {@code major >> minor}: where the two members overlap, the points are
+         * {@code major}'s (the file format's {@code [ major >> minor ]}).
+         *
+         * @param major the member with priority
+         * @param minor the other
+         * @return this builder
+         */
+        public Builder priority(Solid major, Solid minor) {
+            priorities.addEdge(major, minor);
+            return this;
+        }
+
+        /**
+         * @param name the label a message names the aggregate by, or null
+         * @return this builder
+         */
+        public Builder label(String name) {
+            this.label = name;
+            return this;
+        }
+
+        /**
+         * @return the aggregate
+         * @throws IllegalArgumentException as the constructor does: a member twice, a
+         *     priority naming a solid that is not a member, a graph too deep
+         */
+        public Aggregate build() {
+            return new Aggregate(solids, priorities.build(), label);
+        }
+    }
+
     /** @return the members, in order */
     public List<Solid> getSolids() {
         return List.of(solids);

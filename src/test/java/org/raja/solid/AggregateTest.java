@@ -566,4 +566,23 @@ class AggregateTest {
         }
         assertTrue(defined > 500 && unknown > 50, defined + " defined, " + unknown + " unknown");
     }
+
+    @Test
+    void theBuilderMixesMemberKindsWithoutATypeWitness() {
+        BasicSolid big = ball(new Point3D(0, 0, 0), 1, 1.5, "big");
+        BasicSolid small = ball(new Point3D(0.5, 0, 0), 0.3, 1.33, "small");
+        Aggregate inner = Aggregate.builder().solid(small).build();
+        Aggregate a = Aggregate.builder().solid(big).solid(inner).priority(inner, big).label("glass").build();
+        assertEquals(List.of(big, inner), a.getSolids());
+        assertTrue(a.getPriorities().hasEdge(inner, big));
+        assertEquals("glass", a.getLabel());
+        assertEquals(1.33, a.refractiveIndex(new Point3D(0.5, 0, 0)), "the inner aggregate has priority");
+        assertEquals(1.5, a.refractiveIndex(new Point3D(-0.5, 0, 0)));
+        // a graph of BasicSolids, no witness: the constructor takes DirectedGraph<? extends Solid>
+        DirectedGraph<BasicSolid> g = DirectedGraph.<BasicSolid>builder().addEdge(small, big).build();
+        assertTrue(new Aggregate(List.of(big, small), g).getPriorities().hasEdge(small, big));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                () -> Aggregate.builder().solid(big).priority(small, big).build());
+        assertTrue(e.getMessage().contains("small"), e::getMessage);
+    }
 }
