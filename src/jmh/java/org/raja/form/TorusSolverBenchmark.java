@@ -15,7 +15,6 @@ import org.raja.golden.ImageMetrics;
 import org.raja.io.ObjectType;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
-import org.raja.io.TorusSolverOverride;
 import org.raja.math.QuarticSolver;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
@@ -159,14 +158,13 @@ public final class TorusSolverBenchmark {
         int h = args.length > 1 ? Integer.parseInt(args[1]) : 300;
         int runs = args.length > 2 ? Integer.parseInt(args[2]) : 5;
         Path file = Path.of("scenes", "torus.raj");
-        SceneReader reader = SceneReader.standard();
         Renderer renderer = new Renderer(RenderOptions.builder().size(w, h).build());
         QuarticSolver[] solvers = QuarticSolver.values();
         Scene[] scenes = new Scene[solvers.length];
         BufferedImage[] images = new BufferedImage[solvers.length];
         List<List<Double>> times = new ArrayList<>();
         for (int i = 0; i < solvers.length; i++) {
-            scenes[i] = TorusSolverOverride.read(reader, file, solvers[i]);
+            scenes[i] = new SceneReader(SceneRegistry.standard().withTorusSolver(solvers[i])).read(file);
             times.add(new ArrayList<>());
             for (int k = 0; k < 2; k++) {
                 images[i] = renderer.render(scenes[i]); // warm-up

@@ -8,7 +8,6 @@ import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
-import org.raja.io.TorusSolverOverride;
 import org.raja.math.QuarticSolver;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.RenderListener;
@@ -317,12 +316,14 @@ final class RenderCommand implements Callable<Integer> {
         long t0 = System.nanoTime();
         long setup = Main.sinceRunMillis();
         RenderStatistics renderStats = new RenderStatistics();
-        Scene s = readScene();
+        // one read of the scene's bytes: parsed, bound and, for a tile, digested as they are read
+        java.security.MessageDigest digest = tile != null || region != null ? TileFingerprint.newDigest() : null;
+        Scene s = readScene(digest);
         long t1 = System.nanoTime();
         renderStats.setParseNanos(t1 - t0);
         checkExactCost(s, options);
         java.util.Map<String, String> text = tile != null || region != null
-                ? TileFingerprint.of(scene, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
+                ? TileFingerprint.of(digest, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
         // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (OutputFile)
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
@@ -398,20 +399,25 @@ final class RenderCommand implements Callable<Integer> {
         }
     }
 
-    private Scene readScene() {
-        SceneReader reader = new SceneReader(SceneRegistry.withInstalledExtensions(RenderCommand.class.getClassLoader()));
+    /** Reads the scene once; {@code digest}, when given, sees its bytes as they are read. */
+    private Scene readScene(java.security.MessageDigest digest) {
+        SceneRegistry registry = SceneRegistry.withInstalledExtensions(RenderCommand.class.getClassLoader());
         if (solver != null) {
-            QuarticSolver s;
             try {
-                s = QuarticSolver.ofId(solver);
+                registry = registry.withTorusSolver(QuarticSolver.ofId(solver));
             } catch (IllegalArgumentException e) {
                 throw new UsageException("invalid value for --solver: expected fast or robust, found '" + solver + "'");
             }
-            return scene != null ? TorusSolverOverride.read(reader, scene, s)
-                    : TorusSolverOverride.read(reader, defaultSceneText(), DEFAULT_SCENE, s);
         }
-        // one streaming pass: parsing and binding are not apart, and neither holds the text or a tree
-        return scene != null ? reader.read(scene) : reader.read(defaultSceneText(), DEFAULT_SCENE);
+        SceneReader reader = new SceneReader(registry);
+        if (scene != null) {
+            return reader.read(scene, Scene.class, digest);
+        }
+        String text = defaultSceneText();
+        if (digest != null) {
+            digest.update(text.getBytes(StandardCharsets.UTF_8));
+        }
+        return reader.read(text, DEFAULT_SCENE);
     }
 
     static String defaultSceneText() {

@@ -81,6 +81,17 @@ public final class ObjectType<T> {
         return writer != null;
     }
 
+    /** This type, its reader given the object through {@code wrap}: a registry's override. */
+    ObjectType<T> withReaderOf(java.util.function.UnaryOperator<ObjectReader> wrap) {
+        Builder<T> b = new Builder<>(name, javaClass);
+        b.fields = fields;
+        b.positional = positional;
+        b.writer = writer;
+        Function<ObjectReader, ? extends T> inner = reader;
+        b.reader = r -> inner.apply(wrap.apply(r));
+        return new ObjectType<>(b);
+    }
+
     T read(ObjectReader r) {
         return reader.apply(r);
     }

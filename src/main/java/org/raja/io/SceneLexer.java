@@ -1,17 +1,30 @@
 package org.raja.io;
 
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.nio.ByteBuffer;
+import java.nio.CharBuffer;
+import java.nio.charset.CharsetDecoder;
+import java.nio.charset.CoderResult;
+import java.nio.charset.CodingErrorAction;
+import java.nio.charset.StandardCharsets;
+import java.security.MessageDigest;
+import java.util.Arrays;
+
 /**
- * Splits a scene text into tokens, lazily, with one token of lookahead.
+ * The one lexer of the notation: reads bytes (a stream or an array) in a window and gives one
+ * token of lookahead. ASCII is the fast path; any other byte is checked as UTF-8, which only a
+ * comment may hold. Blanks, {@code \r\n}, comments and a leading byte order mark are skipped.
  *
- * <p>Whitespace is space, tab, form feed and line breaks ({@code \n}, {@code \r\n}, lone
- * {@code \r}); {@code //} starts a comment running to the end of the line; a byte order mark at
- * the very start is skipped. Any other character that starts no token is an error naming it.
+ * <p>A {@link MessageDigest}, when given, sees every byte read from the stream, as it is read:
+ * {@link #drain()} reads the rest, so that it digests the whole input, read once.
  */
 final class SceneLexer {
 
     /** Token kinds. */
     enum Kind {
-        /** A class or field name: letter or {@code _}, then letters, digits, {@code _} and {@code .}. */
+        /** A class or field name. */
         NAME,
         /** A number. */
         NUMBER,
@@ -41,457 +54,578 @@ final class SceneLexer {
         EQUALS,
         /** {@code >>}. */
         ARROW,
-        /** The end of the text. */
+        /** The end of the input. */
         EOF
     }
 
-    /**
-     * A token.
-     *
-     * @param kind     its kind
-     * @param text     its source text ({@code ""} for the end of file)
-     * @param position where it starts
-     * @param value    the value of a NUMBER token (NaN for other kinds)
-     */
-    record Token(Kind kind, String text, Position position, double value) {
+    /** The bytes read at a time; the window grows only for a token longer than it. */
+    static final int WINDOW = 1 << 16;
 
-        /**
-         * A token other than a number.
-         *
-         * @param kind     its kind
-         * @param text     its source text
-         * @param position where it starts
-         */
-        Token(Kind kind, String text, Position position) {
-            this(kind, text, position, Double.NaN);
-        }
-
-        /** Describes the token for "found ..." in messages. */
-        String describe() {
-            return kind == Kind.EOF ? "end of file" : Syntax.quote(text);
-        }
-
-        /** The label of a LABEL token, without its '@'. */
-        String label() {
-            return text.substring(1);
-        }
-    }
-
-    /** Characters kept in memory when reading from a stream; the buffer grows only for longer tokens. */
-    static final int BUFFER = 1 << 16;
+    private static final double[] POWERS_OF_TEN = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+        1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
     private final String file;
     private final int maxNameLength;
-    /** The source when streaming, or null when the whole text is in {@link #buf}. */
-    private final Decoder source;
-    /** The characters from {@link #offset} (and the token being read) on; indices are relative to it. */
-    private char[] buf;
-    /** The end of the characters held in {@link #buf}. */
+    private final InputStream in;
+    private final MessageDigest digest;
+    /** Input from a Java string: lone surrogates arrive encoded as three bytes, and are characters. */
+    private final boolean fromText;
+    private byte[] buf;
+    private int pos;
     private int limit;
-    private int offset;
+    private boolean eof;
+    /** The absolute offset of {@code buf[0]}. */
+    private long base;
     private int line = 1;
-    private int column = 1;
-    private Token peeked;
+    /** The absolute offset where the current line starts. */
+    private long lineStart;
+    /** Bytes on the current line beyond its UTF-16 characters (multi-byte characters in a comment). */
+    private long extraBytes;
+
+    /** The peeked token, or null. */
+    private Kind kind;
+    private int tokenLine;
+    private int tokenColumn;
+    private int tokenLength;
+    private String tokenText;
+    private double tokenValue;
+
+    /** Recent names by hash of their bytes: a file names few classes and fields, many times. */
+    private final String[] names = new String[512];
 
     /**
-     * Creates a lexer of a text held in memory.
+     * @param in the bytes (not closed here)
+     * @param file the file name for positions
+     * @param maxNameLength the longest name, label or number accepted
+     * @param digest sees every byte read, or null
+     */
+    SceneLexer(InputStream in, String file, int maxNameLength, MessageDigest digest) {
+        this(in, new byte[WINDOW], 0, false, file, maxNameLength, digest);
+    }
+
+    /**
+     * A lexer of a text held in memory.
      *
-     * @param text          the text
-     * @param file          the file name for positions
+     * @param text the text
+     * @param file the file name for positions
      * @param maxNameLength the longest name, label or number accepted
      */
     SceneLexer(String text, String file, int maxNameLength) {
+        this(null, encode(text), -1, true, file, maxNameLength, null);
+    }
+
+    private SceneLexer(InputStream in, byte[] bytes, int held, boolean fromText, String file, int maxNameLength,
+            MessageDigest digest) {
+        this.in = in;
         this.file = file;
         this.maxNameLength = maxNameLength;
-        this.source = null;
-        this.buf = text.toCharArray();
-        this.limit = buf.length;
-        if (limit > 0 && buf[0] == '\uFEFF') {
-            offset = 1;
+        this.digest = digest;
+        this.fromText = fromText;
+        this.buf = bytes;
+        this.limit = held < 0 ? bytes.length : held;
+        this.eof = in == null;
+        if (has(2) && (buf[0] & 0xff) == 0xEF && (buf[1] & 0xff) == 0xBB && (buf[2] & 0xff) == 0xBF) {
+            pos = 3;
+            lineStart = 3;
         }
     }
 
-    /**
-     * Creates a lexer of a stream of UTF-8 bytes, holding only a window of the text in memory.
-     * An invalid byte sequence is reported where the lexer reaches it, at the line and column just
-     * after the last valid character.
-     *
-     * @param in            the bytes (not closed by the lexer)
-     * @param file          the file name for positions
-     * @param maxNameLength the longest name, label or number accepted
-     */
-    SceneLexer(java.io.InputStream in, String file, int maxNameLength) {
-        this.file = file;
-        this.maxNameLength = maxNameLength;
-        this.source = new Decoder(in, file);
-        this.buf = new char[BUFFER];
-        if (has(0) && buf[0] == '\uFEFF') {
-            offset = 1;
+    /** UTF-8, a lone surrogate as the three bytes of its code unit (read back by the lexer). */
+    private static byte[] encode(String text) {
+        int n = text.length();
+        boolean ascii = true;
+        for (int i = 0; i < n && ascii; i++) {
+            ascii = text.charAt(i) < 0x80;
         }
-    }
-
-    /** Returns the next token without consuming it. */
-    Token peek() {
-        if (peeked == null) {
-            peeked = lex();
+        if (ascii) {
+            return text.getBytes(StandardCharsets.ISO_8859_1);
         }
-        return peeked;
+        java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream(n + 16);
+        for (int i = 0; i < n; i++) {
+            char c = text.charAt(i);
+            int cp = c;
+            if (Character.isHighSurrogate(c) && i + 1 < n && Character.isLowSurrogate(text.charAt(i + 1))) {
+                cp = Character.toCodePoint(c, text.charAt(++i));
+            }
+            if (cp < 0x80) {
+                out.write(cp);
+            } else if (cp < 0x800) {
+                out.write(0xC0 | cp >> 6);
+                out.write(0x80 | cp & 0x3F);
+            } else if (cp < 0x10000) {
+                out.write(0xE0 | cp >> 12);
+                out.write(0x80 | cp >> 6 & 0x3F);
+                out.write(0x80 | cp & 0x3F);
+            } else {
+                out.write(0xF0 | cp >> 18);
+                out.write(0x80 | cp >> 12 & 0x3F);
+                out.write(0x80 | cp >> 6 & 0x3F);
+                out.write(0x80 | cp & 0x3F);
+            }
+        }
+        return out.toByteArray();
     }
 
-    /** Returns and consumes the next token. */
-    Token next() {
-        Token t = peek();
-        peeked = null;
-        return t;
+    /** @return the file name of positions */
+    String file() {
+        return file;
     }
 
-    /**
-     * Replaces a peeked {@code ]]} by its first {@code ]}, so that the second one is read again
-     * (closing nested lists as in {@code [ [ @a ]]}).
-     */
+    // ---------------------------------------------------------------- the token
+
+    /** Returns the kind of the next token, reading it if needed, without consuming it. */
+    Kind peek() {
+        if (kind == null) {
+            lex();
+        }
+        return kind;
+    }
+
+    /** Consumes the peeked token. */
+    void next() {
+        peek();
+        pos += tokenLength;
+        kind = null;
+    }
+
+    /** @return the line of the peeked token */
+    int line() {
+        peek();
+        return tokenLine;
+    }
+
+    /** @return the column of the peeked token */
+    int column() {
+        peek();
+        return tokenColumn;
+    }
+
+    /** @return where the peeked token starts */
+    Position position() {
+        peek();
+        return new Position(file, tokenLine, tokenColumn);
+    }
+
+    /** @return the text of the peeked token ({@code ""} at the end of the input) */
+    String text() {
+        peek();
+        if (tokenText == null) {
+            tokenText = new String(buf, pos, tokenLength, StandardCharsets.ISO_8859_1);
+        }
+        return tokenText;
+    }
+
+    /** @return the length of the peeked token's text */
+    int length() {
+        peek();
+        return tokenLength;
+    }
+
+    /** Copies the peeked token's text (its bytes, ASCII) to {@code to} from {@code at}. */
+    void copyText(byte[] to, int at) {
+        System.arraycopy(buf, pos, to, at, tokenLength);
+    }
+
+    /** @return the label of a peeked LABEL, without {@code @} */
+    String label() {
+        return text().substring(1);
+    }
+
+    /** @return the value of a peeked NUMBER */
+    double value() {
+        peek();
+        return tokenValue;
+    }
+
+    /** Describes the peeked token for "found ..." in messages. */
+    String describe() {
+        peek();
+        return kind == Kind.EOF ? "end of file" : Syntax.quote(text());
+    }
+
+    /** Makes a peeked {@code ]]} its first {@code ]}, so that the second is read again ({@code [ [ @a ]]}). */
     void splitDoubleBracket() {
-        Token t = peek();
-        if (t.kind() != Kind.RBRACKET2) {
+        if (peek() != Kind.RBRACKET2) {
             throw new IllegalStateException("not at ']]'");
         }
-        Position p = t.position();
-        peeked = new Token(Kind.RBRACKET, "]", p);
-        offset = offset - 1;
-        line = p.line();
-        column = p.column() + 1;
+        kind = Kind.RBRACKET;
+        tokenLength = 1;
+        tokenText = "]";
     }
 
-    private SceneException error(int line, int column, String detail) {
-        return new SceneException(file, line, column, detail);
-    }
-
-    /** Whether there is a character at index {@code i} of the buffer, reading more if needed. */
-    private boolean has(int i) {
-        return i < limit || fill(i);
-    }
-
-    /**
-     * Reads more characters until index {@code i} is held, first dropping those before
-     * {@link #offset} (so indices from {@code offset} on keep their distance to it). The caller's
-     * own indices must be {@code offset + k}, recomputed after the call.
-     */
-    private boolean fill(int i) {
-        if (source == null) {
-            return false;
+    /** Reads the rest of the input, for the digest only; returns how many bytes it held. */
+    long drain() {
+        long n = limit - pos;
+        pos = limit;
+        kind = null;
+        while (!eof) {
+            pos = 0;
+            limit = 0;
+            base = 0;
+            n += readMore();
         }
-        int k = i - offset;
-        while (k >= limit - offset) {
-            if (offset > 0) {
-                System.arraycopy(buf, offset, buf, 0, limit - offset);
-                limit -= offset;
-                offset = 0;
-            }
-            if (limit == buf.length) {
-                buf = java.util.Arrays.copyOf(buf, buf.length * 2);
-            }
-            int n;
-            try {
-                n = source.read(buf, limit, buf.length - limit);
-            } catch (Decoder.Malformed e) {
-                // The lexer reads ahead only within a line: the bad bytes follow the last
-                // character held, on the current line.
-                throw error(line, column + (limit - offset), "invalid UTF-8 byte sequence " + e.getMessage());
-            }
-            if (n < 0) {
+        return n;
+    }
+
+    // ---------------------------------------------------------------- bytes
+
+    private SceneException error(int atLine, int atColumn, String detail) {
+        return new SceneException(file, atLine, atColumn, detail);
+    }
+
+    /** The column of {@code pos}, from 1. */
+    private int columnHere() {
+        return (int) (base + pos - lineStart - extraBytes) + 1;
+    }
+
+    /** Whether the byte at {@code pos + k} is held, reading more if needed (which may move the window). */
+    private boolean has(int k) {
+        return pos + k < limit || fill(k);
+    }
+
+    private boolean fill(int k) {
+        while (pos + k >= limit) {
+            if (eof) {
                 return false;
             }
-            limit += n;
-        }
-        if (Math.max(line, column) > Integer.MAX_VALUE - buf.length) {
-            // Lines and columns are ints, and the characters held are not counted yet: past this
-            // point a position could overflow, so the file is too large to report errors in.
-            throw error(line, column, "file too large: its lines or columns pass " + (Integer.MAX_VALUE - buf.length)
-                    + ", beyond which no position can be given");
+            if (pos > 0) {
+                System.arraycopy(buf, pos, buf, 0, limit - pos);
+                limit -= pos;
+                base += pos;
+                pos = 0;
+            }
+            if (limit == buf.length) {
+                buf = Arrays.copyOf(buf, buf.length * 2);
+            }
+            readMore();
+            long column = base + pos - lineStart - extraBytes + 1;
+            if (Math.max(line, column) > Integer.MAX_VALUE - buf.length) {
+                // Positions are ints: past this point one could overflow, so no error could be placed.
+                throw error(line, (int) column, "file too large: its lines or columns pass "
+                        + (Integer.MAX_VALUE - buf.length) + ", beyond which no position can be given");
+            }
         }
         return true;
     }
 
+    /** Reads once into the window after {@code limit}; returns the count read (0 at the end). */
+    private int readMore() {
+        int n;
+        try {
+            n = in.read(buf, limit, buf.length - limit);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        if (n < 0) {
+            eof = true;
+            return 0;
+        }
+        if (digest != null) {
+            digest.update(buf, limit, n);
+        }
+        limit += n;
+        return n;
+    }
+
+    private void newLine() {
+        line++;
+        lineStart = base + pos;
+        extraBytes = 0;
+    }
+
     private void skipBlanks() {
-        while (has(offset)) {
-            char c = buf[offset];
+        while (true) {
+            byte[] b = buf;
+            int p = pos;
+            int end = limit;
+            while (p < end && b[p] == ' ') {
+                p++;
+            }
+            pos = p;
+            if (p < end && b[p] > ' ' && b[p] != '/') {
+                return;
+            }
+            if (!has(0)) {
+                return;
+            }
+            int c = buf[pos];
             if (c == ' ' || c == '\t' || c == '\f') {
-                offset++;
-                column++;
+                pos++;
             } else if (c == '\n') {
-                offset++;
-                line++;
-                column = 1;
+                pos++;
+                newLine();
             } else if (c == '\r') {
-                offset++;
-                line++;
-                column = 1;
-                if (has(offset) && buf[offset] == '\n') {
-                    offset++;
+                pos++;
+                if (has(0) && buf[pos] == '\n') {
+                    pos++;
                 }
-            } else if (c == '/' && has(offset + 1) && buf[offset + 1] == '/') {
-                offset += 2;
-                column += 2;
-                while (has(offset) && buf[offset] != '\n' && buf[offset] != '\r') {
-                    offset++;
-                    column++;
-                }
+                newLine();
+            } else if (c == '/' && has(1) && buf[pos + 1] == '/') {
+                pos += 2;
+                comment();
             } else {
                 return;
             }
         }
     }
 
-    private Token lex() {
+    /** Skips a comment's text to the end of its line, checking its UTF-8. */
+    private void comment() {
+        while (has(0)) {
+            int c = buf[pos];
+            if (c == '\n' || c == '\r') {
+                return;
+            }
+            if (c >= 0) {
+                pos++;
+            } else {
+                int cp = codePoint();
+                int length = sequenceLength(cp);
+                extraBytes += length - Character.charCount(cp);
+                pos += length;
+            }
+        }
+    }
+
+    // ---------------------------------------------------------------- UTF-8
+
+    /** The code point of the multi-byte sequence at {@code pos}; an invalid one is an error here. */
+    private int codePoint() {
+        has(3);
+        int b0 = buf[pos] & 0xff;
+        int n = Math.min(4, limit - pos);
+        int cp = -1;
+        if (b0 >= 0xC2 && b0 <= 0xDF && n >= 2 && cont(1)) {
+            cp = (b0 & 0x1F) << 6 | buf[pos + 1] & 0x3F;
+        } else if (b0 >= 0xE0 && b0 <= 0xEF && n >= 3 && cont(1) && cont(2)) {
+            int b1 = buf[pos + 1] & 0xff;
+            boolean ok = b0 == 0xE0 ? b1 >= 0xA0 : b0 != 0xED || b1 <= 0x9F || fromText;
+            if (ok) {
+                cp = (b0 & 0x0F) << 12 | (b1 & 0x3F) << 6 | buf[pos + 2] & 0x3F;
+            }
+        } else if (b0 >= 0xF0 && b0 <= 0xF4 && n >= 4 && cont(1) && cont(2) && cont(3)) {
+            int b1 = buf[pos + 1] & 0xff;
+            boolean ok = b0 == 0xF0 ? b1 >= 0x90 : b0 != 0xF4 || b1 <= 0x8F;
+            if (ok) {
+                cp = (b0 & 0x07) << 18 | (b1 & 0x3F) << 12 | (buf[pos + 2] & 0x3F) << 6 | buf[pos + 3] & 0x3F;
+            }
+        }
+        if (cp < 0) {
+            throw error(line, columnHere(), "invalid UTF-8 byte sequence " + malformed(n));
+        }
+        return cp;
+    }
+
+    private boolean cont(int k) {
+        return (buf[pos + k] & 0xC0) == 0x80;
+    }
+
+    private static int sequenceLength(int cp) {
+        return cp < 0x800 ? 2 : cp < 0x10000 ? 3 : 4;
+    }
+
+    /** The bytes of the invalid sequence at {@code pos}, as the JDK's decoder delimits them. */
+    private String malformed(int n) {
+        CharsetDecoder d = StandardCharsets.UTF_8.newDecoder().onMalformedInput(CodingErrorAction.REPORT)
+                .onUnmappableCharacter(CodingErrorAction.REPORT);
+        ByteBuffer bytes = ByteBuffer.wrap(buf, pos, n);
+        CoderResult r = d.decode(bytes, CharBuffer.allocate(8), eof && pos + n >= limit);
+        int length = r.isError() ? r.length() : n;
+        StringBuilder hex = new StringBuilder();
+        for (int i = 0; i < length && i < n; i++) {
+            hex.append(i == 0 ? "" : " ").append(String.format("0x%02X", buf[pos + i] & 0xff));
+        }
+        return hex.toString();
+    }
+
+    /** Describes the character at {@code pos + k} as {@link Syntax#describeChar} does. */
+    private String describeChar(int k) {
+        if (!has(k)) {
+            return "end of file";
+        }
+        int c = buf[pos + k];
+        if (c >= 0) {
+            return Syntax.describeChar(String.valueOf((char) c), 0);
+        }
+        int saved = pos;
+        pos += k;
+        try {
+            int cp = codePoint();
+            return Syntax.describeChar(new String(Character.toChars(cp)), 0);
+        } finally {
+            pos = saved;
+        }
+    }
+
+    // ---------------------------------------------------------------- tokens
+
+    private void lex() {
         skipBlanks();
-        Position start = new Position(file, line, column);
-        if (!has(offset)) {
-            return new Token(Kind.EOF, "", start);
+        tokenLine = line;
+        tokenColumn = columnHere();
+        tokenText = null;
+        tokenValue = Double.NaN;
+        if (!has(0)) {
+            token(Kind.EOF, 0, "");
+            return;
         }
-        char c = buf[offset];
-        char d = has(offset + 1) ? buf[offset + 1] : '\0';
+        int c = buf[pos];
         switch (c) {
-            case '{':
-                return simple(Kind.LBRACE, "{", start);
-            case '}':
-                return simple(Kind.RBRACE, "}", start);
-            case '(':
-                return simple(Kind.LPAREN, "(", start);
-            case ')':
-                return simple(Kind.RPAREN, ")", start);
-            case ',':
-                return simple(Kind.COMMA, ",", start);
-            case ';':
-                return simple(Kind.SEMICOLON, ";", start);
-            case '=':
-                return simple(Kind.EQUALS, "=", start);
-            case '[':
-                return d == '[' ? simple(Kind.LBRACKET2, "[[", start) : simple(Kind.LBRACKET, "[", start);
-            case ']':
-                return d == ']' ? simple(Kind.RBRACKET2, "]]", start) : simple(Kind.RBRACKET, "]", start);
-            case '>':
-                if (d == '>') {
-                    return simple(Kind.ARROW, ">>", start);
-                }
-                throw error(line, column, "unexpected character '>' (expected '>>')");
-            case '@':
-                return label(start);
-            default:
-                break;
-        }
-        if (Syntax.isNameStart(c)) {
-            int k = 1;
-            while (has(offset + k) && Syntax.isWordChar(buf[offset + k])) {
-                k++;
-                if (k > maxNameLength) {
-                    throw error(line, column, "name too long (more than " + maxNameLength + " characters)");
+            case '{' -> token(Kind.LBRACE, 1, "{");
+            case '}' -> token(Kind.RBRACE, 1, "}");
+            case '(' -> token(Kind.LPAREN, 1, "(");
+            case ')' -> token(Kind.RPAREN, 1, ")");
+            case ',' -> token(Kind.COMMA, 1, ",");
+            case ';' -> token(Kind.SEMICOLON, 1, ";");
+            case '=' -> token(Kind.EQUALS, 1, "=");
+            case '[' -> {
+                if (has(1) && buf[pos + 1] == '[') {
+                    token(Kind.LBRACKET2, 2, "[[");
+                } else {
+                    token(Kind.LBRACKET, 1, "[");
                 }
             }
-            return word(Kind.NAME, name(k), start);
+            case ']' -> {
+                if (has(1) && buf[pos + 1] == ']') {
+                    token(Kind.RBRACKET2, 2, "]]");
+                } else {
+                    token(Kind.RBRACKET, 1, "]");
+                }
+            }
+            case '>' -> {
+                if (has(1) && buf[pos + 1] == '>') {
+                    token(Kind.ARROW, 2, ">>");
+                } else {
+                    throw error(tokenLine, tokenColumn, "unexpected character '>' (expected '>>')");
+                }
+            }
+            case '@' -> lexLabel();
+            default -> {
+                if (Syntax.isNameStart(c)) {
+                    int k = word(1, 0, "name too long");
+                    token(Kind.NAME, k, name(k));
+                } else if (Syntax.isDigit(c) || c == '-' || c == '.') {
+                    number();
+                } else {
+                    throw error(tokenLine, tokenColumn, "unexpected character " + describeChar(0));
+                }
+            }
         }
-        if (Syntax.isDigit(c) || c == '-' || c == '.') {
-            return number(start);
-        }
-        throw error(line, column, "unexpected character " + describeChar());
     }
 
-    /** Describes the character at {@link #offset} as {@link Syntax#describeChar} does. */
-    private String describeChar() {
-        has(offset + 1);
-        return Syntax.describeChar(java.nio.CharBuffer.wrap(buf, 0, limit), offset);
+    private void token(Kind k, int length, String text) {
+        kind = k;
+        tokenLength = length;
+        tokenText = text;
     }
 
-    /** Recent names by hash of their characters: a file names few classes and fields, many times. */
-    private final String[] names = new String[256];
+    /** {@code from} plus the count of word characters from {@code pos + from}; {@code prefix} of them not counted in the limit. */
+    private int word(int from, int prefix, String tooLong) {
+        int k = from;
+        while (true) {
+            int p = pos + k;
+            if (p >= limit && !has(k)) {
+                return k;
+            }
+            if (!Syntax.isWordChar(buf[pos + k])) {
+                return k;
+            }
+            k++;
+            if (k - prefix > maxNameLength) {
+                throw error(tokenLine, tokenColumn, tooLong + " (more than " + maxNameLength + " characters)");
+            }
+        }
+    }
 
-    /** The name of {@code length} characters at {@link #offset}, the same String for the same name. */
+    /** The name of {@code length} bytes at {@code pos}, the same String for the same bytes. */
     private String name(int length) {
         int h = 0;
         for (int i = 0; i < length; i++) {
-            h = 31 * h + buf[offset + i];
+            h = 31 * h + buf[pos + i];
         }
-        int slot = (h ^ (h >>> 8)) & (names.length - 1);
+        int slot = (h ^ (h >>> 9)) & (names.length - 1);
         String known = names[slot];
         if (known != null && known.length() == length) {
             int i = 0;
-            while (i < length && known.charAt(i) == buf[offset + i]) {
+            while (i < length && known.charAt(i) == buf[pos + i]) {
                 i++;
             }
             if (i == length) {
                 return known;
             }
         }
-        String s = new String(buf, offset, length);
+        String s = new String(buf, pos, length, StandardCharsets.ISO_8859_1);
         names[slot] = s;
         return s;
     }
 
-    private Token simple(Kind kind, String s, Position start) {
-        offset += s.length();
-        column += s.length();
-        return new Token(kind, s, start);
-    }
-
-    private Token word(Kind kind, String s, Position start) {
-        column += s.length();
-        offset += s.length();
-        return new Token(kind, s, start);
-    }
-
-    private Token label(Position start) {
-        int k = 1;
-        while (has(offset + k) && Syntax.isWordChar(buf[offset + k])) {
-            k++;
-            if (k - 1 > maxNameLength) {
-                throw error(line, column, "label too long (more than " + maxNameLength + " characters)");
-            }
-        }
+    private void lexLabel() {
+        int k = word(1, 1, "label too long");
         if (k == 1) {
-            int saved = offset;
-            offset += 1;
-            String found = describeChar();
-            offset = saved;
-            throw error(line, column, "expected a label after '@', found " + found);
+            throw error(tokenLine, tokenColumn, "expected a label after '@', found " + describeChar(1));
         }
-        return word(Kind.LABEL, new String(buf, offset, k), start);
+        token(Kind.LABEL, k, name(k));
     }
 
     /**
-     * Reads a number, taking in any letters, digits, dots and underscores glued to it (and a sign
-     * right after an exponent letter) so that {@code 1.2.3} or {@code 4abc} is one bad number.
+     * A number, taking in any word characters glued to it (and a sign after an exponent letter)
+     * so that {@code 1.2.3} or {@code 4abc} is one bad number. Decimals of at most 15 significant
+     * digits and 22 decimals are one correctly rounded division, the value of
+     * {@link Double#parseDouble}; other numbers go through {@link Syntax#parseNumber}.
      */
-    private Token number(Position start) {
+    private void number() {
         int k = 0;
-        if (buf[offset] == '-') {
+        boolean negative = buf[pos] == '-';
+        if (negative) {
             k++;
         }
-        while (has(offset + k)) {
-            char c = buf[offset + k];
-            boolean sign = (c == '+' || c == '-') && k > 0
-                    && (buf[offset + k - 1] == 'e' || buf[offset + k - 1] == 'E');
-            if (!Syntax.isWordChar(c) && !sign) {
+        long mantissa = 0;
+        int digits = 0;
+        int significant = 0;
+        int fraction = 0;
+        boolean dot = false;
+        boolean simple = true;
+        while (true) {
+            if (pos + k >= limit && !has(k)) {
+                break;
+            }
+            int c = buf[pos + k];
+            if (c >= '0' && c <= '9') {
+                mantissa = mantissa * 10 + (c - '0');
+                if (mantissa != 0) {
+                    significant++;
+                }
+                digits++;
+                if (dot) {
+                    fraction++;
+                }
+            } else if (c == '.' && !dot) {
+                dot = true;
+            } else if (Syntax.isWordChar(c) || (c == '+' || c == '-') && k > 0
+                    && (buf[pos + k - 1] == 'e' || buf[pos + k - 1] == 'E')) {
+                simple = false;
+            } else {
                 break;
             }
             k++;
             if (k > maxNameLength) {
-                throw error(line, column, "number too long (more than " + maxNameLength + " characters)");
+                throw error(tokenLine, tokenColumn, "number too long (more than " + maxNameLength + " characters)");
             }
         }
-        String s = new String(buf, offset, k);
-        double value = Syntax.parseNumber(s);
-        if (Double.isNaN(value)) {
-            throw error(line, column, "bad number " + Syntax.quote(s));
-        }
-        column += k;
-        offset += k;
-        return new Token(Kind.NUMBER, s, start, value);
-    }
-
-    /**
-     * Returns the position just after a text, counting lines and columns as the lexer does
-     * (line breaks {@code \n}, {@code \r\n} and {@code \r}; a leading byte order mark not counted).
-     */
-    static Position endOf(CharSequence text, String file) {
-        int line = 1;
-        int column = 1;
-        int n = text.length();
-        for (int i = n > 0 && text.charAt(0) == '\uFEFF' ? 1 : 0; i < n; i++) {
-            char c = text.charAt(i);
-            if (c == '\n') {
-                line++;
-                column = 1;
-            } else if (c == '\r') {
-                if (i + 1 < n && text.charAt(i + 1) == '\n') {
-                    i++;
-                }
-                line++;
-                column = 1;
-            } else {
-                column++;
+        double v;
+        if (simple && digits > 0 && significant <= 15 && fraction <= 22) {
+            v = mantissa / POWERS_OF_TEN[fraction];
+            v = negative ? -v : v;
+        } else {
+            String s = new String(buf, pos, k, StandardCharsets.ISO_8859_1);
+            v = Syntax.parseNumber(s);
+            if (Double.isNaN(v)) {
+                throw error(tokenLine, tokenColumn, "bad number " + Syntax.quote(s));
             }
+            tokenText = s;
         }
-        return new Position(file, line, column);
-    }
-
-    /** Strict UTF-8 decoding of a byte stream, in chunks. */
-    static final class Decoder {
-
-        /** An invalid byte sequence; the message gives its bytes in hex ({@code 0xC3 0x28}). */
-        static final class Malformed extends Exception {
-            private static final long serialVersionUID = 1L;
-
-            Malformed(String hex) {
-                super(hex, null, false, false);
-            }
-        }
-
-        private final java.io.InputStream in;
-        private final java.nio.charset.CharsetDecoder decoder = java.nio.charset.StandardCharsets.UTF_8.newDecoder()
-                .onMalformedInput(java.nio.charset.CodingErrorAction.REPORT)
-                .onUnmappableCharacter(java.nio.charset.CodingErrorAction.REPORT);
-        private final java.nio.ByteBuffer bytes = java.nio.ByteBuffer.allocate(BUFFER);
-        private boolean endOfInput;
-        private boolean flushed;
-        private String malformed;
-
-        Decoder(java.io.InputStream in, String file) {
-            this.in = in;
-            bytes.flip();
-        }
-
-        /**
-         * Decodes up to {@code length} characters into {@code out} from {@code from}.
-         *
-         * @return the count decoded (at least 1), or -1 at the end of the stream
-         * @throws Malformed at an invalid byte sequence, once every character before it is returned
-         */
-        int read(char[] out, int from, int length) throws Malformed {
-            if (malformed != null) {
-                throw new Malformed(malformed);
-            }
-            java.nio.CharBuffer chars = java.nio.CharBuffer.wrap(out, from, length);
-            while (chars.position() == from) {
-                if (flushed) {
-                    return -1;
-                }
-                java.nio.charset.CoderResult r = decoder.decode(bytes, chars, endOfInput);
-                if (r.isError()) {
-                    StringBuilder hex = new StringBuilder();
-                    for (int i = 0; i < r.length() && bytes.position() + i < bytes.limit(); i++) {
-                        hex.append(i == 0 ? "" : " ")
-                                .append(String.format("0x%02X", bytes.get(bytes.position() + i) & 0xff));
-                    }
-                    malformed = hex.toString();
-                    if (chars.position() == from) {
-                        throw new Malformed(malformed);
-                    }
-                    break;
-                }
-                if (r.isOverflow()) {
-                    break;
-                }
-                if (endOfInput) {
-                    r = decoder.flush(chars);
-                    if (r.isError()) {
-                        throw new Malformed("");
-                    }
-                    flushed = true;
-                    continue;
-                }
-                bytes.compact();
-                try {
-                    int n = in.read(bytes.array(), bytes.position(), bytes.remaining());
-                    if (n < 0) {
-                        endOfInput = true;
-                    } else {
-                        bytes.position(bytes.position() + n);
-                    }
-                } catch (java.io.IOException e) {
-                    throw new java.io.UncheckedIOException(e);
-                } finally {
-                    bytes.flip();
-                }
-            }
-            return chars.position() - from;
-        }
+        kind = Kind.NUMBER;
+        tokenLength = k;
+        tokenValue = v;
     }
 }

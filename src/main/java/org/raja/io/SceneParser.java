@@ -1,12 +1,6 @@
 package org.raja.io;
 
 import java.io.IOException;
-import java.nio.ByteBuffer;
-import java.nio.CharBuffer;
-import java.nio.charset.CharsetDecoder;
-import java.nio.charset.CoderResult;
-import java.nio.charset.CodingErrorAction;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.FileSystemException;
 import java.nio.file.Files;
@@ -15,13 +9,14 @@ import java.nio.file.Path;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.Objects;
 
 /**
- * Reads the Raja object notation into an untyped tree of {@link SceneNode}s with source positions.
+ * The one parser of the Raja object notation: reads the tokens of {@link SceneLexer} and sends
+ * each value, with its position, to a {@link ParserTarget}; its static methods read into an
+ * untyped tree of {@link SceneNode}s ({@link TreeBuilder}), and {@link SceneReader} binds with a
+ * {@link Binder}.
  *
  * <p>The parser knows nothing of the classes named in the file: {@code raja.shape.Sphere { radius
  * = 1 }} becomes an {@link ObjectNode} whatever {@code raja.shape.Sphere} is. See the {@linkplain
@@ -160,133 +155,67 @@ public final class SceneParser {
     }
 
     /** A container being read, for "unterminated ..." and "... opened at L:C" in messages. */
-    private record Open(String what, String className, Position at) {
+    private static final class Open {
+        final String what;
+        final String className;
+        final Position at;
+        /** Whether a list has asked for its first item. */
+        boolean started;
+
+        Open(String what, String className, Position at) {
+            this.what = what;
+            this.className = className;
+            this.at = at;
+        }
+
+        boolean isObject() {
+            return className != null;
+        }
+
         String describe() {
             return what + (className == null ? "" : " " + className) + " opened at " + at.lineColumn();
         }
     }
 
-    /**
-     * What a streaming reader does with each object as soon as it is complete: it may return a
-     * smaller node standing for the same value, which the tree then holds in its place.
-     */
-    interface Completion {
-        /**
-         * @param object an object just closed, its fields and numbers complete
-         * @return the node to keep in its place
-         */
-        ObjectNode completed(ObjectNode object);
-
-        /**
-         * Called when a field given twice drops its earlier value.
-         *
-         * @param dropped the value no longer in the tree
-         */
-        void dropped(SceneNode dropped);
-    }
-
-    /** An open object or list on the explicit parse stack. */
-    private abstract class Frame {
-        final Open open;
-
-        Frame(Open open) {
-            this.open = open;
-        }
-
-        abstract void accept(SceneNode value);
-
-        abstract SceneNode build();
-    }
-
-    private final class ObjectFrame extends Frame {
-        final String className;
-        final String label;
-        final Position position;
-        final Position labelPosition;
-        final Position bodyPosition;
-        final Map<String, Field> fields = new LinkedHashMap<>();
-        String pendingName;
-        Position pendingPosition;
-
-        ObjectFrame(String className, String label, Position position, Position labelPosition, Position bodyPosition) {
-            super(new Open("object", className, position));
-            this.className = className;
-            this.label = label;
-            this.position = position;
-            this.labelPosition = labelPosition;
-            this.bodyPosition = bodyPosition;
-        }
-
-        @Override
-        void accept(SceneNode value) {
-            Field before = fields.remove(pendingName);
-            if (before != null && completion != null) {
-                completion.dropped(before.value());
-            }
-            fields.put(pendingName, new Field(pendingName, pendingPosition, value));
-        }
-
-        @Override
-        SceneNode build() {
-            return complete(new ObjectNode(className, label, fields, List.of(), position, labelPosition, bodyPosition));
-        }
-    }
-
-    private final class ListFrame extends Frame {
-        final List<SceneNode> items = new ArrayList<>();
-        boolean started;
-
-        ListFrame(Position position) {
-            super(new Open("list", null, position));
-        }
-
-        @Override
-        void accept(SceneNode value) {
-            items.add(value);
-        }
-
-        @Override
-        SceneNode build() {
-            return new ListNode(items, open.at());
-        }
-    }
-
     private final SceneLexer lexer;
     private final Options options;
-    /** Told of each complete object, or null to build the whole tree. */
-    private final Completion completion;
-    private final Deque<Frame> stack = new ArrayDeque<>();
+    private final ParserTarget<?> target;
+    /** The open objects with fields and the open lists. */
+    private final Deque<Open> stack = new ArrayDeque<>();
     /** A container read without a frame (a positional body or a graph), or null. */
     private Open inline;
 
-    private SceneParser(String text, String file, Options options) {
-        this(new SceneLexer(text, file, options.maxNameLength()), options, null);
-    }
-
-    private SceneParser(SceneLexer lexer, Options options, Completion completion) {
+    private SceneParser(SceneLexer lexer, Options options, ParserTarget<?> target) {
         this.options = options;
         this.lexer = lexer;
-        this.completion = completion;
+        this.target = target;
     }
 
     /**
-     * Parses a stream of UTF-8 bytes, handing each object to {@code completion} as soon as its
-     * closing brace is read; the tree returned holds what {@code completion} returned in place of
-     * each object. The same errors as {@link #parse(String, String, Options)} are reported for the
-     * same text, except that an invalid byte sequence is reported only when the parser reaches it.
+     * Reads one top-level value, sending each part of it to {@code target} as it is read; the
+     * one parser of the notation, whoever the target is.
      *
-     * @param in         the bytes
-     * @param file       the file name for positions
-     * @param options    the options
-     * @param completion told of each object
-     * @return the top-level value
+     * @param <R> what the target makes
+     * @param lexer the tokens
+     * @param options the options
+     * @param target told of each value
+     * @return the target's result
      */
-    static SceneNode parse(java.io.InputStream in, String file, Options options, Completion completion) {
-        return new SceneParser(new SceneLexer(in, file, options.maxNameLength()), options, completion).run();
+    static <R> R run(SceneLexer lexer, Options options, ParserTarget<R> target) {
+        new SceneParser(lexer, options, target).run();
+        return target.result();
     }
 
-    private ObjectNode complete(ObjectNode object) {
-        return completion == null ? object : completion.completed(object);
+    /**
+     * Parses a stream of UTF-8 bytes into a tree, holding a window of it; for tests and tools.
+     *
+     * @param in the bytes
+     * @param file the file name for positions
+     * @param options the options
+     * @return the top-level value
+     */
+    static SceneNode parse(java.io.InputStream in, String file, Options options) {
+        return run(new SceneLexer(in, file, options.maxNameLength(), null), options, new TreeBuilder(file));
     }
 
     /**
@@ -315,7 +244,8 @@ public final class SceneParser {
     public static SceneNode parse(String text, String fileName, Options options) {
         Objects.requireNonNull(text, "text");
         Objects.requireNonNull(options, "options");
-        return new SceneParser(text, fileName == null ? DEFAULT_FILE_NAME : fileName, options).run();
+        String file = fileName == null ? DEFAULT_FILE_NAME : fileName;
+        return run(new SceneLexer(text, file, options.maxNameLength()), options, new TreeBuilder(file));
     }
 
     /**
@@ -335,7 +265,7 @@ public final class SceneParser {
     }
 
     /**
-     * Reads and parses a scene file in UTF-8; see {@link #parse(Path)}.
+     * Reads and parses a scene file in UTF-8, in one pass; see {@link #parse(Path)}.
      *
      * @param path    the file
      * @param options the options
@@ -346,19 +276,33 @@ public final class SceneParser {
     public static SceneNode parse(Path path, Options options) {
         Objects.requireNonNull(options, "options");
         String file = path.toString();
-        byte[] bytes;
         try {
-            if (Files.size(path) > MAX_TREE_FILE_BYTES) {
-                // No Java array holds it, whatever the heap: say so rather than run out of memory.
+            if (Files.isRegularFile(path) && Files.size(path) > MAX_TREE_FILE_BYTES) {
+                // A tree of it would not fit any heap: say so rather than run out of memory.
                 throw new SceneException(file, 0, 0, "cannot read file: too large to parse as a tree ("
                         + Files.size(path) + " bytes, more than " + MAX_TREE_FILE_BYTES
                         + "); SceneReader.read(Path) streams it");
             }
-            bytes = Files.readAllBytes(path);
         } catch (IOException e) {
             throw new SceneException(file, 0, 0, "cannot read file: " + reason(e), e);
         }
-        return parse(decode(bytes, file), file, options);
+        return read(path, in -> run(new SceneLexer(in, file, options.maxNameLength(), null), options,
+                new TreeBuilder(file)));
+    }
+
+    /**
+     * Opens a file once and reads it with {@code reading}; a failure to open or read it is
+     * {@code FILE: cannot read file: REASON}.
+     */
+    static <R> R read(Path path, java.util.function.Function<java.io.InputStream, R> reading) {
+        String file = path.toString();
+        try (java.io.InputStream in = Files.newInputStream(path)) {
+            return reading.apply(in);
+        } catch (IOException e) {
+            throw new SceneException(file, 0, 0, "cannot read file: " + reason(e), e);
+        } catch (java.io.UncheckedIOException e) {
+            throw new SceneException(file, 0, 0, "cannot read file: " + reason(e.getCause()), e.getCause());
+        }
     }
 
     private static String reason(IOException e) {
@@ -378,293 +322,279 @@ public final class SceneParser {
         return reason(e);
     }
 
-    /** Decodes strict UTF-8, reporting the first malformed sequence at its line and column. */
-    private static String decode(byte[] bytes, String file) {
-        CharsetDecoder decoder = StandardCharsets.UTF_8.newDecoder()
-                .onMalformedInput(CodingErrorAction.REPORT)
-                .onUnmappableCharacter(CodingErrorAction.REPORT);
-        ByteBuffer in = ByteBuffer.wrap(bytes);
-        CharBuffer out = CharBuffer.allocate(bytes.length + 1);
-        CoderResult result = decoder.decode(in, out, true);
-        if (!result.isError()) {
-            result = decoder.flush(out);
-        }
-        out.flip();
-        if (result.isError()) {
-            StringBuilder hex = new StringBuilder();
-            for (int i = 0; i < result.length() && in.position() + i < bytes.length; i++) {
-                hex.append(i == 0 ? "" : " ").append(String.format("0x%02X", bytes[in.position() + i] & 0xff));
-            }
-            Position p = SceneLexer.endOf(out, file);
-            throw new SceneException(p, "invalid UTF-8 byte sequence " + hex);
-        }
-        return out.toString();
-    }
-
     // ---------------------------------------------------------------- parsing
 
-    private SceneNode run() {
-        SceneNode value = startValue();
+    private void run() {
+        boolean complete = startValue();
         while (true) {
-            if (value != null) {
-                Frame top = stack.peek();
-                if (top == null) {
-                    break;
-                }
-                top.accept(value);
+            if (complete && stack.isEmpty()) {
+                break;
             }
-            Frame top = stack.peek();
-            boolean wantsValue = top instanceof ObjectFrame o ? continueObject(o) : continueList((ListFrame) top);
+            Open top = stack.peek();
+            boolean wantsValue = top.isObject() ? continueObject(top) : continueList(top);
             if (wantsValue) {
-                value = startValue();
+                complete = startValue();
             } else {
                 stack.pop();
-                value = top.build();
+                if (top.isObject()) {
+                    target.endObject();
+                } else {
+                    target.endList();
+                }
+                complete = true;
             }
         }
         if (options.strictTrailingText()) {
-            SceneLexer.Token t = lexer.peek();
-            if (t.kind() != SceneLexer.Kind.EOF) {
-                throw new SceneException(t.position(),
-                        "expected end of file after the top-level value, found " + t.describe());
+            if (lexer.peek() != SceneLexer.Kind.EOF) {
+                throw new SceneException(lexer.position(),
+                        "expected end of file after the top-level value, found " + lexer.describe());
             }
         }
-        return value;
     }
 
-    /** Reads a value; returns it, or null after pushing a frame for an object or list left open. */
-    private SceneNode startValue() {
-        SceneLexer.Token t = lexer.peek();
-        switch (t.kind()) {
+    /** Reads a value; returns whether it is complete (false when an object or list is left open). */
+    private boolean startValue() {
+        SceneLexer.Kind k = lexer.peek();
+        switch (k) {
             case NUMBER:
+                target.number(lexer.value(), lexer, lexer.line(), lexer.column());
                 lexer.next();
-                return number(t);
+                return true;
             case LABEL:
+                target.reference(lexer.label(), lexer.line(), lexer.column());
                 lexer.next();
-                return new ReferenceNode(t.label(), t.position());
+                return true;
             case NAME:
                 return startObject();
             case LBRACKET:
                 return startList();
             case LBRACKET2:
-                return graph();
+                graph();
+                return true;
             default:
-                throw expected("a value (number, object, @label, list or graph)", t);
+                throw expected("a value (number, object, @label, list or graph)");
         }
     }
 
-    private static NumberNode number(SceneLexer.Token t) {
-        return new NumberNode(t.value(), t.text(), t.position());
-    }
-
-    private void checkDepth(SceneLexer.Token opening) {
+    private void checkDepth(Position opening) {
         if (stack.size() >= options.maxNesting()) {
-            throw new SceneException(opening.position(), "nesting deeper than " + options.maxNesting());
+            throw new SceneException(opening, "nesting deeper than " + options.maxNesting());
         }
     }
 
-    private SceneNode startObject() {
-        SceneLexer.Token name = lexer.next();
-        String className = name.text();
-        SceneLexer.Token after = lexer.peek();
-        boolean opens = after.kind() == SceneLexer.Kind.LBRACE || after.kind() == SceneLexer.Kind.LPAREN;
+    private boolean startObject() {
+        String className = lexer.text();
+        Position at = lexer.position();
+        lexer.next();
+        SceneLexer.Kind after = lexer.peek();
+        boolean opens = after == SceneLexer.Kind.LBRACE || after == SceneLexer.Kind.LPAREN;
         if (!opens && (className.equals("NaN") || className.equals("Infinity"))) {
-            throw new SceneException(name.position(), "bad number " + Syntax.quote(className));
+            throw new SceneException(at, "bad number " + Syntax.quote(className));
         }
         if (!Syntax.isClassName(className)) {
-            throw new SceneException(name.position(), "bad class name " + Syntax.quote(className));
+            throw new SceneException(at, "bad class name " + Syntax.quote(className));
         }
         if (!opens) {
-            throw expected("'{' or '(' after class name " + Syntax.quote(className), after);
+            throw expected("'{' or '(' after class name " + Syntax.quote(className));
         }
-        checkDepth(name);
+        checkDepth(at);
         String label = null;
-        Position labelPosition = null;
-        if (after.kind() == SceneLexer.Kind.LPAREN) {
+        int labelLine = 0;
+        int labelColumn = 0;
+        if (after == SceneLexer.Kind.LPAREN) {
             lexer.next();
-            SceneLexer.Token l = lexer.peek();
-            if (l.kind() != SceneLexer.Kind.LABEL) {
-                throw expected("'@label' after '(' in " + className, l);
+            if (lexer.peek() != SceneLexer.Kind.LABEL) {
+                throw expected("'@label' after '(' in " + className);
+            }
+            String labelText = lexer.text();
+            String labelDescribed = lexer.describe();
+            label = lexer.label();
+            labelLine = lexer.line();
+            labelColumn = lexer.column();
+            lexer.next();
+            if (lexer.peek() != SceneLexer.Kind.RPAREN) {
+                throw expected("')' after " + labelDescribed);
             }
             lexer.next();
-            label = l.label();
-            labelPosition = l.position();
-            SceneLexer.Token r = lexer.peek();
-            if (r.kind() != SceneLexer.Kind.RPAREN) {
-                throw expected("')' after " + l.describe(), r);
-            }
-            lexer.next();
-            after = lexer.peek();
-            if (after.kind() != SceneLexer.Kind.LBRACE) {
-                throw expected("'{' after (" + l.text() + ") in " + className, after);
+            if (lexer.peek() != SceneLexer.Kind.LBRACE) {
+                throw expected("'{' after (" + labelText + ") in " + className);
             }
         }
-        SceneLexer.Token brace = lexer.next();
-        Open open = new Open("object", className, name.position());
+        int braceLine = lexer.line();
+        int braceColumn = lexer.column();
+        lexer.next();
+        Open open = new Open("object", className, at);
         inline = open;
-        SceneLexer.Token first = lexer.peek();
-        switch (first.kind()) {
+        SceneLexer.Kind first = lexer.peek();
+        switch (first) {
             case RBRACE:
                 lexer.next();
                 inline = null;
-                return complete(new ObjectNode(className, label, Map.of(), List.of(), name.position(), labelPosition,
-                        brace.position()));
+                target.startObject(className, at.line(), at.column(), label, labelLine, labelColumn, braceLine,
+                        braceColumn);
+                target.endObject();
+                return true;
             case NUMBER:
-                List<NumberNode> numbers = positional(open);
+                target.startObject(className, at.line(), at.column(), label, labelLine, labelColumn, braceLine,
+                        braceColumn);
+                positional(open);
                 inline = null;
-                return complete(new ObjectNode(className, label, Map.of(), numbers, name.position(), labelPosition,
-                        brace.position()));
+                target.endObject();
+                return true;
             case NAME:
-                if (Syntax.isFieldName(first.text())) {
+                if (Syntax.isFieldName(lexer.text())) {
                     inline = null;
-                    stack.push(new ObjectFrame(className, label, name.position(), labelPosition, brace.position()));
-                    return null;
+                    target.startObject(className, at.line(), at.column(), label, labelLine, labelColumn, braceLine,
+                            braceColumn);
+                    stack.push(open);
+                    return false;
                 }
                 break;
             default:
                 break;
         }
-        throw expected("a field name, a number or '}' in " + open.describe(), first);
+        throw expected("a field name, a number or '}' in " + open.describe());
     }
 
     /** Reads {@code number { ; number } }} after the opening brace. */
-    private List<NumberNode> positional(Open open) {
-        List<NumberNode> numbers = new ArrayList<>();
+    private void positional(Open open) {
         while (true) {
-            numbers.add(number(lexer.next()));
-            SceneLexer.Token sep = lexer.peek();
-            if (sep.kind() == SceneLexer.Kind.RBRACE) {
+            target.number(lexer.value(), lexer, lexer.line(), lexer.column());
+            lexer.next();
+            SceneLexer.Kind sep = lexer.peek();
+            if (sep == SceneLexer.Kind.RBRACE) {
                 lexer.next();
-                return numbers;
+                return;
             }
-            if (sep.kind() != SceneLexer.Kind.SEMICOLON) {
-                throw expected("';' or '}' after a number in " + open.describe(), sep);
+            if (sep != SceneLexer.Kind.SEMICOLON) {
+                throw expected("';' or '}' after a number in " + open.describe());
             }
             lexer.next();
-            SceneLexer.Token next = lexer.peek();
-            if (next.kind() != SceneLexer.Kind.NUMBER) {
-                throw expected("a number after ';' in " + open.describe(), next);
+            if (lexer.peek() != SceneLexer.Kind.NUMBER) {
+                throw expected("a number after ';' in " + open.describe());
             }
         }
     }
 
     /** Reads the next field name and '=' (returning true) or the closing brace (returning false). */
-    private boolean continueObject(ObjectFrame o) {
-        SceneLexer.Token t = lexer.peek();
-        if (t.kind() == SceneLexer.Kind.NAME && Syntax.isFieldName(t.text())) {
+    private boolean continueObject(Open o) {
+        SceneLexer.Kind k = lexer.peek();
+        if (k == SceneLexer.Kind.NAME && Syntax.isFieldName(lexer.text())) {
+            String name = lexer.text();
+            int line = lexer.line();
+            int column = lexer.column();
             lexer.next();
-            SceneLexer.Token eq = lexer.peek();
-            if (eq.kind() != SceneLexer.Kind.EQUALS) {
-                throw expected("'=' after field name " + Syntax.quote(t.text()), eq);
+            if (lexer.peek() != SceneLexer.Kind.EQUALS) {
+                throw expected("'=' after field name " + Syntax.quote(name));
             }
             lexer.next();
-            o.pendingName = t.text();
-            o.pendingPosition = t.position();
+            target.field(name, line, column);
             return true;
         }
-        if (t.kind() == SceneLexer.Kind.RBRACE) {
+        if (k == SceneLexer.Kind.RBRACE) {
             lexer.next();
             return false;
         }
-        throw expected("a field name or '}' in " + o.open.describe(), t);
+        throw expected("a field name or '}' in " + o.describe());
     }
 
-    private SceneNode startList() {
-        SceneLexer.Token bracket = lexer.peek();
-        checkDepth(bracket);
+    private boolean startList() {
+        Position at = lexer.position();
+        checkDepth(at);
         lexer.next();
-        SceneLexer.Token t = lexer.peek();
-        if (t.kind() == SceneLexer.Kind.RBRACKET2) {
+        SceneLexer.Kind k = lexer.peek();
+        if (k == SceneLexer.Kind.RBRACKET2) {
             lexer.splitDoubleBracket();
-            t = lexer.peek();
+            k = lexer.peek();
         }
-        if (t.kind() == SceneLexer.Kind.RBRACKET) {
+        target.startList(at.line(), at.column());
+        if (k == SceneLexer.Kind.RBRACKET) {
             lexer.next();
-            return new ListNode(List.of(), bracket.position());
+            target.endList();
+            return true;
         }
-        stack.push(new ListFrame(bracket.position()));
-        return null;
+        stack.push(new Open("list", null, at));
+        return false;
     }
 
     /** Asks for the first item, or reads ',' (returning true) or the closing bracket (returning false). */
-    private boolean continueList(ListFrame l) {
+    private boolean continueList(Open l) {
         if (!l.started) {
             l.started = true;
             return true;
         }
-        SceneLexer.Token t = lexer.peek();
-        if (t.kind() == SceneLexer.Kind.COMMA) {
+        SceneLexer.Kind k = lexer.peek();
+        if (k == SceneLexer.Kind.COMMA) {
             lexer.next();
             return true;
         }
-        if (t.kind() == SceneLexer.Kind.RBRACKET2) {
+        if (k == SceneLexer.Kind.RBRACKET2) {
             lexer.splitDoubleBracket();
-            t = lexer.peek();
+            k = lexer.peek();
         }
-        if (t.kind() == SceneLexer.Kind.RBRACKET) {
+        if (k == SceneLexer.Kind.RBRACKET) {
             lexer.next();
             return false;
         }
-        throw expected("',' or ']' in " + l.open.describe(), t);
+        throw expected("',' or ']' in " + l.describe());
     }
 
-    private GraphNode graph() {
-        SceneLexer.Token opening = lexer.peek();
+    private void graph() {
+        Position opening = lexer.position();
         checkDepth(opening);
         lexer.next();
-        Open open = new Open("graph", null, opening.position());
+        Open open = new Open("graph", null, opening);
         inline = open;
         List<Edge> edges = new ArrayList<>();
-        SceneLexer.Token t = lexer.peek();
-        if (t.kind() == SceneLexer.Kind.RBRACKET2) {
+        if (lexer.peek() == SceneLexer.Kind.RBRACKET2) {
             lexer.next();
         } else {
-            if (t.kind() != SceneLexer.Kind.LABEL) {
-                throw expected("'@label' or ']]' in " + open.describe(), t);
+            if (lexer.peek() != SceneLexer.Kind.LABEL) {
+                throw expected("'@label' or ']]' in " + open.describe());
             }
             while (true) {
-                SceneLexer.Token a = lexer.next();
-                SceneLexer.Token arrow = lexer.peek();
-                if (arrow.kind() != SceneLexer.Kind.ARROW) {
-                    throw expected("'>>' after " + a.describe() + " in " + open.describe(), arrow);
+                ReferenceNode a = new ReferenceNode(lexer.label(), lexer.position());
+                String aDescribed = lexer.describe();
+                lexer.next();
+                if (lexer.peek() != SceneLexer.Kind.ARROW) {
+                    throw expected("'>>' after " + aDescribed + " in " + open.describe());
                 }
                 lexer.next();
-                SceneLexer.Token b = lexer.peek();
-                if (b.kind() != SceneLexer.Kind.LABEL) {
-                    throw expected("'@label' after '>>' in " + open.describe(), b);
+                if (lexer.peek() != SceneLexer.Kind.LABEL) {
+                    throw expected("'@label' after '>>' in " + open.describe());
                 }
+                ReferenceNode b = new ReferenceNode(lexer.label(), lexer.position());
                 lexer.next();
-                edges.add(new Edge(new ReferenceNode(a.label(), a.position()), new ReferenceNode(b.label(), b.position())));
-                SceneLexer.Token sep = lexer.peek();
-                if (sep.kind() == SceneLexer.Kind.RBRACKET2) {
+                edges.add(new Edge(a, b));
+                SceneLexer.Kind sep = lexer.peek();
+                if (sep == SceneLexer.Kind.RBRACKET2) {
                     lexer.next();
                     break;
                 }
-                if (sep.kind() != SceneLexer.Kind.COMMA) {
-                    throw expected("',' or ']]' in " + open.describe(), sep);
+                if (sep != SceneLexer.Kind.COMMA) {
+                    throw expected("',' or ']]' in " + open.describe());
                 }
                 lexer.next();
-                SceneLexer.Token next = lexer.peek();
-                if (next.kind() != SceneLexer.Kind.LABEL) {
-                    throw expected("'@label' after ',' in " + open.describe(), next);
+                if (lexer.peek() != SceneLexer.Kind.LABEL) {
+                    throw expected("'@label' after ',' in " + open.describe());
                 }
             }
         }
         inline = null;
-        return new GraphNode(edges, opening.position());
+        target.graph(new GraphNode(edges, opening));
     }
 
     /**
-     * An error at the found token: "expected WHAT, found X", or "unterminated C opened at L:C" at
-     * the end of the file inside an open container C.
+     * An error at the peeked token: "expected WHAT, found X", or "unterminated C opened at L:C"
+     * at the end of the file inside an open container C.
      */
-    private SceneException expected(String what, SceneLexer.Token found) {
-        if (found.kind() == SceneLexer.Kind.EOF) {
-            Open open = inline != null ? inline : stack.isEmpty() ? null : stack.peek().open;
+    private SceneException expected(String what) {
+        if (lexer.peek() == SceneLexer.Kind.EOF) {
+            Open open = inline != null ? inline : stack.peek();
             if (open != null) {
-                return new SceneException(found.position(), "unterminated " + open.describe());
+                return new SceneException(lexer.position(), "unterminated " + open.describe());
             }
         }
-        return new SceneException(found.position(), "expected " + what + ", found " + found.describe());
+        return new SceneException(lexer.position(), "expected " + what + ", found " + lexer.describe());
     }
 }

@@ -1,8 +1,6 @@
 package org.raja.io;
 
 import java.io.IOException;
-import java.io.InputStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.HashMap;
 import java.util.IdentityHashMap;
@@ -66,15 +64,11 @@ public final class SceneReader {
     }
 
     /**
-     * Reads any registered object from a file, in one streaming pass: the text is decoded and
-     * parsed in a window of a few tens of kilobytes, and each object is bound as soon as its
-     * closing brace is read, so that memory holds the bound values rather than the text or its
-     * tree. The result, and any error, are those of {@link #bind(SceneNode, Class) binding} the
-     * tree of {@link SceneParser#parse(Path, SceneParser.Options)}: an object whose binding cannot
-     * be done yet (it refers to a label defined later, or it has an error) is kept as a node and
-     * bound on first use, as in the tree; and a file with an error, a label defined twice or a
-     * field holding an object given twice is read again as a tree, for the same message, unless
-     * it is too large for that (then a syntax error is the first one in the text).
+     * Reads any registered object from a file, in one pass over its bytes: the lexer holds a
+     * window of them, and each object is bound at its closing brace ({@link Binder}), so that
+     * memory holds the bound values rather than the text or its tree. The result and any error
+     * are those of {@link #bind(SceneNode, Class) binding} the tree of the file. Any file will
+     * do: a regular file, a pipe, a FIFO or {@code /dev/stdin}; none is opened twice.
      *
      * @param <T> the expected type
      * @param file a scene file
@@ -83,166 +77,71 @@ public final class SceneReader {
      * @throws SceneException on any error in the file (or when it cannot be read)
      */
     public <T> T read(Path file, Class<T> expected) {
+        return read(file, expected, null);
+    }
+
+    /**
+     * As {@link #read(Path, Class)}, and digests the bytes read: {@code digest} sees every byte
+     * of the file once, as the reader reads it (the rest of the file after the top-level value
+     * too), so that the digest is that of the bytes parsed and bound.
+     *
+     * @param <T> the expected type
+     * @param file a scene file
+     * @param expected the expected Java type of the top-level value
+     * @param digest sees the file's bytes, or null
+     * @return the object
+     * @throws SceneException on any error in the file (or when it cannot be read)
+     */
+    public <T> T read(Path file, Class<T> expected, java.security.MessageDigest digest) {
         Objects.requireNonNull(expected, "expected");
         String name = file.toString();
+        return expected.cast(onBindingThread(() -> SceneParser.read(file, in -> {
+            SceneLexer lexer = new SceneLexer(in, name, options.maxNameLength(), digest);
+            Object value = bind(lexer, expected);
+            if (digest != null) {
+                lexer.drain();
+            }
+            return value;
+        }), new Position(name, 1, 1)));
+    }
+
+    /**
+     * Reads any registered object from a stream of UTF-8 bytes, in one pass, as
+     * {@link #read(Path, Class, java.security.MessageDigest)} reads a file.
+     *
+     * @param <T> the expected type
+     * @param in the bytes (not closed here)
+     * @param fileName the name errors give
+     * @param expected the expected Java type of the top-level value
+     * @param digest sees every byte of the stream, or null
+     * @return the object
+     * @throws SceneException on any error in the bytes (or when they cannot be read)
+     */
+    public <T> T read(java.io.InputStream in, String fileName, Class<T> expected, java.security.MessageDigest digest) {
+        Objects.requireNonNull(in, "in");
+        Objects.requireNonNull(expected, "expected");
+        String name = fileName == null ? SceneParser.DEFAULT_FILE_NAME : fileName;
         return expected.cast(onBindingThread(() -> {
-            Object value = onePass ? onePass(file, name, expected) : null;
-            return value != null ? value : stream(file, name, expected);
+            try {
+                SceneLexer lexer = new SceneLexer(in, name, options.maxNameLength(), digest);
+                Object value = bind(lexer, expected);
+                if (digest != null) {
+                    lexer.drain();
+                }
+                return value;
+            } catch (java.io.UncheckedIOException e) {
+                throw new SceneException(name, 0, 0, "cannot read file: " + SceneParser.reasonOf(e.getCause()),
+                        e.getCause());
+            }
         }, new Position(name, 1, 1)));
     }
 
-    /** Whether {@link #read(Path, Class)} tries {@link OnePassReader} first (false for tests of the general way). */
-    private boolean onePass = true;
-
-    /** Returns a reader that reads files the general way only, never by {@link OnePassReader}; for tests. */
-    SceneReader generalOnly() {
-        SceneReader r = new SceneReader(registry, options);
-        r.onePass = false;
-        r.neverReread = neverReread;
-        return r;
-    }
-
-    /**
-     * Reads a regular file in one pass over its bytes ({@link OnePassReader}); returns null for a
-     * file that is not regular (or that cannot be read), which the general way reads again.
-     */
-    private <T> T onePass(Path file, String name, Class<T> expected) {
-        try (InputStream in = Files.newInputStream(file)) {
-            return new OnePassReader(registry, options, name, in).read(expected);
-        } catch (OnePassReader.Bail | IOException | java.io.UncheckedIOException | StackOverflowError e) {
-            return null;
-        }
-    }
-
-    /** Files larger than this fraction of the heap are not read again as a tree to report an error. */
-    private static final int TREE_BYTES_PER_FILE_BYTE = 32;
-
-    /** When true, an error is always the streaming pass's own (for tests of that pass). */
-    private boolean neverReread;
-
-    /**
-     * Returns a reader that reports the errors of the streaming pass itself, never reading a file
-     * again as a tree; for tests.
-     */
-    SceneReader streamingErrorsOnly() {
-        SceneReader r = new SceneReader(registry, options);
-        r.neverReread = true;
-        r.onePass = onePass;
-        return r;
-    }
-
-    /** Whether a file is small enough to be read again as a tree. */
-    private boolean treeFits(Path file) {
-        if (neverReread) {
-            return false;
-        }
-        try {
-            long size = Files.size(file);
-            return size <= Runtime.getRuntime().maxMemory() / TREE_BYTES_PER_FILE_BYTE
-                    && size <= SceneParser.MAX_TREE_FILE_BYTES;
-        } catch (IOException e) {
-            return true;
-        }
-    }
-
-    private <T> Object stream(Path file, String name, Class<T> expected) {
-        Streaming streaming = new Streaming(new Context(registry));
-        SceneException error;
-        try (InputStream in = Files.newInputStream(file)) {
-            SceneNode root = SceneParser.parse(in, name, options, streaming);
-            if (!streaming.regular()) {
-                return readAsTree(file, expected, streaming.duplicate);
-            }
-            return streaming.context.resolve(root, expected, "the top-level value");
-        } catch (IOException | java.io.UncheckedIOException e) {
-            return readAsTree(file, expected, null);
-        } catch (SceneException e) {
-            error = e;
-        } catch (StackOverflowError e) {
-            error = new SceneException(new Position(name, 1, 1), "scene nested too deeply to bind");
-        }
-        return readAsTree(file, expected, error);
-    }
-
-    /**
-     * Reads a file as a tree, then binds it, to report an error as the tree reports it; if the
-     * file is too large for its tree, throws {@code error} instead (when there is one).
-     */
-    private Object readAsTree(Path file, Class<?> expected, SceneException error) {
-        if (error != null && !treeFits(file)) {
-            throw error;
-        }
-        SceneNode root = SceneParser.parse(file, options);
+    /** The one pass: parses with a {@link Binder}, then binds what waited, from the top-level value. */
+    private Object bind(SceneLexer lexer, Class<?> expected) {
         Context c = new Context(registry);
-        c.collectLabels(root);
+        SceneNode root = SceneParser.run(lexer, options, new Binder(registry, c, lexer.file()));
         return c.resolve(root, expected, "the top-level value");
     }
-
-    /**
-     * Binds each object as soon as it is complete, replacing it in the tree by a node without
-     * fields that stands for its value; an object that cannot be bound yet stays as it is.
-     */
-    private static final class Streaming implements SceneParser.Completion {
-        final Context context;
-        /** The first label defined twice, in the order of the text, or null. */
-        SceneException duplicate;
-        private boolean droppedObject;
-
-        Streaming(Context context) {
-            this.context = context;
-        }
-
-        boolean regular() {
-            return duplicate == null && !droppedObject;
-        }
-
-        @Override
-        public ObjectNode completed(ObjectNode o) {
-            String label = o.label();
-            if (label != null) {
-                Position first = context.definedAt(label);
-                if (first != null) {
-                    if (duplicate == null) {
-                        duplicate = new SceneException(o.labelPosition(), "duplicate label @" + label
-                                + " (first defined at " + first.lineColumn() + ")");
-                    }
-                    return o;
-                }
-            }
-            Object value = context.tryBind(o);
-            if (value == null) {
-                if (label != null) {
-                    context.labelled.put(label, o);
-                }
-                return o;
-            }
-            context.forgetParts(o);
-            if (label != null) {
-                context.boundLabels.put(label, new BoundLabel(value, o.labelPosition()));
-                context.names.putIfAbsent(value, label);
-            }
-            ObjectNode stub = new ObjectNode(o.className(), null, Map.of(), List.of(), o.position(), null,
-                    o.bodyPosition());
-            context.bound.put(stub, value);
-            return stub;
-        }
-
-        @Override
-        public void dropped(SceneNode value) {
-            if (value instanceof ObjectNode || value instanceof ListNode) {
-                droppedObject = true;
-            }
-        }
-    }
-
-    /** A labelled object already bound, and where its label is defined. */
-    private record BoundLabel(Object value, Position at) {
-    }
-
-    /** Thrown while binding an object ahead of time when a part of it is not bound yet. */
-    private static final RuntimeException NOT_YET = new RuntimeException("not bound yet", null, false, false) {
-        private static final long serialVersionUID = 1L;
-    };
 
     /**
      * @param text the text of a scene file
@@ -265,7 +164,11 @@ public final class SceneReader {
      * @throws SceneException on any error in the text
      */
     public <T> T read(String text, String fileName, Class<T> expected) {
-        return bind(SceneParser.parse(text, fileName, options), expected);
+        Objects.requireNonNull(text, "text");
+        Objects.requireNonNull(expected, "expected");
+        String name = fileName == null ? SceneParser.DEFAULT_FILE_NAME : fileName;
+        return expected.cast(onBindingThread(() -> bind(new SceneLexer(text, name, options.maxNameLength()), expected),
+                new Position(name, 1, 1)));
     }
 
     /**
@@ -317,6 +220,10 @@ public final class SceneReader {
         return result.get();
     }
 
+    /** A labelled object bound already, and where its label is defined. */
+    private record BoundLabel(Object value, Position at) {
+    }
+
     static String describe(SceneNode n) {
         if (n instanceof NumberNode) {
             return "the number " + ((NumberNode) n).text();
@@ -349,8 +256,8 @@ public final class SceneReader {
         private final Map<ObjectNode, Object> bound = new IdentityHashMap<>();
         private final Map<ObjectNode, Boolean> binding = new IdentityHashMap<>();
         private final Map<Object, String> names = new IdentityHashMap<>();
-        /** While binding ahead of time: resolving anything not bound yet throws {@link #NOT_YET}. */
-        private boolean ahead;
+        /** Labelled values bound at their brace, in order: put in {@link #names} when a name is first asked for. */
+        private final List<Object> unnamed = new java.util.ArrayList<>();
 
         Context(SceneRegistry registry) {
             this.registry = registry;
@@ -403,44 +310,42 @@ public final class SceneReader {
             return o == null ? null : labelPosition(o);
         }
 
-        /**
-         * Binds an object whose parts are all bound, without recording it; returns null if a part
-         * is not bound yet or the binding fails (the error is reported when it is bound on use).
-         */
-        Object tryBind(ObjectNode node) {
-            ahead = true;
-            try {
-                ObjectType<?> type = registry.find(node.className());
-                if (type == null) {
-                    return null;
-                }
-                checkShape(node, type);
-                return type.read(new ObjectReader(node, type, this));
-            } catch (RuntimeException e) {
-                return null;
-            } finally {
-                ahead = false;
-            }
+        /** The value of a label bound already, or null. */
+        Object boundValue(String label) {
+            BoundLabel b = boundLabels.get(label);
+            return b == null ? null : b.value();
         }
 
-        /** Forgets the values of the nodes standing for bound parts of a bound object: only it held them. */
-        void forgetParts(ObjectNode node) {
-            for (Field f : node.fields().values()) {
-                forget(f.value());
-            }
+        /** Records a labelled object bound at its brace. */
+        void defineBound(String label, Object value, Position at) {
+            boundLabels.put(label, new BoundLabel(value, at));
+            unnamed.add(value);
+            unnamed.add(label);
         }
 
-        private void forget(SceneNode v) {
-            if (v instanceof ObjectNode o) {
-                bound.remove(o);
-            } else if (v instanceof ListNode l) {
-                for (SceneNode item : l.items()) {
-                    forget(item);
-                }
-            }
+        /** Records a labelled object whose binding waits, as a node. */
+        void defineNode(String label, ObjectNode node) {
+            labelled.put(label, node);
+        }
+
+        /** Forgets a label whose object a field given twice dropped. */
+        void forget(String label) {
+            boundLabels.remove(label);
+            labelled.remove(label);
+        }
+
+        /** A node without fields standing for a value bound already. */
+        ObjectNode stub(String className, Position at, Position bodyAt, Object value) {
+            ObjectNode stub = new ObjectNode(className, null, Map.of(), List.of(), at, null, bodyAt);
+            bound.put(stub, value);
+            return stub;
         }
 
         String name(Object o) {
+            for (int i = 0; i < unnamed.size(); i += 2) {
+                names.putIfAbsent(unnamed.get(i), (String) unnamed.get(i + 1));
+            }
+            unnamed.clear();
             String n = names.get(o);
             return n != null ? "@" + n : String.valueOf(o);
         }
@@ -452,14 +357,7 @@ public final class SceneReader {
         /** As {@link #resolve(SceneNode, Class, String)}, building the description only for an error. */
         <U> U resolve(SceneNode v, Class<U> expected, java.util.function.Supplier<String> what) {
             Object o;
-            if (ahead) {
-                o = v instanceof ObjectNode n ? bound.get(n)
-                        : v instanceof ReferenceNode r && boundLabels.get(r.label()) != null
-                        ? boundLabels.get(r.label()).value() : null;
-                if (o == null) {
-                    throw NOT_YET;
-                }
-            } else if (v instanceof ObjectNode) {
+            if (v instanceof ObjectNode) {
                 o = read((ObjectNode) v);
             } else if (v instanceof ReferenceNode && boundLabels.containsKey(((ReferenceNode) v).label())) {
                 o = boundLabels.get(((ReferenceNode) v).label()).value();
@@ -508,7 +406,7 @@ public final class SceneReader {
                         + " deep through labels (a scene graph may be " + ShapeDepth.MAX + " deep)");
             }
             binding.put(node, Boolean.TRUE);
-            Object value = type.read(new ObjectReader(node, type, this));
+            Object value = type.read(new NodeReader(node, type, this));
             binding.remove(node);
             bound.put(node, value);
             if (node.label() != null) {

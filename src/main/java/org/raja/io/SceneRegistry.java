@@ -47,6 +47,25 @@ public final class SceneRegistry {
     }
 
     /**
+     * The command line's {@code raja render --solver}: a registry in which every torus type (of
+     * Java class {@link org.raja.form.Torus}, with a {@code solver} field) reads its solver as
+     * {@code solver}, whatever the file gives there. The reading itself is unchanged: one pass,
+     * no tree.
+     *
+     * @param solver the solver of every torus
+     * @return a new registry
+     */
+    public SceneRegistry withTorusSolver(org.raja.math.QuarticSolver solver) {
+        java.util.Objects.requireNonNull(solver, "solver");
+        List<ObjectType<?>> all = new ArrayList<>(types.size());
+        for (ObjectType<?> t : types) {
+            boolean torus = t.getJavaClass() == org.raja.form.Torus.class && t.getFields().contains("solver");
+            all.add(torus ? t.withReaderOf(r -> new FieldOverride(r, "solver", solver.code())) : t);
+        }
+        return new SceneRegistry(all);
+    }
+
+    /**
      * @param extension an extension
      * @return a new registry with the extension's types added
      */

@@ -84,7 +84,7 @@ class LargeFileTest {
         // negative: "negative line or column", exit 1). The lexer stops while the position is
         // still right.
         SceneException e = assertThrows(SceneException.class, () -> SceneParser.parse(repeated((1L << 31) + (1 << 20),
-                (byte) ' '), "long.raj", SceneParser.Options.DEFAULTS, null));
+                (byte) ' '), "long.raj", SceneParser.Options.DEFAULTS));
         assertEquals(1, e.getLine());
         assertTrue(e.getColumn() > Integer.MAX_VALUE - (1 << 18), e::getMessage);
         assertTrue(e.getDetail().startsWith("file too large: its lines or columns pass "), e::getMessage);
@@ -93,7 +93,7 @@ class LargeFileTest {
     @Test
     void aGigabyteOfBlanksEndsWithThePositionOfTheEnd() {
         SceneException e = assertThrows(SceneException.class, () -> SceneParser.parse(repeated(1L << 30, (byte) ' '),
-                "blank.raj", SceneParser.Options.DEFAULTS, null));
+                "blank.raj", SceneParser.Options.DEFAULTS));
         assertEquals("blank.raj:1:1073741825: expected a value (number, object, @label, list or graph), found end"
                 + " of file", e.getMessage());
     }

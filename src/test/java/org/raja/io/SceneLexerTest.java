@@ -13,8 +13,9 @@ class SceneLexerTest {
     private static List<String> tokens(String text) {
         SceneLexer lexer = new SceneLexer(text, "l.raj", 1024);
         List<String> out = new ArrayList<>();
-        for (SceneLexer.Token t = lexer.next(); t.kind() != SceneLexer.Kind.EOF; t = lexer.next()) {
-            out.add(t.kind() + ":" + t.text() + "@" + t.position().lineColumn());
+        while (lexer.peek() != SceneLexer.Kind.EOF) {
+            out.add(lexer.peek() + ":" + lexer.text() + "@" + lexer.position().lineColumn());
+            lexer.next();
         }
         return out;
     }
@@ -38,25 +39,31 @@ class SceneLexerTest {
     @Test
     void peekDoesNotConsume() {
         SceneLexer lexer = new SceneLexer("a b", "l.raj", 10);
-        SceneLexer.Token a = lexer.peek();
-        assertSame(a, lexer.peek());
-        assertSame(a, lexer.next());
-        assertEquals("b", lexer.next().text());
-        assertEquals(SceneLexer.Kind.EOF, lexer.next().kind());
-        assertEquals(SceneLexer.Kind.EOF, lexer.peek().kind());
-        assertEquals(new Position("l.raj", 1, 4), lexer.peek().position());
+        assertEquals(SceneLexer.Kind.NAME, lexer.peek());
+        String a = lexer.text();
+        assertSame(a, lexer.text());
+        lexer.peek();
+        assertSame(a, lexer.text());
+        lexer.next();
+        assertEquals("b", lexer.text());
+        lexer.next();
+        assertEquals(SceneLexer.Kind.EOF, lexer.peek());
+        lexer.next();
+        assertEquals(SceneLexer.Kind.EOF, lexer.peek());
+        assertEquals(new Position("l.raj", 1, 4), lexer.position());
     }
 
     @Test
     void splitsADoubleBracket() {
         SceneLexer lexer = new SceneLexer(" ]]]", "l.raj", 10);
-        assertEquals(SceneLexer.Kind.RBRACKET2, lexer.peek().kind());
+        assertEquals(SceneLexer.Kind.RBRACKET2, lexer.peek());
         lexer.splitDoubleBracket();
-        assertEquals(new Position("l.raj", 1, 2), lexer.next().position());
-        SceneLexer.Token rest = lexer.next();
-        assertEquals(SceneLexer.Kind.RBRACKET2, rest.kind());
-        assertEquals(new Position("l.raj", 1, 3), rest.position());
-        assertEquals(SceneLexer.Kind.EOF, lexer.next().kind());
+        assertEquals(new Position("l.raj", 1, 2), lexer.position());
+        lexer.next();
+        assertEquals(SceneLexer.Kind.RBRACKET2, lexer.peek());
+        assertEquals(new Position("l.raj", 1, 3), lexer.position());
+        lexer.next();
+        assertEquals(SceneLexer.Kind.EOF, lexer.peek());
         SceneLexer other = new SceneLexer("]", "l.raj", 10);
         assertThrows(IllegalStateException.class, other::splitDoubleBracket);
     }
@@ -64,11 +71,13 @@ class SceneLexerTest {
     @Test
     void describesTokens() {
         SceneLexer lexer = new SceneLexer("@lab {", "l.raj", 10);
-        SceneLexer.Token label = lexer.next();
-        assertEquals("'@lab'", label.describe());
-        assertEquals("lab", label.label());
-        assertEquals("'{'", lexer.next().describe());
-        assertEquals("end of file", lexer.next().describe());
+        lexer.peek();
+        assertEquals("'@lab'", lexer.describe());
+        assertEquals("lab", lexer.label());
+        lexer.next();
+        assertEquals("'{'", lexer.describe());
+        lexer.next();
+        assertEquals("end of file", lexer.describe());
     }
 
     @Test
@@ -81,9 +90,18 @@ class SceneLexerTest {
 
     @Test
     void computesEndPositions() {
-        assertEquals(new Position("f", 1, 1), SceneLexer.endOf("", "f"));
-        assertEquals(new Position("f", 1, 1), SceneLexer.endOf("\uFEFF", "f"));
-        assertEquals(new Position("f", 3, 3), SceneLexer.endOf("a\r\nb\rcd", "f"));
-        assertEquals(new Position("f", 2, 1), SceneLexer.endOf("abc\n", "f"));
+        assertEquals(new Position("f", 1, 1), endOf("", "f"));
+        assertEquals(new Position("f", 1, 1), endOf("\uFEFF", "f"));
+        assertEquals(new Position("f", 3, 3), endOf("a\r\nb\rcd", "f"));
+        assertEquals(new Position("f", 2, 1), endOf("abc\n", "f"));
+    }
+
+    /** The position of the end of the text: where the lexer puts its end of file. */
+    private static Position endOf(String text, String file) {
+        SceneLexer lexer = new SceneLexer(text, file, 10);
+        while (lexer.peek() != SceneLexer.Kind.EOF) {
+            lexer.next();
+        }
+        return lexer.position();
     }
 }

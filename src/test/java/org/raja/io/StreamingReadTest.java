@@ -98,7 +98,7 @@ class StreamingReadTest {
 
     @Test
     void theStreamingPassReportsTheTreesErrors() throws IOException {
-        SceneReader streaming = reader.streamingErrorsOnly();
+        SceneReader streaming = reader;
         for (String text : ONE_ERROR) {
             SceneException tree = assertThrows(SceneException.class, () -> reader.read(text, file(text).toString()));
             SceneException streamed = assertThrows(SceneException.class, () -> streaming.read(file(text)), text);
@@ -116,7 +116,7 @@ class StreamingReadTest {
             "Scene {\r".getBytes(StandardCharsets.UTF_8),
             "// \u00e9\n Sce".getBytes(StandardCharsets.UTF_8),
         };
-        SceneReader streaming = reader.streamingErrorsOnly();
+        SceneReader streaming = reader;
         for (byte[] head : cases) {
             for (byte[] bad : new byte[][] {{(byte) 0xC3, '('}, {(byte) 0xFF}, {(byte) 0xE2, (byte) 0x82}}) {
                 byte[] all = new byte[head.length + bad.length + 1];
@@ -152,13 +152,13 @@ class StreamingReadTest {
                     + " = LocalTexture { kd = 0.333333333333333314829616256247390992939472198486328125 } } } }");
         }
         String text = scene(solids.toString(), "");
-        assertEquals(true, text.length() > 4 * SceneLexer.BUFFER);
+        assertEquals(true, text.length() > 4 * SceneLexer.WINDOW);
         Scene streamed = reader.read(file(text));
         assertEquals(SceneWriter.standard().write(reader.read(text, "s.raj")), SceneWriter.standard().write(streamed));
         String broken = text.substring(0, text.length() - 300) + " ] ; ";
         SceneException tree = assertThrows(SceneException.class, () -> reader.read(broken, file(broken).toString()));
         assertEquals(tree.getMessage(), assertThrows(SceneException.class,
-                () -> reader.streamingErrorsOnly().read(file(broken))).getMessage());
+                () -> reader.read(file(broken))).getMessage());
     }
 
     @Test

@@ -2,7 +2,6 @@ package org.raja.io;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertInstanceOf;
-import static org.junit.jupiter.api.Assertions.assertNotSame;
 import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -31,7 +30,7 @@ import org.raja.texturedform.TexturedForm;
 
 /**
  * {@code raja.shape.Torus} in scene files: reading (the solver as the number 0 or 1),
- * errors, writing, the {@link TorusSolverOverride} of {@code raja render --solver}, and
+ * errors, writing, the {@link SceneRegistry#withTorusSolver} of {@code raja render --solver}, and
  * {@code scenes/torus.raj} rendered by both solvers to the same image.
  */
 class TorusSceneTest {
@@ -130,7 +129,7 @@ class TorusSceneTest {
     @Test
     void theOverrideSetsTheSolverOfEveryTorus() {
         for (QuarticSolver s : QuarticSolver.values()) {
-            Scene scene = TorusSolverOverride.read(SceneReader.standard(), SCENE, s);
+            Scene scene = new SceneReader(SceneRegistry.standard().withTorusSolver(s)).read(SCENE);
             List<Torus> t = tori(scene);
             assertEquals(3, t.size());
             for (Torus x : t) {
@@ -148,14 +147,10 @@ class TorusSceneTest {
                 + " texture = @t } },\n"
                 + "  BasicSolid { texturedForm = BasicTexturedForm { form = Sphere { center = Point3D { 0 ; 0 ; 0 } "
                 + "radius = 1 } texture = @t } } ] }";
-        SceneNode root = SceneParser.parse(text, "o.raj");
-        SceneNode robust = TorusSolverOverride.apply(root, SceneRegistry.standard(), QuarticSolver.ROBUST);
-        assertNotSame(root, robust);
-        ListNode before = (ListNode) ((ObjectNode) root).value("solids");
-        ListNode after = (ListNode) ((ObjectNode) robust).value("solids");
-        assertSame(before.items().get(1), after.items().get(1), "no torus below: the same node");
-        assertSame(before.items().get(3), after.items().get(3));
-        Solid s = new SceneReader(SceneRegistry.standard()).bind(robust, Solid.class);
+        SceneReader robust = new SceneReader(SceneRegistry.standard().withTorusSolver(QuarticSolver.ROBUST));
+        Solid s = robust.read(text, "o.raj", Solid.class);
+        assertEquals(SceneWriter.standard().write(SceneReader.standard().read(text, "o.raj", Solid.class)).replace(
+                "solver = 0", "solver = 1"), SceneWriter.standard().write(s), "nothing but the solvers changes");
         Aggregate a = assertInstanceOf(Aggregate.class, s);
         Torus first = (Torus) ((BasicTexturedForm) ((BasicSolid) a.getSolids().get(0)).getTexturedForm()).getForm();
         Torus shared = (Torus) ((BasicTexturedForm) ((BasicSolid) a.getSolids().get(1)).getTexturedForm()).getForm();
@@ -164,8 +159,9 @@ class TorusSceneTest {
         assertSame(QuarticSolver.ROBUST, first.getSolver());
         assertSame(QuarticSolver.ROBUST, third.getSolver(), "a solver given in the file is replaced");
         // An error elsewhere keeps its position.
-        SceneException e = assertThrows(SceneException.class, () -> TorusSolverOverride.read(SceneReader.standard(),
-                "Scene { world = World { solid = BasicSolid { } } camera = @none }", "e.raj", QuarticSolver.FAST));
+        SceneException e = assertThrows(SceneException.class, () -> new SceneReader(SceneRegistry.standard()
+                .withTorusSolver(QuarticSolver.FAST)).read("Scene { world = World { solid = BasicSolid { } } camera = @none }",
+                "e.raj"));
         assertTrue(e.getMessage().startsWith("e.raj:1:"), e.getMessage());
     }
 
@@ -173,9 +169,9 @@ class TorusSceneTest {
     @Test
     void bothSolversRenderTheTorusSceneAlike() {
         Renderer renderer = new Renderer(RenderOptions.builder().size(320, 240).threads(2).build());
-        BufferedImage fast = renderer.render(TorusSolverOverride.read(SceneReader.standard(), SCENE, QuarticSolver.FAST));
-        BufferedImage robust = renderer.render(TorusSolverOverride.read(SceneReader.standard(), SCENE,
-                QuarticSolver.ROBUST));
+        BufferedImage fast = renderer.render(new SceneReader(SceneRegistry.standard().withTorusSolver(QuarticSolver.FAST)).read(SCENE));
+        BufferedImage robust = renderer.render(new SceneReader(SceneRegistry.standard()
+                .withTorusSolver(QuarticSolver.ROBUST)).read(SCENE));
         GoldenAssert.assertFaithful(fast, robust, "torus-robust-vs-fast");
     }
 }

@@ -20,30 +20,35 @@ import org.raja.Point3D;
 import org.raja.scene.Scene;
 
 /**
- * {@link OnePassReader} reads regular files as the general reader does, and gives up (so that the
- * general reader reads them) on everything else: the value of {@link SceneReader#read(Path)} and
- * its messages are those of the general way in every case.
+ * {@link SceneReader#read(Path)} reads every file in one pass over its bytes, regular or not, with
+ * the value and the message of the tree way (parse the whole file, then bind the tree).
  */
-class OnePassReaderTest {
+class SinglePassReadTest {
 
     @TempDir
     Path dir;
 
     private final SceneReader reader = SceneReader.standard();
-    private final SceneReader general = SceneReader.standard().generalOnly();
+    /** The tree way: the file parsed whole into nodes, then bound; what the single pass must match. */
+    private final Tree general = new Tree();
 
-    /** The value of the one-pass reader alone, or null when it gives up. */
+    private static final class Tree {
+        <T> T read(Path p, Class<T> expected) {
+            return SceneReader.standard().bind(SceneParser.parse(p), expected);
+        }
+
+        Scene read(Path p) {
+            return read(p, Scene.class);
+        }
+    }
+
+    /** The single pass over bytes, from a stream (no file). */
     private static <T> T onePass(String text, Class<T> expected) {
         return onePass(text.getBytes(StandardCharsets.UTF_8), expected);
     }
 
     private static <T> T onePass(byte[] bytes, Class<T> expected) {
-        try {
-            return new OnePassReader(SceneRegistry.standard(), SceneParser.Options.DEFAULTS, "s.raj",
-                    new ByteArrayInputStream(bytes)).read(expected);
-        } catch (OnePassReader.Bail e) {
-            return null;
-        }
+        return SceneReader.standard().read(new ByteArrayInputStream(bytes), "s.raj", expected, null);
     }
 
     private Path file(String text) throws IOException {
@@ -146,8 +151,9 @@ class OnePassReaderTest {
         for (String text : IRREGULAR) {
             Class<?> expected = text.startsWith("Point3D") ? Point3D.class
                     : text.startsWith("Sphere") ? org.raja.form.Sphere.class : Scene.class;
-            assertEquals(null, onePass(text, expected), text);
+            String viaStream = outcome(() -> onePass(text, expected));
             Path p = file(text);
+            assertEquals(viaStream.replace("s.raj", p.toString()), outcome(() -> reader.read(p, expected)), text);
             String viaRead = outcome(() -> reader.read(p, expected));
             String viaGeneral = outcome(() -> general.read(p, expected));
             assertEquals(viaGeneral, viaRead, text);
@@ -176,7 +182,7 @@ class OnePassReaderTest {
         }
         b.append(" ] priorities = [[ @s1 >> @s2 , @s2999 >> @s0 ]] } }").append(CAMERA).append(" trailing text ignored");
         byte[] bytes = b.toString().getBytes(StandardCharsets.UTF_8);
-        assertTrue(bytes.length > 3 * OnePassReader.WINDOW);
+        assertTrue(bytes.length > 3 * SceneLexer.WINDOW);
         Scene fast = onePass(bytes, Scene.class);
         assertNotNull(fast);
         assertEquals(SceneWriter.standard().write(general.read(file(bytes))), SceneWriter.standard().write(fast));
@@ -207,11 +213,11 @@ class OnePassReaderTest {
             texts.add(s.toString());
         }
         for (String t : texts) {
-            Point3D p = onePass("Point3D { " + t + " ; 0 ; 0 }", Point3D.class);
             double v = Double.parseDouble(t);
             if (Math.abs(v) > ObjectReader.MAX_MAGNITUDE) {
-                assertEquals(null, p, t); // out of range: the general reader's message
+                assertThrows(SceneException.class, () -> onePass("Point3D { " + t + " ; 0 ; 0 }", Point3D.class), t);
             } else {
+                Point3D p = onePass("Point3D { " + t + " ; 0 ; 0 }", Point3D.class);
                 assertNotNull(p, t);
                 assertEquals(Double.doubleToLongBits(v), Double.doubleToLongBits(p.getX()), t);
             }
@@ -242,8 +248,9 @@ class OnePassReaderTest {
                         : text.substring(0, at) + text.substring(Math.min(text.length(), at + random.nextInt(8)));
             }
             Path p = file(text);
-            assertEquals(outcome(() -> general.read(p)), outcome(() -> reader.read(p)), text);
-            if (onePass(text, Scene.class) != null) {
+            String tree = outcome(() -> general.read(p));
+            assertEquals(tree, outcome(() -> reader.read(p)), text);
+            if (!tree.startsWith("error: ")) {
                 fastRead++;
             }
         }

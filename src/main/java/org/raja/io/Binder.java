@@ -1,0 +1,535 @@
+package org.raja.io;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.function.Supplier;
+import org.raja.RGB;
+import org.raja.solid.DirectedGraph;
+
+/**
+ * The parser's target that binds: each object is made (its type's read function called) at its
+ * closing brace, from the values of its fields, with no node or tree in between. An object that
+ * cannot be made there (it uses a label defined later, or making it fails) is kept as a node
+ * and bound on first use, as a tree is bound, so the values and every message are the tree's;
+ * a label defined twice is reported once the file is read, before any binding error.
+ */
+final class Binder implements ParserTarget<SceneNode> {
+
+    /** Thrown by {@link BodyReader} when an object cannot be made at its brace; carries nothing. */
+    private static final RuntimeException DEFER = new RuntimeException("bound on use", null, false, false) {
+        private static final long serialVersionUID = 1L;
+    };
+
+    /** A value read: a number, a reference, an object, a list or a graph. */
+    private static final class Item {
+        static final byte NUMBER = 1;
+        static final byte REFERENCE = 2;
+        static final byte OBJECT = 3;
+        static final byte LIST = 4;
+        static final byte GRAPH = 5;
+
+        byte kind;
+        int line;
+        int column;
+        double number;
+        /** A reference's label, an object's class name (a number's text, once asked for). */
+        String text;
+        /** A number's text in {@link Binder#texts}, until its object closes. */
+        int textAt;
+        int textLength;
+        /** The value made (an object, a resolved reference, a list of values), or null. */
+        Object value;
+        /** The node standing for a value not made (an object, a list, a graph), or null. */
+        SceneNode node;
+        /** An object's '{'. */
+        int braceLine;
+        int braceColumn;
+        /** A list's items. */
+        List<Item> items;
+        /** The labels defined inside the value: from this index of {@link #defined} to {@link #labelsTo}. */
+        int labelsFrom;
+        int labelsTo;
+    }
+
+    /** An object or list being read. */
+    private static final class Frame {
+        Item item;
+        String label;
+        int labelLine;
+        int labelColumn;
+        /** Fields in order (names, positions, values), or positional numbers (null names). */
+        final List<String> names = new ArrayList<>(8);
+        final List<Item> values = new ArrayList<>(8);
+        final List<int[]> namePositions = new ArrayList<>(8);
+        String pendingName;
+        int pendingLine;
+        int pendingColumn;
+        int pendingLabels;
+    }
+
+    static final boolean DEBUG = Boolean.getBoolean("binder.debug");
+    private final SceneRegistry registry;
+    private final SceneReader.Context context;
+    private final String file;
+    private final List<Frame> stack = new ArrayList<>();
+    private int depth;
+    private final Map<String, ObjectType<?>> types = new HashMap<>();
+    /** Every label defined so far, in the order of the text (null once dropped). */
+    private final List<String> defined = new ArrayList<>();
+    /** The texts of the numbers of the open objects, which an object's node would need. */
+    private byte[] texts = new byte[1 << 12];
+    private int textEnd;
+    /** Where each open frame's texts start: closing it frees them. */
+    private int[] textMarks = new int[64];
+    /** The first label defined twice, or null. */
+    private SceneException duplicate;
+    private Item result;
+
+    Binder(SceneRegistry registry, SceneReader.Context context, String file) {
+        this.registry = registry;
+        this.context = context;
+        this.file = file;
+    }
+
+    private Position at(int line, int column) {
+        return new Position(file, line, column);
+    }
+
+    private Frame push() {
+        if (depth == stack.size()) {
+            stack.add(new Frame());
+        }
+        if (depth == textMarks.length) {
+            textMarks = java.util.Arrays.copyOf(textMarks, depth * 2);
+        }
+        textMarks[depth] = textEnd;
+        Frame f = stack.get(depth++);
+        f.names.clear();
+        f.values.clear();
+        f.namePositions.clear();
+        f.pendingName = null;
+        f.label = null;
+        f.item = new Item();
+        f.item.labelsFrom = defined.size();
+        return f;
+    }
+
+    /** Hands a complete value to the open object or list, or makes it the result. */
+    private void value(Item v) {
+        v.labelsTo = defined.size();
+        if (depth == 0) {
+            result = v;
+            return;
+        }
+        Frame top = stack.get(depth - 1);
+        if (top.item.kind == Item.LIST) {
+            top.item.items.add(v);
+            return;
+        }
+        String name = top.pendingName;
+        if (name != null) {
+            v.labelsFrom = top.pendingLabels;
+            int i = top.names.indexOf(name);
+            if (i >= 0) {
+                drop(top.values.get(i));
+                top.names.remove(i);
+                top.values.remove(i);
+                top.namePositions.remove(i);
+            }
+            top.namePositions.add(new int[] {top.pendingLine, top.pendingColumn});
+            top.pendingName = null;
+        }
+        top.names.add(name);
+        top.values.add(v);
+    }
+
+    /** A field given twice drops its first value: the labels defined in it are no longer defined. */
+    private void drop(Item v) {
+        for (int i = v.labelsFrom; i < v.labelsTo; i++) {
+            String label = defined.get(i);
+            if (label != null) {
+                context.forget(label);
+                defined.set(i, null);
+            }
+        }
+    }
+
+    @Override
+    public void startObject(String className, int line, int column, String label, int labelLine, int labelColumn,
+            int braceLine, int braceColumn) {
+        Frame f = push();
+        Item it = f.item;
+        it.kind = Item.OBJECT;
+        it.text = className;
+        it.line = line;
+        it.column = column;
+        it.braceLine = braceLine;
+        it.braceColumn = braceColumn;
+        f.label = label;
+        f.labelLine = labelLine;
+        f.labelColumn = labelColumn;
+    }
+
+    @Override
+    public void field(String name, int line, int column) {
+        Frame f = stack.get(depth - 1);
+        f.pendingName = name;
+        f.pendingLine = line;
+        f.pendingColumn = column;
+        f.pendingLabels = defined.size();
+    }
+
+    @Override
+    public void number(double value, SceneLexer token, int line, int column) {
+        Item it = new Item();
+        it.kind = Item.NUMBER;
+        it.number = value;
+        int n = token.length();
+        if (textEnd + n > texts.length) {
+            texts = java.util.Arrays.copyOf(texts, Math.max(texts.length * 2, textEnd + n));
+        }
+        token.copyText(texts, textEnd);
+        it.textAt = textEnd;
+        it.textLength = n;
+        textEnd += n;
+        it.line = line;
+        it.column = column;
+        it.labelsFrom = defined.size();
+        value(it);
+    }
+
+    @Override
+    public void reference(String label, int line, int column) {
+        Item it = new Item();
+        it.kind = Item.REFERENCE;
+        it.text = label;
+        it.line = line;
+        it.column = column;
+        it.value = context.boundValue(label);
+        it.labelsFrom = defined.size();
+        value(it);
+    }
+
+    @Override
+    public void startList(int line, int column) {
+        Frame f = push();
+        Item it = f.item;
+        it.kind = Item.LIST;
+        it.line = line;
+        it.column = column;
+        it.items = new ArrayList<>();
+    }
+
+    @Override
+    public void endList() {
+        Frame f = stack.get(--depth); // its numbers' texts stay: the enclosing object may need them
+        Item it = f.item;
+        List<Object> values = new ArrayList<>(it.items.size());
+        for (Item i : it.items) {
+            if (i.value == null || i.kind == Item.NUMBER || i.kind == Item.LIST) {
+                values = null;
+                break;
+            }
+            values.add(i.value);
+        }
+        it.value = values;
+        value(it);
+    }
+
+    @Override
+    public void graph(GraphNode graph) {
+        Item it = new Item();
+        it.kind = Item.GRAPH;
+        it.node = graph;
+        it.line = graph.position().line();
+        it.column = graph.position().column();
+        it.labelsFrom = defined.size();
+        value(it);
+    }
+
+    @Override
+    public void endObject() {
+        Frame f = stack.get(--depth);
+        try {
+            close(f);
+        } finally {
+            textEnd = textMarks[depth];
+        }
+    }
+
+    private void close(Frame f) {
+        Item it = f.item;
+        String label = f.label;
+        Position first = label == null ? null : context.definedAt(label);
+        if (first != null) {
+            if (duplicate == null) {
+                duplicate = new SceneException(at(f.labelLine, f.labelColumn), "duplicate label @" + label
+                        + " (first defined at " + first.lineColumn() + ")");
+            }
+            it.node = node(f);
+        } else {
+            Object v = tryBind(f);
+            if (v != null) {
+                it.value = v;
+                if (label != null) {
+                    context.defineBound(label, v, at(f.labelLine, f.labelColumn));
+                }
+            } else {
+                ObjectNode n = node(f);
+                it.node = n;
+                if (label != null) {
+                    context.defineNode(label, n);
+                }
+            }
+            if (label != null) {
+                defined.add(label);
+            }
+        }
+        value(it);
+    }
+
+    /** Makes an object at its brace, or returns null when it must wait (or fails: its node reports it). */
+    private Object tryBind(Frame f) {
+        ObjectType<?> type = types.get(f.item.text);
+        if (type == null) {
+            try {
+                type = registry.find(f.item.text);
+            } catch (IllegalArgumentException e) {
+                return null;
+            }
+            if (type == null) {
+                return null;
+            }
+            types.put(f.item.text, type);
+        }
+        if (type.getPositional() > 0) {
+            if (f.values.size() != type.getPositional() || f.names.get(0) != null) {
+                return null;
+            }
+        } else {
+            for (String n : f.names) {
+                if (n == null || !type.getFields().contains(n)) {
+                    return null;
+                }
+            }
+        }
+        try {
+            return type.read(new BodyReader(f, type));
+        } catch (RuntimeException e) {
+            if (DEBUG) { e.printStackTrace(); }
+            return null;
+        }
+    }
+
+    /** The node standing for an object not made at its brace; its parts made are stubs of their values. */
+    private ObjectNode node(Frame f) {
+        if (DEBUG) { System.err.println("deferred " + f.item.text + " at " + f.item.line); }
+        Map<String, Field> fields = new LinkedHashMap<>();
+        List<NumberNode> numbers = new ArrayList<>();
+        for (int i = 0; i < f.values.size(); i++) {
+            String name = f.names.get(i);
+            SceneNode v = node(f.values.get(i));
+            if (name == null) {
+                numbers.add((NumberNode) v);
+            } else {
+                int[] p = f.namePositions.get(i);
+                fields.put(name, new Field(name, at(p[0], p[1]), v));
+            }
+        }
+        Item it = f.item;
+        return new ObjectNode(it.text, f.label, fields, numbers, at(it.line, it.column),
+                f.label == null ? null : at(f.labelLine, f.labelColumn), at(it.braceLine, it.braceColumn));
+    }
+
+    private SceneNode node(Item it) {
+        Position p = at(it.line, it.column);
+        switch (it.kind) {
+            case Item.NUMBER:
+                if (it.text == null) {
+                    it.text = new String(texts, it.textAt, it.textLength, java.nio.charset.StandardCharsets.ISO_8859_1);
+                }
+                return new NumberNode(it.number, it.text, p);
+            case Item.REFERENCE:
+                return new ReferenceNode(it.text, p);
+            case Item.OBJECT:
+                if (it.node == null) {
+                    it.node = context.stub(it.text, p, at(it.braceLine, it.braceColumn), it.value);
+                }
+                return it.node;
+            case Item.LIST:
+                if (it.node == null) {
+                    List<SceneNode> items = new ArrayList<>(it.items.size());
+                    for (Item i : it.items) {
+                        items.add(node(i));
+                    }
+                    it.node = new ListNode(items, p);
+                }
+                return it.node;
+            default:
+                return it.node;
+        }
+    }
+
+    /** @return the top-level value as a node (a stub of its value when it is made), for the final binding */
+    @Override
+    public SceneNode result() {
+        if (duplicate != null) {
+            throw duplicate;
+        }
+        return node(result);
+    }
+
+    /**
+     * The {@link ObjectReader} of an object at its closing brace: it answers from the values
+     * read, and any question without a plain answer (a part not made yet, a value of another
+     * kind, a number out of range, a failing constructor) defers the object to its node.
+     */
+    private final class BodyReader implements ObjectReader {
+        private final Frame frame;
+        private final ObjectType<?> type;
+
+        BodyReader(Frame frame, ObjectType<?> type) {
+            this.frame = frame;
+            this.type = type;
+        }
+
+        private Item item(String field) {
+            List<String> names = frame.names;
+            for (int i = 0, n = names.size(); i < n; i++) {
+                if (field.equals(names.get(i))) {
+                    return frame.values.get(i);
+                }
+            }
+            return null;
+        }
+
+        private Item required(String field, byte kind) {
+            Item it = item(field);
+            if (it == null || it.kind != kind && !(kind == Item.OBJECT && it.kind == Item.REFERENCE)) {
+                throw DEFER;
+            }
+            return it;
+        }
+
+        private static double inRange(double v) {
+            if (!(Math.abs(v) <= MAX_MAGNITUDE)) {
+                throw DEFER;
+            }
+            return v;
+        }
+
+        private static <U> U instance(Object o, Class<U> expected) {
+            if (!expected.isInstance(o)) {
+                throw DEFER;
+            }
+            return expected.cast(o);
+        }
+
+        @Override
+        public String label() {
+            return frame.label;
+        }
+
+        @Override
+        public Position position() {
+            return at(frame.item.line, frame.item.column);
+        }
+
+        @Override
+        public boolean has(String field) {
+            return item(field) != null;
+        }
+
+        @Override
+        public Position position(String field) {
+            Item it = item(field);
+            return it == null ? position() : at(it.line, it.column);
+        }
+
+        @Override
+        public double number(String field) {
+            return inRange(required(field, Item.NUMBER).number);
+        }
+
+        @Override
+        public int integer(String field) {
+            double d = required(field, Item.NUMBER).number;
+            if (!(Math.abs(d) < 2147483648.0)) {
+                throw DEFER;
+            }
+            return (int) d;
+        }
+
+        @Override
+        public <U> U object(String field, Class<U> expected) {
+            return instance(required(field, Item.OBJECT).value, expected);
+        }
+
+        @Override
+        public RGB colourOrGrey(String field, RGB defaultValue) {
+            Item it = item(field);
+            if (it == null) {
+                return defaultValue;
+            }
+            if (it.kind == Item.NUMBER) {
+                double n = inRange(it.number);
+                if (!(n >= 0)) {
+                    throw DEFER;
+                }
+                return RGB.grey(n);
+            }
+            return object(field, RGB.class);
+        }
+
+        @Override
+        public <U> List<U> list(String field, Class<U> expected) {
+            List<?> values = (List<?>) required(field, Item.LIST).value;
+            if (values == null) {
+                throw DEFER;
+            }
+            List<U> out = new ArrayList<>(values.size());
+            for (Object o : values) {
+                out.add(instance(o, expected));
+            }
+            return out;
+        }
+
+        @Override
+        public <U> DirectedGraph<U> graph(String field, Class<U> expected) {
+            Item it = item(field);
+            if (it == null) {
+                return DirectedGraph.empty();
+            }
+            if (it.kind != Item.GRAPH) {
+                throw DEFER;
+            }
+            List<Edge> written = ((GraphNode) it.node).edges();
+            List<DirectedGraph.Edge<U>> edges = new ArrayList<>(written.size());
+            for (Edge e : written) {
+                edges.add(new DirectedGraph.Edge<>(instance(context.boundValue(e.major().label()), expected),
+                        instance(context.boundValue(e.minor().label()), expected)));
+            }
+            return new DirectedGraph<>(edges, context::name); // a failure defers: the node gives the message
+        }
+
+        @Override
+        public double[] numbers() {
+            if (type.getPositional() == 0) {
+                throw DEFER;
+            }
+            double[] out = new double[frame.values.size()];
+            for (int i = 0; i < out.length; i++) {
+                out[i] = inRange(frame.values.get(i).number);
+            }
+            return out;
+        }
+
+        @Override
+        public <U> U build(Supplier<U> constructor) {
+            return constructor.get(); // a failure defers the object: its node gives the message
+        }
+    }
+}
