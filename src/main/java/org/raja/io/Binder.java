@@ -70,7 +70,6 @@ final class Binder implements ParserTarget<SceneNode> {
         int pendingLabels;
     }
 
-    static final boolean DEBUG = Boolean.getBoolean("binder.debug");
     private final SceneRegistry registry;
     private final SceneReader.Context context;
     private final String file;
@@ -319,14 +318,12 @@ final class Binder implements ParserTarget<SceneNode> {
         try {
             return type.read(new BodyReader(f, type));
         } catch (RuntimeException e) {
-            if (DEBUG) { e.printStackTrace(); }
             return null;
         }
     }
 
     /** The node standing for an object not made at its brace; its parts made are stubs of their values. */
     private ObjectNode node(Frame f) {
-        if (DEBUG) { System.err.println("deferred " + f.item.text + " at " + f.item.line); }
         Map<String, Field> fields = new LinkedHashMap<>();
         List<NumberNode> numbers = new ArrayList<>();
         for (int i = 0; i < f.values.size(); i++) {
