@@ -64,6 +64,15 @@ final class SceneLexer {
     private static final double[] POWERS_OF_TEN = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
         1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+    /** Word characters ({@link Syntax#isWordChar}) by byte value, ASCII only. */
+    private static final boolean[] WORD = new boolean[128];
+
+    static {
+        for (int c = 0; c < 128; c++) {
+            WORD[c] = Syntax.isWordChar(c);
+        }
+    }
+
     private final String file;
     private final int maxNameLength;
     private final InputStream in;
@@ -527,7 +536,8 @@ final class SceneLexer {
             if (p >= limit && !has(k)) {
                 return k;
             }
-            if (!Syntax.isWordChar(buf[pos + k])) {
+            int c = buf[pos + k];
+            if (c < 0 || !WORD[c]) {
                 return k;
             }
             k++;

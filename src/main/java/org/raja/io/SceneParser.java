@@ -177,6 +177,34 @@ public final class SceneParser {
         }
     }
 
+    /** Names found valid, by hash: the lexer gives the same String for the same name. */
+    private final String[] validClassNames = new String[64];
+    private final String[] validFieldNames = new String[64];
+
+    private boolean isClassName(String s) {
+        int slot = s.hashCode() & 63;
+        if (validClassNames[slot] == s) {
+            return true;
+        }
+        boolean valid = Syntax.isClassName(s);
+        if (valid) {
+            validClassNames[slot] = s;
+        }
+        return valid;
+    }
+
+    private boolean isFieldName(String s) {
+        int slot = s.hashCode() & 63;
+        if (validFieldNames[slot] == s) {
+            return true;
+        }
+        boolean valid = Syntax.isFieldName(s);
+        if (valid) {
+            validFieldNames[slot] = s;
+        }
+        return valid;
+    }
+
     private final SceneLexer lexer;
     private final Options options;
     private final ParserTarget<?> target;
@@ -391,7 +419,7 @@ public final class SceneParser {
         if (!opens && (className.equals("NaN") || className.equals("Infinity"))) {
             throw new SceneException(at, "bad number " + Syntax.quote(className));
         }
-        if (!Syntax.isClassName(className)) {
+        if (!isClassName(className)) {
             throw new SceneException(at, "bad class name " + Syntax.quote(className));
         }
         if (!opens) {
@@ -442,7 +470,7 @@ public final class SceneParser {
                 target.endObject();
                 return true;
             case NAME:
-                if (Syntax.isFieldName(lexer.text())) {
+                if (isFieldName(lexer.text())) {
                     inline = null;
                     target.startObject(className, at.line(), at.column(), label, labelLine, labelColumn, braceLine,
                             braceColumn);
@@ -479,7 +507,7 @@ public final class SceneParser {
     /** Reads the next field name and '=' (returning true) or the closing brace (returning false). */
     private boolean continueObject(Open o) {
         SceneLexer.Kind k = lexer.peek();
-        if (k == SceneLexer.Kind.NAME && Syntax.isFieldName(lexer.text())) {
+        if (k == SceneLexer.Kind.NAME && isFieldName(lexer.text())) {
             String name = lexer.text();
             int line = lexer.line();
             int column = lexer.column();
