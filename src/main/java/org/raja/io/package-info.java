@@ -40,35 +40,23 @@
  * {@link org.raja.io.SceneNodeWriter} prints a tree back, so that parsing what it writes gives an
  * equal tree.
  *
- * <h2>Reading a file in one streaming pass</h2>
- * {@link org.raja.io.SceneReader#read(java.nio.file.Path)} first reads the file with
- * {@code OnePassReader}: one pass over its bytes in a 64 KiB window, each object bound (its type's
- * read function called) as its closing brace is read, with no token, node or tree in between. It
- * knows only regular files (ASCII, every label defined once and before its use, every field given
- * once and of the kind its reader asks for, no error of any kind); at anything else it gives up
- * and the file is read again the general way described next, which makes the value or the message
- * of the notation. So the one-pass reader has no messages of its own, and for a file it reads the
- * value is the general reader's: the same read functions called in the same order on the same
- * values ({@code OnePassReaderTest} checks both on the shipped scenes, on mutated ones and on every
- * kind of irregular text). Numbers of at most 15 significant digits and 22 decimals are one
- * correctly rounded division, the value {@link java.lang.Double#parseDouble} gives.
- *
- * <p>The general way does not hold the text or its tree either:
- * the lexer decodes the file's UTF-8 into a window of {@code 64 Ki} characters (growing only for a
- * longer token), the parser hands each object to the reader as soon as its closing brace is read,
- * and the reader binds it there and then if every part of it is already bound, keeping in its
- * place a node without fields that stands for the value. What stays in memory is the bound
- * values, one such node per value still to be used by an enclosing object, and the labels with
- * their values. An object that cannot be bound yet (it uses a label defined later, or binding it
- * fails) stays a node and is bound on first use by the final pass, exactly as a tree is bound:
- * so the values, the sharing of labelled objects and the messages are those of
- * {@link org.raja.io.SceneReader#bind(org.raja.io.SceneNode, Class) binding the tree} of
- * {@link org.raja.io.SceneParser#parse(java.nio.file.Path)}. A file with an error, a label
- * defined twice, or a field whose earlier value (an object or list) is dropped, is read again as
- * a tree to report exactly the tree's message, unless the file is too large for a tree in the
- * heap (more than 1/32 of the maximum heap): then the streaming pass's own error is reported,
- * the same one for a file with a single error. Binding ahead of time requires the
- * {@link org.raja.io.ObjectType}s' read functions to have no effect other than making their value.
+ * <h2>Reading: one lexer, one parser, two targets</h2>
+ * {@code SceneLexer} reads bytes in a 64 KiB window (ASCII fast path, UTF-8 checked where a
+ * comment holds other bytes, a byte order mark and {@code \r\n} handled, names shared through a
+ * cache); {@code SceneParser} reads its tokens and sends each value, with its position, to a
+ * {@code ParserTarget}: {@code TreeBuilder} makes the tree of {@link org.raja.io.SceneParser#parse(
+ * java.nio.file.Path)} for the writer and tools, {@code Binder} makes the objects of
+ * {@link org.raja.io.SceneReader#read(java.nio.file.Path)}. The binder calls each type's read
+ * function at the object's closing brace, through its own {@link org.raja.io.ObjectReader};
+ * an object that cannot be made there (it uses a label defined later, or making it fails) is kept
+ * as a node and bound on first use through the node's {@code ObjectReader}, exactly as a tree is
+ * bound, so the values, the sharing of labelled objects and the messages are those of
+ * {@link org.raja.io.SceneReader#bind(org.raja.io.SceneNode, Class) binding the tree}. A label
+ * defined twice is reported when the file has been read, before any binding error. Every input is
+ * read once (a pipe or a FIFO too): an error is reported from that pass, the first in the text.
+ * Binding at the brace requires the {@link org.raja.io.ObjectType}s' read functions to have no
+ * effect other than making their value. Numbers of at most 15 significant digits and 22 decimals
+ * are one correctly rounded division, the value {@link java.lang.Double#parseDouble} gives.
  *
  * <h2>Errors</h2>
  * Every error in a scene file is a {@link org.raja.io.SceneException} whose message is
