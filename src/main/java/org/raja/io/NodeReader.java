@@ -37,7 +37,8 @@ final class NodeReader implements ObjectReader {
     private SceneNode required(String field) {
         Field f = node.field(field);
         if (f == null) {
-            throw new SceneException(node.position(), type.getName() + " is missing required field '" + field + "'");
+            throw new FieldException(node.position(), type.getName() + " is missing required field '" + field + "'",
+                    field, type.getName(), null);
         }
         return f.value();
     }
@@ -54,14 +55,20 @@ final class NodeReader implements ObjectReader {
         if (!(v instanceof NumberNode)) {
             throw wrongType(field, "a number", v);
         }
-        return checkMagnitude((NumberNode) v, () -> "field '" + field + "' of " + type.getName());
+        return checkMagnitude((NumberNode) v, field);
     }
 
-    private static double checkMagnitude(NumberNode n, Supplier<String> what) {
+    /** A number in range, or an error naming the field (null: a positional number, named by {@code what}). */
+    private double checkMagnitude(NumberNode n, String field) {
+        return checkMagnitude(n, field, () -> "field '" + field + "' of " + type.getName());
+    }
+
+    private double checkMagnitude(NumberNode n, String field, Supplier<String> what) {
         double v = n.value();
         if (!(Math.abs(v) <= MAX_MAGNITUDE)) {
-            throw new SceneException(n.position(), what.get() + ": " + n.text() + " is out of range (numbers in a scene "
-                    + "must lie within ±1e100)");
+            String detail = what.get() + ": " + n.text() + " is out of range (numbers in a scene must lie within ±1e100)";
+            throw field == null ? new SceneException(n.position(), detail)
+                    : new FieldException(n.position(), detail, field, type.getName(), null);
         }
         return v;
     }
@@ -74,8 +81,9 @@ final class NodeReader implements ObjectReader {
         }
         double d = ((NumberNode) v).value();
         if (!(Math.abs(d) < 2147483648.0)) {
-            throw new SceneException(position(field), "field '" + field + "' of " + type.getName()
-                    + " expects an integer, found " + ((NumberNode) v).text() + ", out of range");
+            throw new FieldException(position(field), "field '" + field + "' of " + type.getName()
+                    + " expects an integer, found " + ((NumberNode) v).text() + ", out of range", field, type.getName(),
+                    null);
         }
         return (int) d;
     }
@@ -92,10 +100,11 @@ final class NodeReader implements ObjectReader {
         }
         SceneNode v = required(field);
         if (v instanceof NumberNode) {
-            double n = checkMagnitude((NumberNode) v, () -> "field '" + field + "' of " + type.getName());
+            double n = checkMagnitude((NumberNode) v, field);
             if (!(n >= 0)) {
-                throw new SceneException(v.position(), "field '" + field + "' of " + type.getName()
-                        + " must be a non-negative grey level, found " + ((NumberNode) v).text());
+                throw new FieldException(v.position(), "field '" + field + "' of " + type.getName()
+                        + " must be a non-negative grey level, found " + ((NumberNode) v).text(), field, type.getName(),
+                        null);
             }
             return RGB.grey(n);
         }
@@ -149,7 +158,7 @@ final class NodeReader implements ObjectReader {
         double[] out = new double[ns.size()];
         for (int i = 0; i < out.length; i++) {
             int index = i + 1;
-            out[i] = checkMagnitude(ns.get(i), () -> type.getName() + " number " + index);
+            out[i] = checkMagnitude(ns.get(i), null, () -> type.getName() + " number " + index);
         }
         return out;
     }
@@ -161,20 +170,20 @@ final class NodeReader implements ObjectReader {
         } catch (SceneException e) {
             throw e;
         } catch (IllegalArgumentException e) {
+            // The library's constructors name the argument first ("radius must be positive ..."):
+            // the file's field of that name is where the error is.
             String m = String.valueOf(e.getMessage());
-            Position at = node.position();
             for (String f : type.getFields()) {
                 if (m.startsWith(f + " ") && has(f)) {
-                    at = position(f);
-                    break;
+                    throw new FieldException(position(f), "invalid " + type.getName() + ": " + m, f, type.getName(), e);
                 }
             }
-            throw new SceneException(at, "invalid " + type.getName() + ": " + m, e);
+            throw new SceneException(node.position(), "invalid " + type.getName() + ": " + m, e);
         }
     }
 
     private SceneException wrongType(String field, String expected, SceneNode found) {
-        return new SceneException(found.position(), "field '" + field + "' of " + type.getName() + " expects "
-                + expected + ", found " + SceneReader.describe(found));
+        return new FieldException(found.position(), "field '" + field + "' of " + type.getName() + " expects "
+                + expected + ", found " + SceneReader.describe(found), field, type.getName(), null);
     }
 }

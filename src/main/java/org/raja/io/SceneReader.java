@@ -374,7 +374,8 @@ public final class SceneReader {
                 }
                 o = read(target);
             } else {
-                throw new SceneException(v.position(), what.get() + " expects " + describe(expected) + ", found " + describe(v));
+                throw new SceneException(v.position(), what.get() + " expects " + describe(expected) + ", found "
+                        + describe(v));
             }
             if (!expected.isInstance(o)) {
                 throw new SceneException(v.position(), what.get() + " expects " + describe(expected) + ", found "

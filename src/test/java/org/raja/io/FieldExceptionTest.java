@@ -1,0 +1,48 @@
+package org.raja.io;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+
+import java.io.ByteArrayInputStream;
+import java.nio.charset.StandardCharsets;
+import org.junit.jupiter.api.Test;
+import org.raja.form.Sphere;
+
+/**
+ * An error the {@link ObjectReader} finds in a field is a {@link FieldException} that names the
+ * field and the type, in both ways of binding (a wrong object or label, found while resolving it,
+ * stays a plain {@link SceneException}).
+ */
+class FieldExceptionTest {
+
+    private static FieldException both(String text) {
+        FieldException tree = assertThrows(FieldException.class,
+                () -> SceneReader.standard().bind(SceneParser.parse(text, "f.raj"), Sphere.class));
+        FieldException pass = assertThrows(FieldException.class, () -> SceneReader.standard().read(
+                new ByteArrayInputStream(text.getBytes(StandardCharsets.UTF_8)), "f.raj", Sphere.class, null));
+        assertEquals(tree.getMessage(), pass.getMessage());
+        assertEquals(tree.getField(), pass.getField());
+        return pass;
+    }
+
+    @Test
+    void namesTheFieldOfEachKindOfError() {
+        String[][] cases = {
+            {"Sphere { center = Point3D { 0 ; 0 ; 0 } }", "radius",
+                "f.raj:1:1: raja.shape.Sphere is missing required field 'radius'"},
+            {"Sphere { center = Point3D { 0 ; 0 ; 0 } radius = 1e200 }", "radius",
+                "f.raj:1:50: field 'radius' of raja.shape.Sphere: 1e200 is out of range (numbers in a scene must lie"
+                    + " within ±1e100)"},
+            {"Sphere { center = Point3D { 0 ; 0 ; 0 } radius = Point3D { 0 ; 0 ; 0 } }", "radius", null},
+            {"Sphere { center = Point3D { 0 ; 0 ; 0 } radius = -1 }", "radius", null},
+        };
+        for (String[] c : cases) {
+            FieldException e = both(c[0]);
+            assertEquals(c[1], e.getField(), c[0]);
+            assertEquals("raja.shape.Sphere", e.getTypeName(), c[0]);
+            if (c[2] != null) {
+                assertEquals(c[2], e.getMessage(), c[0]);
+            }
+        }
+    }
+}
