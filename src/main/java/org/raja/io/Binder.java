@@ -61,9 +61,50 @@ final class Binder implements ParserTarget<SceneNode> {
         int labelLine;
         int labelColumn;
         /** Fields in order (names, positions, values), or positional numbers (null names). */
-        final List<String> names = new ArrayList<>(8);
-        final List<Item> values = new ArrayList<>(8);
-        final List<int[]> namePositions = new ArrayList<>(8);
+        int count;
+        String[] names = new String[8];
+        Item[] values = new Item[8];
+        int[] nameLines = new int[8];
+        int[] nameColumns = new int[8];
+
+        void add(String name, int line, int column, Item v) {
+            if (count == names.length) {
+                int n = count * 2;
+                names = java.util.Arrays.copyOf(names, n);
+                values = java.util.Arrays.copyOf(values, n);
+                nameLines = java.util.Arrays.copyOf(nameLines, n);
+                nameColumns = java.util.Arrays.copyOf(nameColumns, n);
+            }
+            names[count] = name;
+            values[count] = v;
+            nameLines[count] = line;
+            nameColumns[count] = column;
+            count++;
+        }
+
+        /** The index of a field, or -1. */
+        int indexOf(String name) {
+            for (int i = 0; i < count; i++) {
+                if (name.equals(names[i])) {
+                    return i;
+                }
+            }
+            return -1;
+        }
+
+        void remove(int i) {
+            int tail = count - i - 1;
+            System.arraycopy(names, i + 1, names, i, tail);
+            System.arraycopy(values, i + 1, values, i, tail);
+            System.arraycopy(nameLines, i + 1, nameLines, i, tail);
+            System.arraycopy(nameColumns, i + 1, nameColumns, i, tail);
+            count--;
+        }
+
+        void clear() {
+            java.util.Arrays.fill(values, 0, count, null);
+            count = 0;
+        }
         String pendingName;
         int pendingLine;
         int pendingColumn;
@@ -106,9 +147,7 @@ final class Binder implements ParserTarget<SceneNode> {
         }
         textMarks[depth] = textEnd;
         Frame f = stack.get(depth++);
-        f.names.clear();
-        f.values.clear();
-        f.namePositions.clear();
+        f.clear();
         f.pendingName = null;
         f.label = null;
         f.item = new Item();
@@ -131,18 +170,16 @@ final class Binder implements ParserTarget<SceneNode> {
         String name = top.pendingName;
         if (name != null) {
             v.labelsFrom = top.pendingLabels;
-            int i = top.names.indexOf(name);
+            int i = top.indexOf(name);
             if (i >= 0) {
-                drop(top.values.get(i));
-                top.names.remove(i);
-                top.values.remove(i);
-                top.namePositions.remove(i);
+                drop(top.values[i]);
+                top.remove(i);
             }
-            top.namePositions.add(new int[] {top.pendingLine, top.pendingColumn});
             top.pendingName = null;
+            top.add(name, top.pendingLine, top.pendingColumn, v);
+        } else {
+            top.add(null, 0, 0, v);
         }
-        top.names.add(name);
-        top.values.add(v);
     }
 
     /** A field given twice drops its first value: the labels defined in it are no longer defined. */
@@ -305,12 +342,14 @@ final class Binder implements ParserTarget<SceneNode> {
             types.put(f.item.text, type);
         }
         if (type.getPositional() > 0) {
-            if (f.values.size() != type.getPositional() || f.names.get(0) != null) {
+            if (f.count != type.getPositional() || f.names[0] != null) {
                 return null;
             }
         } else {
-            for (String n : f.names) {
-                if (n == null || !type.getFields().contains(n)) {
+            List<String> known = type.getFields();
+            for (int i = 0; i < f.count; i++) {
+                String n = f.names[i];
+                if (n == null || !known.contains(n)) {
                     return null;
                 }
             }
@@ -326,14 +365,13 @@ final class Binder implements ParserTarget<SceneNode> {
     private ObjectNode node(Frame f) {
         Map<String, Field> fields = new LinkedHashMap<>();
         List<NumberNode> numbers = new ArrayList<>();
-        for (int i = 0; i < f.values.size(); i++) {
-            String name = f.names.get(i);
-            SceneNode v = node(f.values.get(i));
+        for (int i = 0; i < f.count; i++) {
+            String name = f.names[i];
+            SceneNode v = node(f.values[i]);
             if (name == null) {
                 numbers.add((NumberNode) v);
             } else {
-                int[] p = f.namePositions.get(i);
-                fields.put(name, new Field(name, at(p[0], p[1]), v));
+                fields.put(name, new Field(name, at(f.nameLines[i], f.nameColumns[i]), v));
             }
         }
         Item it = f.item;
@@ -394,13 +432,8 @@ final class Binder implements ParserTarget<SceneNode> {
         }
 
         private Item item(String field) {
-            List<String> names = frame.names;
-            for (int i = 0, n = names.size(); i < n; i++) {
-                if (field.equals(names.get(i))) {
-                    return frame.values.get(i);
-                }
-            }
-            return null;
+            int i = frame.indexOf(field);
+            return i < 0 ? null : frame.values[i];
         }
 
         private Item required(String field, byte kind) {
@@ -517,9 +550,9 @@ final class Binder implements ParserTarget<SceneNode> {
             if (type.getPositional() == 0) {
                 throw DEFER;
             }
-            double[] out = new double[frame.values.size()];
+            double[] out = new double[frame.count];
             for (int i = 0; i < out.length; i++) {
-                out[i] = inRange(frame.values.get(i).number);
+                out[i] = inRange(frame.values[i].number);
             }
             return out;
         }

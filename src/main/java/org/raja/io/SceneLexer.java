@@ -101,6 +101,8 @@ final class SceneLexer {
 
     /** Recent names by hash of their bytes: a file names few classes and fields, many times. */
     private final String[] names = new String[512];
+    /** Recent labels, apart: a file may define thousands, which would push its names out. */
+    private final String[] labels = new String[512];
 
     /**
      * @param in the bytes (not closed here)
@@ -512,7 +514,7 @@ final class SceneLexer {
             default -> {
                 if (Syntax.isNameStart(c)) {
                     int k = word(1, 0, "name too long");
-                    token(Kind.NAME, k, name(k));
+                    token(Kind.NAME, k, name(k, true));
                 } else if (Syntax.isDigit(c) || c == '-' || c == '.') {
                     number();
                 } else {
@@ -547,14 +549,18 @@ final class SceneLexer {
         }
     }
 
-    /** The name of {@code length} bytes at {@code pos}, the same String for the same bytes. */
-    private String name(int length) {
+    /**
+     * The name of {@code length} bytes at {@code pos}, the same String for the same bytes; a class
+     * or field name is interned, so that it is the very String of the types' field lists.
+     */
+    private String name(int length, boolean intern) {
+        String[] cache = intern ? names : labels;
         int h = 0;
         for (int i = 0; i < length; i++) {
             h = 31 * h + buf[pos + i];
         }
-        int slot = (h ^ (h >>> 9)) & (names.length - 1);
-        String known = names[slot];
+        int slot = (h ^ (h >>> 9)) & (cache.length - 1);
+        String known = cache[slot];
         if (known != null && known.length() == length) {
             int i = 0;
             while (i < length && known.charAt(i) == buf[pos + i]) {
@@ -565,7 +571,10 @@ final class SceneLexer {
             }
         }
         String s = new String(buf, pos, length, StandardCharsets.ISO_8859_1);
-        names[slot] = s;
+        if (intern) {
+            s = s.intern();
+        }
+        cache[slot] = s;
         return s;
     }
 
@@ -574,7 +583,7 @@ final class SceneLexer {
         if (k == 1) {
             throw error(tokenLine, tokenColumn, "expected a label after '@', found " + describeChar(1));
         }
-        token(Kind.LABEL, k, name(k));
+        token(Kind.LABEL, k, name(k, false));
     }
 
     /**
