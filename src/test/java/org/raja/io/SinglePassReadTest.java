@@ -67,7 +67,7 @@ class SinglePassReadTest {
         List<Path> scenes = TestSupport.shippedScenes();
         for (Path p : scenes) {
             Scene fast = onePass(Files.readAllBytes(p), Scene.class);
-            assertNotNull(fast, "the one-pass reader gave up on " + p);
+            assertNotNull(fast, "no scene read from " + p);
             assertEquals(writer.write(general.read(p)), writer.write(fast), p.toString());
         }
         assertTrue(scenes.size() >= 20, "scenes found: " + scenes);
@@ -103,7 +103,7 @@ class SinglePassReadTest {
                 .getTexturedForm()).getTextureOut();
     }
 
-    /** Texts the one-pass reader leaves to the general reader, each for a reason of its own. */
+    /** Texts the one-pass reader of old left to the general reader: the single pass gives the tree's outcome. */
     private static final List<String> IRREGULAR = List.of(
             // a label used before its definition, defined twice, used inside its own object
             scene(solid("a", "@t") + ", " + solid("b", TEXTURE), "@a >> @b"),
