@@ -10,7 +10,6 @@ import org.raja.Numbers;
 import org.raja.file.TargetFile;
 import org.raja.io.SceneReader;
 import org.raja.io.SceneRegistry;
-import org.raja.io.TorusSolverOverride;
 import org.raja.math.QuarticSolver;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.RenderListener;
@@ -328,12 +327,14 @@ final class RenderCommand implements Callable<Integer> {
         long setup = Main.sinceRunMillis();
         RenderStatistics renderStats = new RenderStatistics();
         RunTimes times = new RunTimes();
-        Scene s = readScene();
+        // one read of the scene's bytes: parsed, bound and, for a tile, digested as they are read
+        java.security.MessageDigest digest = tile != null || region != null ? TileFingerprint.newDigest() : null;
+        Scene s = readScene(digest);
         long t1 = System.nanoTime();
         times.readNanos = t1 - t0;
         checkCost(s, options);
         java.util.Map<String, String> text = tile != null || region != null
-                ? TileFingerprint.of(scene, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
+                ? TileFingerprint.of(digest, options, outputFormat(), alpha, outputGamma(), solver) : java.util.Map.of();
         // a stop (Ctrl-C) during the write leaves the old file or the new one, and no temporary file (TargetFile)
         try (ConsoleProgress progress = ConsoleProgress.start(!quiet, "rendering " + sceneName)) {
             Renderer renderer = new Renderer(options);
@@ -398,7 +399,8 @@ final class RenderCommand implements Callable<Integer> {
             outs.add(ImageDestination.of(name, inputs(), "scene file"));
         }
         long t0 = System.nanoTime();
-        Scene s = readScene();
+        java.security.MessageDigest digest = tile != null || region != null ? TileFingerprint.newDigest() : null;
+        Scene s = readScene(digest);
         long t1 = System.nanoTime();
         if (!(s.getCamera() instanceof org.raja.scene.CameraPath)) {
             throw new UsageException("--frames needs a scene whose camera is a CameraPath (docs/scene-format.md, "
@@ -416,7 +418,7 @@ final class RenderCommand implements Callable<Integer> {
             java.util.Map<String, String> text = java.util.Map.of();
             if (tile != null || region != null) {
                 // merge must not mix the tiles of two frames: the frame is one of the options
-                text = new java.util.LinkedHashMap<>(TileFingerprint.of(scene, options, outputFormat(), alpha,
+                text = new java.util.LinkedHashMap<>(TileFingerprint.of(copy(digest), options, outputFormat(), alpha,
                         outputGamma(), solver));
                 text.put(org.raja.tile.Tile.OPTIONS_KEY, text.get(org.raja.tile.Tile.OPTIONS_KEY)
                         + ", frame " + f);
@@ -438,6 +440,15 @@ final class RenderCommand implements Callable<Integer> {
         }
         return Main.OK;
     }
+    /** A copy of a digest, so that each frame's fingerprint finishes its own. */
+    private static java.security.MessageDigest copy(java.security.MessageDigest d) {
+        try {
+            return (java.security.MessageDigest) d.clone();
+        } catch (CloneNotSupportedException e) {
+            throw new IllegalStateException("SHA-256 digests can be copied", e);
+        }
+    }
+
 
     /**
      * @param text {@code A..B} with 0 &lt;= A &lt;= B, or {@code A} alone
@@ -536,20 +547,25 @@ final class RenderCommand implements Callable<Integer> {
         }
     }
 
-    private Scene readScene() {
-        SceneReader reader = new SceneReader(SceneRegistry.withInstalledExtensions(RenderCommand.class.getClassLoader()));
+    /** Reads the scene once; {@code digest}, when given, sees its bytes as they are read. */
+    private Scene readScene(java.security.MessageDigest digest) {
+        SceneRegistry registry = SceneRegistry.withInstalledExtensions(RenderCommand.class.getClassLoader());
         if (solver != null) {
-            QuarticSolver s;
             try {
-                s = QuarticSolver.ofId(solver);
+                registry = registry.withTorusSolver(QuarticSolver.ofId(solver));
             } catch (IllegalArgumentException e) {
                 throw new UsageException("invalid value for --solver: expected fast or robust, found '" + solver + "'");
             }
-            return scene != null ? TorusSolverOverride.read(reader, scene, s)
-                    : TorusSolverOverride.read(reader, defaultSceneText(), DEFAULT_SCENE, s);
         }
-        // one streaming pass: parsing and binding are not apart, and neither holds the text or a tree
-        return scene != null ? reader.read(scene) : reader.read(defaultSceneText(), DEFAULT_SCENE);
+        SceneReader reader = new SceneReader(registry);
+        if (scene != null) {
+            return reader.read(scene, Scene.class, digest);
+        }
+        String text = defaultSceneText();
+        if (digest != null) {
+            digest.update(text.getBytes(StandardCharsets.UTF_8));
+        }
+        return reader.read(text, DEFAULT_SCENE);
     }
 
     static String defaultSceneText() {
