@@ -398,7 +398,9 @@ public final class SceneReader {
             if (type == null) {
                 String s = registry.suggest(node.className());
                 throw new SceneException(node.position(), "unknown class " + node.className()
-                        + (s != null ? " (did you mean " + s + "?)" : ""));
+                        + (s != null ? " (did you mean " + s + "?)" : ": no standard type, and no extension "
+                                + "registered with this reader names it (is the extension's jar on the class path? "
+                                + "docs/extending.md, \"Joining scene files\")"));
             }
             checkShape(node, type);
             if (binding.size() >= MAX_BINDING_NESTING) {

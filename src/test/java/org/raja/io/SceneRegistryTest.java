@@ -244,7 +244,9 @@ public class SceneRegistryTest {
         assertTrue(e.getMessage().startsWith("t.raj:1:1: unknown class Slab"), e.getMessage());
         SceneException q = assertThrows(SceneException.class,
                 () -> SceneReader.standard().read(SLAB_TEXT.replace("Slab", SLAB), "t.raj", Object.class));
-        assertEquals("t.raj:1:1: unknown class " + SLAB, q.getMessage());
+        assertEquals("t.raj:1:1: unknown class " + SLAB + ": no standard type, and no extension registered with "
+                + "this reader names it (is the extension's jar on the class path? docs/extending.md, \"Joining "
+                + "scene files\")", q.getMessage());
     }
 
     @Test
