@@ -508,7 +508,7 @@ final class RenderCommand implements Callable<Integer> {
                         + Numbers.plain(e.getFittingAccuracy()) + "/255 of the light are not traced)");
             }
             if (e.getSamplesPerPixel() > 1) {
-                ways.add("a lower -a level (up to " + CostGuard.count(e.getSamplesPerPixel()) + " rays per pixel now)");
+                ways.add("a lower -a level (" + CostGuard.count(e.getSamplesPerPixel()) + " rays per pixel now)");
             }
             if (e.getOverBudget() < 1e6) {
                 ways.add("a smaller -r (about " + CostGuard.count(Math.ceil(e.getOverBudget())) + " times fewer pixels)");

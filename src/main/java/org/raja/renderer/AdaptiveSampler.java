@@ -192,9 +192,4 @@ public final class AdaptiveSampler implements Sampler {
         return "adaptive " + maxLevel + " threshold " + threshold;
     }
 
-    /** @return {@code maxLevel * maxLevel}, the samples of a pixel at most */
-    @Override
-    public double maxSamplesPerPixel() {
-        return (double) maxLevel * maxLevel;
-    }
 }

@@ -12,18 +12,19 @@ import org.raja.scene.Scene;
  * (depth, accuracy, textures that return more light than they receive, sampler level,
  * size), and the settings that would fit a budget.
  *
- * <p>A probe traces the samples of a fixed grid of {@value #PROBE_SIDE}x{@value #PROBE_SIDE}
- * points over the render's window with the render's depth and accuracy, on the calling
+ * <p>A probe renders the pixels of a fixed grid of {@value #PROBE_SIDE}x{@value #PROBE_SIDE}
+ * over the render's window with the render's sampler, depth and accuracy, on the calling
  * thread, and stops when it has traced {@value #PROBE_CAP} rays. A probe that finishes gives
- * the rays per sample at that depth. When the probe at the render's depth stops early, the
+ * the rays per pixel at that depth. When the probe at the render's depth stops early, the
  * depths 1, 2, ... are probed until one stops, and the rays per sample beyond the last
  * finished depth are extrapolated by the growth of its last step, at least the lower bound
- * the stopped probe gives. The rays of the render are the rays per sample times the
- * samples of the window ({@link Sampler#maxSamplesPerPixel()} per pixel), and its time
- * those rays times the probe's time per ray divided by the render's threads.
+ * the stopped probe gives. The rays of the render are the rays per pixel times the pixels
+ * of the window, and its time those rays times the probe's time per ray divided by the
+ * render's threads.
  *
- * <p>When the estimate is over the budget (or over 10 s), the probe is timed again, warm, and
- * the quicker time kept; the depths below the render's are probed for the deepest that fits,
+ * <p>When the estimate is over the budget (or over 10 s), the time per ray is measured again
+ * on larger probes, until one takes {@value #MIN_TIMED_SECONDS} s (the first probes of a
+ * process run interpreted, tens of times slower), and the least kept; the depths below the render's are probed for the deepest that fits,
  * and a render with an accuracy below 1 is estimated again at accuracy 1.
  *
  * <p>The guard is opt-in for the library ({@link RenderOptions.Builder#budget}); the command
@@ -33,9 +34,13 @@ public final class CostGuard {
     /** The command line's default budget, in seconds. */
     public static final double DEFAULT_BUDGET = 600;
     /** Sample points per side of a probe's grid. */
-    static final int PROBE_SIDE = 8;
+    static final int PROBE_SIDE = 6;
     /** The rays after which a probe stops. */
-    static final long PROBE_CAP = 20_000;
+    static final long PROBE_CAP = 50_000;
+    /** The rays after which a timing probe stops. */
+    static final long TIMING_CAP = 2_000_000;
+    /** The time a timing probe takes at least, unless it reaches the window's size or its cap. */
+    static final double MIN_TIMED_SECONDS = 0.3;
     /** The growth per depth assumed when fewer than two depths could be probed. */
     static final double UNKNOWN_GROWTH = 2;
     private static final double MAX_RAYS = 1e300;
@@ -50,6 +55,7 @@ public final class CostGuard {
         private final RenderOptions options;
         private final double[] raysPerSample;
         private final double samples;
+        private final double samplesPerPixel;
         private final double secondsPerRay;
         private final int threads;
         private final double budget;
@@ -57,11 +63,12 @@ public final class CostGuard {
         private final boolean extrapolated;
         private double fittingAccuracy;
 
-        Estimate(RenderOptions options, double[] raysPerSample, double samples, double secondsPerRay, int threads,
-                double budget, int probedDepth, boolean extrapolated) {
+        Estimate(RenderOptions options, double[] raysPerSample, double samples, double samplesPerPixel,
+                double secondsPerRay, int threads, double budget, int probedDepth, boolean extrapolated) {
             this.options = options;
             this.raysPerSample = raysPerSample;
             this.samples = samples;
+            this.samplesPerPixel = samplesPerPixel;
             this.secondsPerRay = secondsPerRay;
             this.threads = threads;
             this.budget = budget;
@@ -108,9 +115,9 @@ public final class CostGuard {
             return fittingAccuracy;
         }
 
-        /** @return the samples per pixel at most, of the render's sampler */
+        /** @return the samples (primary rays) per pixel of the render's sampler, as the probe measured them */
         public double getSamplesPerPixel() {
-            return samples / pixels();
+            return samplesPerPixel;
         }
 
         /** @return the estimated time over the budget, as a factor */
@@ -162,17 +169,12 @@ public final class CostGuard {
                 a.add("accuracy " + plain(fittingAccuracy) + " fits the budget");
             }
             if (getSamplesPerPixel() > 1) {
-                a.add("a sampler of fewer samples (now up to " + count(getSamplesPerPixel()) + " per pixel)");
+                a.add("a sampler of fewer samples (now " + count(getSamplesPerPixel()) + " per pixel)");
             }
             if (getOverBudget() < 1e6) {
                 a.add("about " + count(Math.ceil(getOverBudget())) + " times fewer pixels");
             }
             return a;
-        }
-
-        private double pixels() {
-            Region w = options.getWindow();
-            return (double) w.getWidth() * w.getHeight();
         }
     }
 
@@ -247,14 +249,17 @@ public final class CostGuard {
             timed = last != null ? last : stopped;
         }
         Region window = options.getWindow();
-        double samples = (double) window.getWidth() * window.getHeight() * options.getSampler().maxSamplesPerPixel();
+        double samples = (double) window.getWidth() * window.getHeight();
+        // the sampler's own samples per pixel, measured on the probe's pixels (the deepest one finished)
+        Probe counted = full.finished ? full : timed;
+        double perPixel = counted.samples > 0 ? (double) counted.primaries / counted.samples : 1;
         int threads = Math.max(1, Math.min(options.getThreads(), Runtime.getRuntime().availableProcessors()));
         double secondsPerRay = timed.secondsPerRay();
-        Estimate e = new Estimate(options, perSample, samples, secondsPerRay, threads, budget, probed, extrapolated);
+        Estimate e = new Estimate(options, perSample, samples, perPixel, secondsPerRay, threads, budget, probed,
+                extrapolated);
         if (e.getSeconds() > Math.min(budget, 10)) {
-            // timed again, warm: the first probes of a process run while the JIT compiler is at work
-            Probe again = Probe.run(scene, options, timed.depth);
-            secondsPerRay = Math.min(secondsPerRay, again.secondsPerRay());
+            // timed again, on larger probes: the first probes of a process run interpreted
+            secondsPerRay = Probe.secondsPerRay(scene, options, timed.depth, secondsPerRay);
             if (!extrapolated) {
                 // the depths below the render's, for the fitting depth
                 for (int d = 1; d < depth; d++) {
@@ -262,7 +267,8 @@ public final class CostGuard {
                     perSample[d] = p.finished ? p.perSample() : perSample[depth];
                 }
             }
-            e = new Estimate(options, perSample, samples, secondsPerRay, threads, budget, probed, extrapolated);
+            e = new Estimate(options, perSample, samples, perPixel, secondsPerRay, threads, budget, probed,
+                    extrapolated);
             if (!e.fits() && options.getAccuracy() < 1) {
                 Estimate at1 = estimate(scene, options.toBuilder().accuracy(1).build(), budget);
                 e.fittingAccuracy = at1.fits() ? 1 : 0;
@@ -292,13 +298,15 @@ public final class CostGuard {
     private static final class Probe {
         final int depth;
         final long rays;
+        final long primaries;
         final int samples;
         final boolean finished;
         final double seconds;
 
-        Probe(int depth, long rays, int samples, boolean finished, double seconds) {
+        Probe(int depth, long rays, long primaries, int samples, boolean finished, double seconds) {
             this.depth = depth;
             this.rays = rays;
+            this.primaries = primaries;
             this.samples = samples;
             this.finished = finished;
             this.seconds = seconds;
@@ -318,29 +326,61 @@ public final class CostGuard {
         }
 
         static Probe run(Scene scene, RenderOptions options, int depth) {
+            return run(scene, options, depth, PROBE_SIDE, PROBE_CAP);
+        }
+
+        /**
+         * The render's sampler on {@code side}x{@code side} pixels spread over the window, with
+         * the render's accuracy at {@code depth}, stopped after {@code cap} rays.
+         */
+        static Probe run(Scene scene, RenderOptions options, int depth, int side, long cap) {
             AdvancedRayTracer tracer = new AdvancedRayTracer(scene.getWorld(), depth, options.getAccuracy());
             Camera camera = scene.getCamera();
+            Sampler sampler = options.getSampler();
             Region win = options.getWindow();
+            int fw = options.getWidth();
+            int fh = options.getHeight();
             TraceContext ctx = new TraceContext();
-            ctx.limitRays(PROBE_CAP);
-            double[] acc = new double[3];
+            ctx.limitRays(cap);
+            Sampler.SampleTracer sample = (x, y, acc) -> tracer.trace(camera.ray(x, y), ctx, acc);
+            double[] out = new double[3];
             int done = 0;
             boolean finished = true;
             long t0 = System.nanoTime();
             try {
-                for (int j = 0; j < PROBE_SIDE; j++) {
-                    for (int i = 0; i < PROBE_SIDE; i++) {
-                        double x = (win.getX() + (i + 0.5) * win.getWidth() / PROBE_SIDE) / options.getWidth();
-                        double y = (win.getY() + (j + 0.5) * win.getHeight() / PROBE_SIDE) / options.getHeight();
+                for (int j = 0; j < side; j++) {
+                    for (int i = 0; i < side; i++) {
+                        int px = win.getX() + (int) ((i + 0.5) * win.getWidth() / side);
+                        int py = win.getY() + (int) ((j + 0.5) * win.getHeight() / side);
                         done++;
-                        tracer.trace(camera.ray(x, y), ctx, acc);
+                        sampler.pixel(px, py, fw, fh, sample, out);
                     }
                 }
             } catch (TraceContext.RayLimitException e) {
                 finished = false;
             }
             double s = (System.nanoTime() - t0) / 1e9;
-            return new Probe(depth, ctx.getStatistics().getTotal(), done, finished, s);
+            return new Probe(depth, ctx.getStatistics().getTotal(), ctx.getStatistics().getPrimary(), done, finished,
+                    s);
+        }
+
+        /**
+         * The time per ray of the JIT-compiled tracer, nearly: probes of 4 times as many
+         * pixels each time, until one takes {@value #MIN_TIMED_SECONDS} s (the first probes of a
+         * process run interpreted), the least time per ray kept.
+         */
+        static double secondsPerRay(Scene scene, RenderOptions options, int depth, double first) {
+            double best = first;
+            Region win = options.getWindow();
+            for (int side = 2 * PROBE_SIDE; side <= 8 * PROBE_SIDE; side *= 2) {
+                Probe p = run(scene, options, depth, Math.min(side, Math.max(win.getWidth(), win.getHeight())),
+                        TIMING_CAP);
+                best = Math.min(best, p.secondsPerRay());
+                if (p.seconds >= MIN_TIMED_SECONDS || !p.finished) {
+                    break;
+                }
+            }
+            return best;
         }
     }
 

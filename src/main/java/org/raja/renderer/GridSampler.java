@@ -51,9 +51,4 @@ public final class GridSampler implements Sampler {
         return "grid " + level + "x" + level;
     }
 
-    /** @return {@code level * level}, the samples of a pixel at most */
-    @Override
-    public double maxSamplesPerPixel() {
-        return (double) level * level;
-    }
 }

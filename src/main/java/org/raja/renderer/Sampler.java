@@ -93,14 +93,4 @@ public interface Sampler {
         return false;
     }
 
-    /**
-     * The most samples (primary rays) this sampler traces for one pixel: what the
-     * {@link CostGuard} multiplies the rays of a sample by. The default, 1, suits a sampler
-     * of one sample per pixel; a sampler that takes more says so.
-     *
-     * @return the samples per pixel, at most
-     */
-    default double maxSamplesPerPixel() {
-        return 1;
-    }
 }

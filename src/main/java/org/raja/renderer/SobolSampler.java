@@ -52,9 +52,4 @@ public final class SobolSampler implements Sampler {
         return "sobol " + level + "x" + level;
     }
 
-    /** @return {@code level * level}, the samples of a pixel at most */
-    @Override
-    public double maxSamplesPerPixel() {
-        return (double) level * level;
-    }
 }

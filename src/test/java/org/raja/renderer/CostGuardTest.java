@@ -27,15 +27,18 @@ class CostGuardTest {
     }
 
     @Test
-    void theSamplerMultipliesTheSamples() {
+    void theSamplerIsProbedForItsSamplesPerPixel() {
         RenderOptions basic = RenderOptions.builder().size(40, 30).depth(3).build();
         RenderOptions grid = basic.toBuilder().sampler(new GridSampler(3)).build();
-        double b = CostGuard.estimate(GLASS, basic, 600).getRays();
-        double g = CostGuard.estimate(GLASS, grid, 600).getRays();
-        assertEquals(9, g / b, 1e-9, "the same probe, nine samples per pixel");
-        assertEquals(9, CostGuard.estimate(GLASS, grid, 600).getSamplesPerPixel());
-        assertEquals(16, new AdaptiveSampler(4, 0.1).maxSamplesPerPixel());
-        assertEquals(1, BasicSampler.INSTANCE.maxSamplesPerPixel());
+        RenderOptions adaptive = basic.toBuilder().sampler(new AdaptiveSampler(4, 0.1)).build();
+        CostGuard.Estimate b = CostGuard.estimate(GLASS, basic, 600);
+        CostGuard.Estimate g = CostGuard.estimate(GLASS, grid, 600);
+        CostGuard.Estimate a = CostGuard.estimate(GLASS, adaptive, 600);
+        assertEquals(1, b.getSamplesPerPixel());
+        assertEquals(9, g.getSamplesPerPixel());
+        assertTrue(a.getSamplesPerPixel() > 1, "adaptive " + a.getSamplesPerPixel());
+        double ratio = g.getRays() / b.getRays();
+        assertTrue(ratio > 6 && ratio < 12, "nine samples a pixel, about nine times the rays: " + ratio);
     }
 
     @Test
@@ -71,6 +74,16 @@ class CostGuardTest {
         assertEquals(12, new Renderer(fine).renderRaster(GLASS).getAlpha().length);
         assertThrows(IllegalArgumentException.class, () -> RenderOptions.builder().budget(-1).build());
         assertThrows(IllegalArgumentException.class, () -> RenderOptions.builder().budget(Double.NaN).build());
+    }
+
+    @Test
+    void aRenderOfSecondsIsNotTakenForOneOfHours() {
+        // the README's render (seconds): the probes of a cold JVM run interpreted, tens of times
+        // slower than the render; the timing probes that follow must bring the estimate back
+        RenderOptions readme = RenderOptions.builder().size(640, 480).depth(8).sampler(new AdaptiveSampler(3, 0.1))
+                .build();
+        CostGuard.Estimate e = CostGuard.estimate(GLASS, readme, 600);
+        assertTrue(e.fits(), e::describe);
     }
 
     @Test
