@@ -271,7 +271,9 @@ class ObjectTypeTest {
     void theStandardRegistryDoesNotKnowIt() {
         SceneException e = assertThrows(SceneException.class,
                 () -> SceneReader.standard().read(ellipsoidScene(NAME), "e.raj"));
-        assertEquals("e.raj:" + at(ellipsoidScene(NAME), NAME) + ": unknown class " + NAME, e.getMessage());
+        assertEquals("e.raj:" + at(ellipsoidScene(NAME), NAME) + ": unknown class " + NAME + ": no standard type, and "
+                + "no extension registered with this reader names it (is the extension's jar on the class path? "
+                + "docs/extending.md, \"Joining scene files\")", e.getMessage());
         SceneException s = assertThrows(SceneException.class,
                 () -> SceneReader.standard().read(ellipsoidScene("Ellipsoid"), "e.raj"));
         assertTrue(s.getMessage().startsWith("e.raj:4:14: unknown class Ellipsoid"), s.getMessage());
