@@ -28,6 +28,7 @@ import org.raja.scene.World;
 import org.raja.solid.Aggregate;
 import org.raja.solid.BasicSolid;
 import org.raja.solid.DirectedGraph;
+import org.raja.texture.CellTextureBuilder;
 import org.raja.texture.DamierTexture;
 import org.raja.texture.HamierTexture;
 import org.raja.texture.LocalTexture;
@@ -175,7 +176,7 @@ class BuilderDefaultsTest {
     }
 
     private static HamierTexture hamier(int without) {
-        HamierTexture.Builder b = HamierTexture.builder();
+        CellTextureBuilder<HamierTexture> b = HamierTexture.builder();
         RGB[] c = {new RGB(0.9, 0.8, 0.7), new RGB(0.1, 0.2, 0.3), RGB.grey(0.05), RGB.BLACK};
         if (without != 0) { b.kdUn(c[0]); }
         if (without != 1) { b.kdDeux(c[1]); }
@@ -190,7 +191,7 @@ class BuilderDefaultsTest {
     }
 
     private static MamierTexture mamier(int without) {
-        MamierTexture.Builder b = MamierTexture.builder();
+        CellTextureBuilder<MamierTexture> b = MamierTexture.builder();
         RGB[] c = {new RGB(0.9, 0.8, 0.7), new RGB(0.1, 0.2, 0.3), RGB.grey(0.05), RGB.BLACK};
         if (without != 0) { b.kdUn(c[0]); }
         if (without != 1) { b.kdDeux(c[1]); }
