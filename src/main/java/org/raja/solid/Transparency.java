@@ -22,6 +22,11 @@ public final class Transparency {
      * @return false only when every leaf's textures are known to have no global transmission
      */
     public static boolean mayTransmit(TexturedForm form) {
+        if (form instanceof BasicTexturedForm) {
+            // the common member, a leaf: answered without a walk (an aggregate of millions asks)
+            BasicTexturedForm leaf = (BasicTexturedForm) form;
+            return mayTransmit(leaf.getTextureIn()) || mayTransmit(leaf.getTextureOut());
+        }
         return !SceneGraph.walk(form, new SceneGraph.Visitor() {
             @Override
             public boolean leaf(BasicTexturedForm leaf, BasicSolid in) {
