@@ -490,7 +490,8 @@ final class RenderCommand implements Callable<Integer> {
     /**
      * The cost guard: the render is estimated by {@link CostGuard}'s probes, and one
      * estimated over --budget is refused (exit 2) with the estimate and the options that
-     * fit; one estimated at 10 s or more is announced.
+     * fit. A render within the budget is not announced: its estimate comes from a cold JVM's
+     * probes, which run many times slower than the render.
      */
     private void checkCost(Scene s, RenderOptions options) {
         if (exactBudget == 0) {
@@ -516,9 +517,6 @@ final class RenderCommand implements Callable<Integer> {
             ways.add("--budget 0 renders anyway");
             throw new UsageException(e.describe() + ", over --budget " + Numbers.plain(exactBudget) + " s. "
                     + "Ways on: " + String.join("; ", ways));
-        }
-        if (!quiet && e.getSeconds() >= 10) {
-            System.err.println("raja: " + e.describe());
         }
     }
 

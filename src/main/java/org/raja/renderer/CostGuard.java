@@ -22,7 +22,7 @@ import org.raja.scene.Scene;
  * of the window, and its time those rays times the probe's time per ray divided by the
  * render's threads.
  *
- * <p>When the estimate is over the budget (or over 10 s), the time per ray is measured again
+ * <p>When the estimate is over the budget, the time per ray is measured again
  * on larger probes, until one takes {@value #MIN_TIMED_SECONDS} s (the first probes of a
  * process run interpreted, tens of times slower), and the least kept; the depths below the render's are probed for the deepest that fits,
  * and a render with an accuracy below 1 is estimated again at accuracy 1.
@@ -257,7 +257,7 @@ public final class CostGuard {
         double secondsPerRay = timed.secondsPerRay();
         Estimate e = new Estimate(options, perSample, samples, perPixel, secondsPerRay, threads, budget, probed,
                 extrapolated);
-        if (e.getSeconds() > Math.min(budget, 10)) {
+        if (!e.fits()) {
             // timed again, on larger probes: the first probes of a process run interpreted
             secondsPerRay = Probe.secondsPerRay(scene, options, timed.depth, secondsPerRay);
             if (!extrapolated) {
