@@ -8,6 +8,7 @@ import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Set;
 import org.raja.form.BasicForm;
+import org.raja.form.Form;
 
 /** The distinct basic forms a textured form is built on. */
 public final class BasicForms {
@@ -23,6 +24,11 @@ public final class BasicForms {
      *         textured form of another kind, whose forms are not known
      */
     public static List<BasicForm> of(TexturedForm root) {
+        if (root instanceof BasicTexturedForm) {
+            // the common member, a leaf: no walk (an aggregate of millions asks for each)
+            Form f = ((BasicTexturedForm) root).getForm();
+            return f instanceof BasicForm ? List.of((BasicForm) f) : List.of();
+        }
         List<BasicForm> out = new ArrayList<>();
         Set<Object> seen = Collections.newSetFromMap(new IdentityHashMap<>());
         Deque<TexturedForm> todo = new ArrayDeque<>();
