@@ -146,10 +146,11 @@ public final class Vector3D {
     public static Vector3D unit(double x, double y, double z) {
         double n2 = x * x + y * y + z * z;
         if (n2 > 1e-300 && n2 < 1e300) {
+            // The common case: no overflow or underflow is possible.
             double l = Math.sqrt(n2);
             return new Vector3D(x / l, y / l, z / l);
         }
-        return new Vector3D(x, y, z).normalize();
+        return new Vector3D(x, y, z).scaledUnit();
     }
 
     /**
@@ -157,12 +158,11 @@ public final class Vector3D {
      * @throws IllegalArgumentException when the vector is zero or not finite
      */
     public Vector3D normalize() {
-        double n2 = x * x + y * y + z * z;
-        if (n2 > 1e-300 && n2 < 1e300) {
-            // The common case: no overflow or underflow is possible.
-            double l = Math.sqrt(n2);
-            return new Vector3D(x / l, y / l, z / l);
-        }
+        return unit(x, y, z);
+    }
+
+    /** {@link #normalize()} for a vector whose squared norm may overflow or underflow. */
+    private Vector3D scaledUnit() {
         double n = norm();
         if (!(n > 0) || !Double.isFinite(n)) {
             throw new IllegalArgumentException("cannot normalise the vector " + this

@@ -239,9 +239,9 @@ public final class CostGuard {
                 base = Math.min(MAX_RAYS, base * growth);
                 perSample[d] = base;
             }
-            // the stopped probe traced its cap within its first samples: a lower bound
+            // the stopped probe traced its cap within the pixels it began: a lower bound
             int at = probed + 1;
-            double bound = stopped.lowerBoundPerSample();
+            double bound = stopped.perSample();
             for (int d = at; d <= depth; d++) {
                 perSample[d] = Math.max(perSample[d], bound);
             }
@@ -314,11 +314,6 @@ public final class CostGuard {
 
         double perSample() {
             return (double) rays / samples;
-        }
-
-        /** Rays per sample at least: the cap was reached within the samples begun. */
-        double lowerBoundPerSample() {
-            return (double) rays / Math.max(1, samples);
         }
 
         double secondsPerRay() {

@@ -1,5 +1,6 @@
 package org.raja.scene;
 
+import org.raja.RequiredFields;
 import org.raja.Limits;
 import org.raja.Point3D;
 import org.raja.Ray;

@@ -1,5 +1,6 @@
 package org.raja.scene;
 
+import org.raja.RequiredFields;
 import java.util.Objects;
 
 /** What to render: a world seen through a camera. Immutable. */

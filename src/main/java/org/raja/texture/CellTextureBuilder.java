@@ -1,5 +1,6 @@
 package org.raja.texture;
 
+import org.raja.RequiredFields;
 import org.raja.RGB;
 
 /**
@@ -133,7 +134,7 @@ public final class CellTextureBuilder<T extends Texture> {
      * @throws IllegalArgumentException on values the constructor refuses
      */
     public T build() {
-        GridTexture.requireFields(type, "kdUn", kdUn, "kdDeux", kdDeux, "kr", kr, "kt", kt,
+        RequiredFields.check(type, "kdUn", kdUn, "kdDeux", kdDeux, "kr", kr, "kt", kt,
                 "ns", ns, "nt", nt, "step", step, "x", x, "y", y);
         return make.make(kdUn, kdDeux, kr, kt, ns, nt, step, x, y);
     }

@@ -1,5 +1,6 @@
 package org.raja.texture;
 
+import org.raja.RequiredFields;
 import org.raja.Point3D;
 import org.raja.RGB;
 
@@ -218,7 +219,7 @@ public final class DamierTexture extends GridTexture {
          * @throws NullPointerException when a colour was set to null
          */
         public DamierTexture build() {
-            GridTexture.requireFields("DamierTexture", "step", step);
+            RequiredFields.check("DamierTexture", "step", step);
             return new DamierTexture(kdUn, kdDeux, kr, kt, ns, nt, step, x, y);
         }
     }

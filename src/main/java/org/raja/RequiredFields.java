@@ -1,7 +1,7 @@
-package org.raja.scene;
+package org.raja;
 
-/** The check of the required fields of this package's builders. */
-final class RequiredFields {
+/** The check of a builder's required fields, for the builders of every package (and an extension's). */
+public final class RequiredFields {
     private RequiredFields() {
     }
 
@@ -10,7 +10,7 @@ final class RequiredFields {
      * @param namesAndValues each field's name followed by its value, null when not set
      * @throws IllegalStateException naming every field whose value is null
      */
-    static void check(String type, Object... namesAndValues) {
+    public static void check(String type, Object... namesAndValues) {
         StringBuilder missing = new StringBuilder();
         int count = 0;
         for (int i = 0; i < namesAndValues.length; i += 2) {
