@@ -125,11 +125,15 @@ final class RenderCommand implements Callable<Integer> {
     @Option(names = {"-e", "--exact"}, description = "exact mode: no cut level (accuracy 0)")
     private boolean exact;
 
-    @Option(names = {"--budget", "--exact-budget"}, paramLabel = "SECONDS", defaultValue = "" + CostGuard.DEFAULT_BUDGET,
+    @Option(names = "--budget", paramLabel = "SECONDS", defaultValue = "" + CostGuard.DEFAULT_BUDGET,
             description = "probes estimate the render's time before it starts (whatever makes it long: depth, "
                     + "accuracy, textures, sampler level, size), and a render estimated over these seconds is refused, "
                     + "with the estimate and the settings that fit; 0 renders anyway (default: ${DEFAULT-VALUE})")
     private double exactBudget;
+
+    /** The old name of --budget, kept for scripts; hidden so that messages name --budget. */
+    @Option(names = "--exact-budget", paramLabel = "SECONDS", hidden = true)
+    private Double exactBudgetAlias;
 
     @Option(names = "--accuracy", paramLabel = "X", defaultValue = "1",
             description = "cut-level factor: rays weighing less than X/255 of the light are not traced (default: ${DEFAULT-VALUE})")
@@ -365,6 +369,9 @@ final class RenderCommand implements Callable<Integer> {
     }
 
     private void checkBudget() {
+        if (exactBudgetAlias != null) {
+            exactBudget = exactBudgetAlias;
+        }
         if (!(exactBudget >= 0) || Double.isInfinite(exactBudget)) {
             throw new UsageException("invalid value for --budget: must be a finite number of seconds, at least 0 "
                     + "(0: no limit), was " + Numbers.plain(exactBudget));
