@@ -21,8 +21,8 @@ import org.raja.texturedform.TexturedForm;
 public final class Aggregate implements Solid {
     private final Solid[] solids;
     private final DirectedGraph<Solid> priorities;
-    // The edges a >> b as keys a * n + b: priorities are few, members may be millions.
-    private final java.util.Set<Long> over;
+    // The edges a >> b by member index.
+    private final PriorityTable over;
     // Whether step 1 and the shadow loop put what members answered on the memo: it only saves
     // the priority walk from asking them again, and without priorities the walk answers on the
     // main member or fails, so such an aggregate keeps nothing (a store per member asked).
@@ -56,16 +56,21 @@ public final class Aggregate implements Solid {
                 throw new IllegalArgumentException(describe(i) + " appears twice in the aggregate");
             }
         }
-        this.over = new java.util.HashSet<>();
-        for (DirectedGraph.Edge<Solid> e : this.priorities.getEdges()) {
+        List<DirectedGraph.Edge<Solid>> edges = this.priorities.getEdges();
+        int[] majors = new int[edges.size()];
+        int[] minors = new int[edges.size()];
+        int ne = 0;
+        for (DirectedGraph.Edge<Solid> e : edges) {
             Integer a = position.get(e.getMajor());
             Integer b = position.get(e.getMinor());
             if (a == null || b == null) {
                 Solid stranger = a == null ? e.getMajor() : e.getMinor();
                 throw new IllegalArgumentException("priority names " + stranger + ", which is not a member of the aggregate");
             }
-            over.add((long) a * n + b);
+            majors[ne] = a;
+            minors[ne++] = b;
         }
+        this.over = new PriorityTable(n, majors, minors);
         this.memoizes = !over.isEmpty();
         Bounds[] bounds = new Bounds[n];
         long l = 0;
@@ -222,7 +227,7 @@ public final class Aggregate implements Solid {
     }
 
     private boolean over(int a, int b) {
-        return !over.isEmpty() && over.contains((long) a * solids.length + b);
+        return over.over(a, b);
     }
 
     /**
