@@ -43,15 +43,15 @@ public final class Limits {
      * @param v the number
      * @param name how the message names it
      * @return {@code v}
-     * @throws IllegalArgumentException when it is not finite ({@code NAME must be finite, was
+     * @throws InvalidArgumentException when it is not finite ({@code NAME must be finite, was
      *     NaN}) or beyond the bound ({@code NAME must lie within ±1e100 ..., was 1.0E300})
      */
     public static double requireWithin(double v, String name) {
         if (!Double.isFinite(v)) {
-            throw new IllegalArgumentException(name + " must be finite, was " + v);
+            throw new InvalidArgumentException(name, v, name + " must be finite, was " + v);
         }
         if (!isWithin(v)) {
-            throw new IllegalArgumentException(name + " must lie within ±" + BOUND + ", was " + v);
+            throw new InvalidArgumentException(name, v, name + " must lie within ±" + BOUND + ", was " + v);
         }
         return v;
     }
@@ -62,16 +62,16 @@ public final class Limits {
      * @param v the number
      * @param name how the message names it
      * @return {@code v}
-     * @throws IllegalArgumentException when it is not positive and finite ({@code NAME must be
+     * @throws InvalidArgumentException when it is not positive and finite ({@code NAME must be
      *     positive and finite, was 0.0}) or beyond the bound ({@code NAME must be at most 1e100
      *     ..., was 1.0E300})
      */
     public static double requirePositive(double v, String name) {
         if (!(v > 0) || v == Double.POSITIVE_INFINITY) {
-            throw new IllegalArgumentException(name + " must be positive and finite, was " + v);
+            throw new InvalidArgumentException(name, v, name + " must be positive and finite, was " + v);
         }
         if (!isWithin(v)) {
-            throw new IllegalArgumentException(name + " must be at most " + BOUND + ", was " + v);
+            throw new InvalidArgumentException(name, v, name + " must be at most " + BOUND + ", was " + v);
         }
         return v;
     }
@@ -82,16 +82,17 @@ public final class Limits {
      * @param p the point
      * @param name how the message names it
      * @return {@code p}
-     * @throws IllegalArgumentException when it is null or not finite ({@code NAME must be a
+     * @throws InvalidArgumentException when it is null or not finite ({@code NAME must be a
      *     finite point, was ...}) or a coordinate is beyond the bound ({@code NAME must have
      *     coordinates within ±1e100 ..., was ...})
      */
     public static Point3D requirePoint(Point3D p, String name) {
         if (p == null || !p.isFinite()) {
-            throw new IllegalArgumentException(name + " must be a finite point, was " + p);
+            throw new InvalidArgumentException(name, p, name + " must be a finite point, was " + p);
         }
         if (!isWithin(p)) {
-            throw new IllegalArgumentException(name + " must have coordinates within ±" + BOUND + ", was " + p);
+            throw new InvalidArgumentException(name, p,
+                    name + " must have coordinates within ±" + BOUND + ", was " + p);
         }
         return p;
     }

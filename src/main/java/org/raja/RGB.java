@@ -181,7 +181,7 @@ public final class RGB {
      */
     public static RGB requireValid(RGB c, String name) {
         if (c == null || !c.isValid()) {
-            throw new IllegalArgumentException(name + " must have finite, non-negative components of at most "
+            throw new InvalidArgumentException(name, c, name + " must have finite, non-negative components of at most "
                     + "1e6 (RGB.MAX_COMPONENT), was " + c);
         }
         return c;

@@ -1,6 +1,7 @@
 package org.raja.form;
 
 import java.util.List;
+import org.raja.InvalidArgumentException;
 import org.raja.LightRay;
 import org.raja.Limits;
 import org.raja.Point3D;
@@ -454,10 +455,10 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      */
     protected static Vector3D requireDirection(Vector3D v, String what) {
         if (v == null || !v.isFinite()) {
-            throw new IllegalArgumentException(what + " must be a finite vector, was " + v);
+            throw new InvalidArgumentException(what, v, what + " must be a finite vector, was " + v);
         }
         if (v.norm() == 0) {
-            throw new IllegalArgumentException(what + " must not have length zero");
+            throw new InvalidArgumentException(what, v, what + " must not have length zero");
         }
         return v.normalize();
     }

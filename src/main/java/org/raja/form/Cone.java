@@ -1,6 +1,7 @@
 package org.raja.form;
 
 import java.util.List;
+import org.raja.InvalidArgumentException;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.math.Quadratic;
@@ -35,7 +36,7 @@ public final class Cone extends BasicForm {
         this.direction = requireDirection(direction, "direction");
         this.given = direction;
         if (!(angle > 0 && angle < Math.PI / 2)) {
-            throw new IllegalArgumentException("angle must lie in (0, pi/2) radians, was " + angle);
+            throw new InvalidArgumentException("angle", angle, "angle must lie in (0, pi/2) radians, was " + angle);
         }
         this.angle = angle;
         this.cos = Math.cos(angle);

@@ -1,6 +1,7 @@
 package org.raja.form;
 
 import java.util.List;
+import org.raja.InvalidArgumentException;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.math.QuarticSolver;
@@ -87,11 +88,12 @@ public final class Torus extends BasicForm {
         this.majorRadius = requirePositive(majorRadius, "majorRadius");
         this.minorRadius = requirePositive(minorRadius, "minorRadius");
         if (!(minorRadius < majorRadius)) {
-            throw new IllegalArgumentException("minorRadius must be less than majorRadius (a ring torus), was "
+            throw new InvalidArgumentException("minorRadius", minorRadius,
+                    "minorRadius must be less than majorRadius (a ring torus), was "
                     + minorRadius + " with majorRadius " + majorRadius);
         }
         if (solver == null) {
-            throw new IllegalArgumentException("solver must not be null");
+            throw new InvalidArgumentException("solver", null, "solver must not be null");
         }
         this.solver = solver;
         this.cx = center.getX();

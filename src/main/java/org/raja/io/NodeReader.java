@@ -3,6 +3,7 @@ package org.raja.io;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Supplier;
+import org.raja.InvalidArgumentException;
 import org.raja.RGB;
 import org.raja.solid.DirectedGraph;
 import org.raja.solid.InvalidPriorityException;
@@ -170,13 +171,11 @@ final class NodeReader implements ObjectReader {
         } catch (SceneException e) {
             throw e;
         } catch (IllegalArgumentException e) {
-            // The library's constructors name the argument first ("radius must be positive ..."):
-            // the file's field of that name is where the error is.
+            // A refused argument that names itself is at the file's field of that name, if written.
             String m = String.valueOf(e.getMessage());
-            for (String f : type.getFields()) {
-                if (m.startsWith(f + " ") && has(f)) {
-                    throw new FieldException(position(f), "invalid " + type.getName() + ": " + m, f, type.getName(), e);
-                }
+            String f = e instanceof InvalidArgumentException ? ((InvalidArgumentException) e).getArgument() : null;
+            if (f != null && type.getFields().contains(f) && has(f)) {
+                throw new FieldException(position(f), "invalid " + type.getName() + ": " + m, f, type.getName(), e);
             }
             throw new SceneException(node.position(), "invalid " + type.getName() + ": " + m, e);
         }

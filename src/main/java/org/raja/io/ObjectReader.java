@@ -151,7 +151,10 @@ public interface ObjectReader {
 
     /**
      * Runs a constructor, turning its {@link IllegalArgumentException} into a
-     * {@link SceneException} at the position of the field it names (or of the object).
+     * {@link SceneException}: a {@link FieldException} at the field named by an
+     * {@link org.raja.InvalidArgumentException}'s {@linkplain org.raja.InvalidArgumentException#getArgument()
+     * argument} when the object writes that field, else at the object. The message is the
+     * exception's, never read for a field name.
      *
      * @param <U> the type made
      * @param constructor makes the object

@@ -1,5 +1,6 @@
 package org.raja.light;
 
+import org.raja.InvalidArgumentException;
 import org.raja.LightRay;
 import org.raja.Point3D;
 import org.raja.RGB;
@@ -20,7 +21,8 @@ public final class DirectionalLightSource implements LightSource {
      */
     public DirectionalLightSource(Vector3D direction, RGB light) {
         if (direction == null || !direction.isFinite() || direction.norm() == 0) {
-            throw new IllegalArgumentException("direction must be a finite, non-zero vector, was " + direction);
+            throw new InvalidArgumentException("direction", direction,
+                    "direction must be a finite, non-zero vector, was " + direction);
         }
         RGB.requireValid(light, "light");
         this.direction = direction.normalize();

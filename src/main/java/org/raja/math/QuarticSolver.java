@@ -1,6 +1,7 @@
 package org.raja.math;
 
 import java.util.Locale;
+import org.raja.InvalidArgumentException;
 
 /**
  * How a torus (or any caller) finds the real roots of a monic quartic
@@ -68,7 +69,7 @@ public enum QuarticSolver {
                 return s;
             }
         }
-        throw new IllegalArgumentException("solver must be 0 (fast) or 1 (robust), was " + code);
+        throw new InvalidArgumentException("solver", code, "solver must be 0 (fast) or 1 (robust), was " + code);
     }
 
     /**
@@ -82,7 +83,7 @@ public enum QuarticSolver {
                 return s;
             }
         }
-        throw new IllegalArgumentException("solver must be fast or robust, was '" + name + "'");
+        throw new InvalidArgumentException("solver", name, "solver must be fast or robust, was '" + name + "'");
     }
 
     /**

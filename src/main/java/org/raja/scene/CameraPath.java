@@ -2,6 +2,7 @@ package org.raja.scene;
 
 import java.util.List;
 import java.util.Objects;
+import org.raja.InvalidArgumentException;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.Vector3D;
@@ -58,7 +59,7 @@ public final class CameraPath implements Camera {
          */
         public Key(double time, HorizontalCamera camera) {
             if (!Double.isFinite(time)) {
-                throw new IllegalArgumentException("time must be finite, was " + time);
+                throw new InvalidArgumentException("time", time, "time must be finite, was " + time);
             }
             this.time = time;
             this.camera = Objects.requireNonNull(camera, "camera");
@@ -81,7 +82,7 @@ public final class CameraPath implements Camera {
      */
     public CameraPath(List<Key> keys) {
         if (keys == null || keys.isEmpty()) {
-            throw new IllegalArgumentException("keys must hold at least one key");
+            throw new InvalidArgumentException("keys", keys, "keys must hold at least one key");
         }
         this.keys = List.copyOf(keys);
         int n = this.keys.size();
@@ -95,7 +96,8 @@ public final class CameraPath implements Camera {
         for (int i = 0; i < n; i++) {
             Key k = this.keys.get(i);
             if (i > 0 && !(k.getTime() > times[i - 1])) {
-                throw new IllegalArgumentException("keys must be in strictly increasing time: key " + i + " at "
+                throw new InvalidArgumentException("keys", keys,
+                        "keys must be in strictly increasing time: key " + i + " at "
                         + k.getTime() + " follows one at " + times[i - 1]);
             }
             HorizontalCamera c = k.getCamera();
@@ -150,7 +152,7 @@ public final class CameraPath implements Camera {
      */
     public HorizontalCamera at(double time) {
         if (!Double.isFinite(time)) {
-            throw new IllegalArgumentException("time must be finite, was " + time);
+            throw new InvalidArgumentException("time", time, "time must be finite, was " + time);
         }
         int n = times.length;
         if (time <= times[0]) {

@@ -1,5 +1,6 @@
 package org.raja.scene;
 
+import org.raja.InvalidArgumentException;
 import org.raja.RequiredFields;
 import org.raja.Limits;
 import org.raja.Point3D;
@@ -39,7 +40,8 @@ public final class HorizontalCamera implements Camera {
             double screenHeight) {
         Limits.requirePoint(origin, "origin");
         if (direction == null || !direction.isFinite() || direction.norm() == 0) {
-            throw new IllegalArgumentException("direction must be a finite, non-zero vector, was " + direction);
+            throw new InvalidArgumentException("direction", direction,
+                    "direction must be a finite, non-zero vector, was " + direction);
         }
         positive(focal, "focal");
         positive(screenWidth, "screenWidth");
@@ -52,7 +54,7 @@ public final class HorizontalCamera implements Camera {
         this.d = direction.normalize();
         Vector3D horizontal = new Vector3D(-d.getY(), d.getX(), 0);
         if (horizontal.norm() == 0) {
-            throw new IllegalArgumentException("direction " + direction
+            throw new InvalidArgumentException("direction", direction, "direction " + direction
                     + " is vertical: a horizontal camera needs a horizontal component");
         }
         this.u = horizontal.normalize();

@@ -1,5 +1,6 @@
 package org.raja.scene;
 
+import org.raja.InvalidArgumentException;
 import org.raja.RequiredFields;
 import org.raja.Point3D;
 import org.raja.Ray;
@@ -76,7 +77,7 @@ public final class StereoCamera implements Camera {
         org.raja.Limits.requireWithin(step, "step");
         Vector3D t = originalNormalise(new Vector3D(-direction.getY(), direction.getX(), 0)).scale(step / 2);
         if (!t.isFinite()) {
-            throw new IllegalArgumentException("direction " + direction
+            throw new InvalidArgumentException("direction", direction, "direction " + direction
                     + " has too small a horizontal component to place the eyes");
         }
         this.origin = origin;

@@ -2,6 +2,7 @@ package org.raja.scene;
 
 import java.util.List;
 import java.util.Objects;
+import org.raja.InvalidArgumentException;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.light.LightSource;
@@ -59,7 +60,8 @@ public final class World {
         this.ambiantLight = RGB.requireValid(ambiantLight, "ambiantLight");
         this.ambiantVolume = Objects.requireNonNull(ambiantVolume, "ambiantVolume");
         if (!Volume.mayCarryLight(ambiantVolume)) {
-            throw new IllegalArgumentException("ambiantVolume must have a positive refractive index, was "
+            throw new InvalidArgumentException("ambiantVolume", ambiantVolume,
+                    "ambiantVolume must have a positive refractive index, was "
                     + ((IsotropicVolume) ambiantVolume).getIndex());
         }
     }

@@ -1,6 +1,7 @@
 package org.raja.solid;
 
 import java.util.Objects;
+import org.raja.InvalidArgumentException;
 import org.raja.Point3D;
 import org.raja.Ray;
 import org.raja.form.FormSet;
@@ -34,7 +35,8 @@ public final class BasicSolid implements Solid {
         this.texturedForm = Objects.requireNonNull(texturedForm, "texturedForm");
         this.volume = Objects.requireNonNull(volume, "volume");
         if (!Volume.mayCarryLight(volume) && Transparency.mayTransmit(texturedForm)) {
-            throw new IllegalArgumentException("volume " + volume + ": the refractive index must be positive for a"
+            throw new InvalidArgumentException("volume", volume,
+                    "volume " + volume + ": the refractive index must be positive for a"
                     + " solid that transmits light (the original's opaque solids may keep 0)");
         }
         this.label = label;

@@ -1,6 +1,7 @@
 package org.raja.texture;
 
 import java.util.Objects;
+import org.raja.InvalidArgumentException;
 import org.raja.RGB;
 
 /**
@@ -49,10 +50,10 @@ public final class LocalTexture {
         this.ktl = check(ktl, "ktl");
         this.ktg = check(ktg, "ktg");
         if (ns < 0) {
-            throw new IllegalArgumentException("ns must be non-negative, was " + ns);
+            throw new InvalidArgumentException("ns", ns, "ns must be non-negative, was " + ns);
         }
         if (nt < 0) {
-            throw new IllegalArgumentException("nt must be non-negative, was " + nt);
+            throw new InvalidArgumentException("nt", nt, "nt must be non-negative, was " + nt);
         }
         this.ns = ns;
         this.nt = nt;

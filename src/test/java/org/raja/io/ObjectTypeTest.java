@@ -16,6 +16,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.raja.InvalidArgumentException;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Vector3D;
@@ -54,7 +55,7 @@ class ObjectTypeTest {
         Ellipsoid(Point3D center, Vector3D radii) {
             this.center = requireFinite(center, "center");
             if (radii == null || !(radii.getX() > 0 && radii.getY() > 0 && radii.getZ() > 0) || !radii.isFinite()) {
-                throw new IllegalArgumentException("radii must be positive and finite, was " + radii);
+                throw new InvalidArgumentException("radii", radii, "radii must be positive and finite, was " + radii);
             }
             this.radii = radii;
             cx = center.getX();

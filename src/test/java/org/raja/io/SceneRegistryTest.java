@@ -23,6 +23,7 @@ import java.util.Set;
 import java.util.TreeSet;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.raja.InvalidArgumentException;
 import org.raja.Point3D;
 import org.raja.RGB;
 import org.raja.Vector3D;
@@ -53,7 +54,7 @@ public class SceneRegistryTest {
         Slab(Vector3D normal, double min, double max) {
             this.normal = requireDirection(normal, "normal");
             if (!(max > min)) {
-                throw new IllegalArgumentException("max must exceed min, were " + min + " and " + max);
+                throw new InvalidArgumentException("max", max, "max must exceed min, were " + min + " and " + max);
             }
             this.min = min;
             this.max = max;

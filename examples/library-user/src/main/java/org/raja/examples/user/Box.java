@@ -1,5 +1,6 @@
 package org.raja.examples.user;
 
+import org.raja.InvalidArgumentException;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.form.BasicForm;
@@ -24,7 +25,8 @@ public final class Box extends BasicForm {
         requireFinite(min, "min");
         requireFinite(max, "max");
         if (!(min.getX() < max.getX() && min.getY() < max.getY() && min.getZ() < max.getZ())) {
-            throw new IllegalArgumentException("min " + min + " must be below max " + max + " on every axis");
+            throw new InvalidArgumentException("min", min,
+                    "min " + min + " must be below max " + max + " on every axis");
         }
         this.min = new double[] {min.getX(), min.getY(), min.getZ()};
         this.max = new double[] {max.getX(), max.getY(), max.getZ()};
