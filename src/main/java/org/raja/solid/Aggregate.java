@@ -101,30 +101,44 @@ public final class Aggregate implements Solid {
      *         form may (too many forms, or a textured form of the user's whose forms are not known)
      */
     private static java.util.Set<BasicForm> touchingForms(Solid[] solids) {
-        Map<Integer, Integer> owner = new java.util.HashMap<>();
-        Map<Integer, List<BasicForm>> byHash = new java.util.HashMap<>();
-        java.util.Set<Integer> shared = new java.util.HashSet<>();
-        int count = 0;
+        List<BasicForm> forms = new java.util.ArrayList<>();
+        int[] owner = new int[16];
         for (int i = 0; i < solids.length; i++) {
             if (!(solids[i] instanceof BasicSolid)) {
                 continue;
             }
-            List<BasicForm> forms = org.raja.texturedform.BasicForms.of(((BasicSolid) solids[i]).getTexturedForm());
-            if (forms == null || (count += forms.size()) > MAX_TOUCH_FORMS) {
+            List<BasicForm> of = org.raja.texturedform.BasicForms.of(((BasicSolid) solids[i]).getTexturedForm());
+            if (of == null || forms.size() + of.size() > MAX_TOUCH_FORMS) {
                 return null; // a textured form of the user's (its forms are not known), or too many
             }
-            for (BasicForm b : forms) {
-                int h = b.surfaceHash();
-                Integer o = owner.putIfAbsent(h, i);
-                if (o != null && o != i) {
-                    shared.add(h);
-                }
-                byHash.computeIfAbsent(h, k -> new java.util.ArrayList<>(1)).add(b);
+            if (owner.length < forms.size() + of.size()) {
+                owner = java.util.Arrays.copyOf(owner, Math.max(2 * owner.length, forms.size() + of.size()));
+            }
+            for (BasicForm b : of) {
+                owner[forms.size()] = i;
+                forms.add(b);
             }
         }
+        // Each form's hash above its index, sorted: the forms of one hash are a run.
+        int n = forms.size();
+        long[] keys = new long[n];
+        for (int k = 0; k < n; k++) {
+            keys[k] = ((long) forms.get(k).surfaceHash() << 32) | k;
+        }
+        java.util.Arrays.sort(keys);
         java.util.Set<BasicForm> out = java.util.Collections.newSetFromMap(new IdentityHashMap<>());
-        for (int h : shared) {
-            out.addAll(byHash.get(h));
+        for (int a = 0, b; a < n; a = b) {
+            int hash = (int) (keys[a] >> 32);
+            boolean shared = false;
+            int first = owner[(int) keys[a]];
+            for (b = a + 1; b < n && (int) (keys[b] >> 32) == hash; b++) {
+                shared |= owner[(int) keys[b]] != first;
+            }
+            if (shared) {
+                for (int k = a; k < b; k++) {
+                    out.add(forms.get((int) keys[k]));
+                }
+            }
         }
         return out;
     }
