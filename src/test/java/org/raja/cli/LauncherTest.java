@@ -15,7 +15,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 /**
- * The launcher's class-data archive on a Java 17 alone, run on a copy of the launcher with a
+ * The launcher's start-up cache (a Java 17 archive, a Java 25 AOT cache), run on a copy of the launcher with a
  * stand-in JDK whose {@code java} logs its arguments (and writes the archive it is asked for).
  */
 class LauncherTest {
@@ -28,16 +28,22 @@ class LauncherTest {
     private Path jdk;
 
     private void setUp() throws Exception {
+        setUp("17.0.15", "17.0.15+6");
+    }
+
+    private void setUp(String version, String runtime) throws Exception {
         home = Files.createDirectories(dir.resolve("raja"));
         Files.copy(Path.of("raja"), home.resolve("raja"));
         Files.createDirectories(home.resolve("target"));
         Files.writeString(home.resolve("target").resolve("raja-0-cli.jar"), ""); // no sources: not stale
-        jdk = Files.createDirectories(dir.resolve("jdk17").resolve("bin")).getParent();
-        Files.writeString(jdk.resolve("release"), "JAVA_VERSION=\"17.0.15\"\nJAVA_RUNTIME_VERSION=\"17.0.15+6\"\n");
+        jdk = Files.createDirectories(dir.resolve("jdk" + version).resolve("bin")).getParent();
+        Files.writeString(jdk.resolve("release"), "JAVA_VERSION=\"" + version + "\"\nJAVA_RUNTIME_VERSION=\"" + runtime
+                + "\"\n");
         log = dir.resolve("java.log");
         Path java = Files.writeString(jdk.resolve("bin").resolve("java"), "#!/bin/sh\n"
                 + "echo \"$*\" >> '" + log + "'\n"
-                + "for a in \"$@\"; do case \"$a\" in -XX:ArchiveClassesAtExit=*) echo archive > \"${a#*=}\";; esac; done\n");
+                + "for a in \"$@\"; do case \"$a\" in -XX:ArchiveClassesAtExit=*|-XX:AOTCacheOutput=*) echo archive > \"${a#*=}\";; esac;"
+                + " done\n");
         Files.setPosixFilePermissions(java, PosixFilePermissions.fromString("rwxr-xr-x"));
     }
 
@@ -86,6 +92,21 @@ class LauncherTest {
         assertTrue(use.matches("-XX:SharedArchiveFile=\\S+\\.int\\.jsa .*-jar \\S+raja-0-cli\\.jar --version"), use);
         run(); // the archive is built once
         assertEquals(3, Files.readAllLines(log).size());
+    }
+
+    /**
+     * On Java 25 the AOT cache is trained by {@link TrainCache}: a big generated read, then the
+     * README's render, from the class path of the jar that later runs with the cache.
+     */
+    @Test
+    void onJava25TheCacheIsTrainedOnABigReadThenTheRender() throws Exception {
+        setUp("25.0.3", "25.0.3+9-LTS");
+        run();
+        List<String> calls = Files.readAllLines(log);
+        assertEquals(2, calls.size(), calls::toString);
+        assertTrue(calls.get(0).matches("-XX:AOTCacheOutput=\\S+ .*-cp \\S+raja-0-cli\\.jar org\\.raja\\.cli\\.TrainCache"
+                + " render \\S+nested-glass\\.raj .*"), calls.get(0));
+        assertTrue(calls.get(1).matches("-XX:AOTCache=\\S+\\.aot .*-jar \\S+raja-0-cli\\.jar --version"), calls.get(1));
     }
 
     /** An archive of the same jar trained by an earlier launcher (with the JIT on) is deleted, never read. */
