@@ -15,8 +15,12 @@ import org.raja.io.SceneReader;
  * Not a command of {@code raja}: the launcher starts it with {@code -cp}.
  */
 public final class TrainCache {
-    /** The spheres of the generated scene: 3,600, about 1.3 MB of text. */
-    static final int GRID = 60;
+    /**
+     * The spheres along each side of the generated scene: 40,000 spheres, about 15 MB of text.
+     * The 300x300 grid's read after a training on 3,600 spheres: median 37.1 MB/s; on 40,000:
+     * 47.5 (15 alternated runs each); the training takes 5.4 s instead of 4.6.
+     */
+    static final int GRID = 200;
 
     private TrainCache() {
     }
