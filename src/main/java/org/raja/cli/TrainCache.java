@@ -1,7 +1,6 @@
 package org.raja.cli;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -26,8 +25,9 @@ public final class TrainCache {
     }
 
     /**
-     * Reads a generated scene of {@value #GRID}² spheres, then runs {@code args} as
-     * {@link Main#run} does and exits with its code.
+     * Reads a generated scene of {@value #GRID}² spheres (written to a temporary file, then
+     * deleted; skipped when it cannot be written), then runs {@code args} as {@link Main#run}
+     * does and exits with its code.
      *
      * @param args the command to run afterwards, e.g. {@code render scene.raj -q -o out.png}
      */
@@ -41,7 +41,7 @@ public final class TrainCache {
                 Files.deleteIfExists(grid);
             }
         } catch (IOException e) {
-            throw new UncheckedIOException(e);
+            // no room for the file: the cache is trained on the command alone, as before
         }
         System.exit(Main.run(args));
     }
