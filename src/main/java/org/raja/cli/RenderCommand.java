@@ -14,6 +14,7 @@ import org.raja.math.QuarticSolver;
 import org.raja.renderer.AdaptiveSampler;
 import org.raja.renderer.RenderListener;
 import org.raja.renderer.CostGuard;
+import org.raja.renderer.RenderArguments;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.RenderStatistics;
 import org.raja.renderer.Renderer;
@@ -84,42 +85,26 @@ final class RenderCommand implements Callable<Integer> {
     }
 
     private Sampler selectSampler() {
-        int level = level();
-        String name = samplerName != null ? samplerName.trim().toLowerCase(java.util.Locale.ROOT)
-                : diadic ? "diadic" : this.level == null ? "adaptive" : level <= 1 ? "basic" : "grid";
-        if (threshold != null && !name.equals("adaptive")) {
-            throw new UsageException("--threshold applies to --sampler adaptive only"
-                    + (samplerName == null ? " (-a N alone is the original's grid: add --sampler adaptive)" : ""));
-        }
-        if (diadic && !name.equals("diadic")) {
-            throw new UsageException("-D (diadic) cannot be combined with --sampler " + name);
-        }
-        if (name.equals("basic") && level > 1) {
-            throw new UsageException("--sampler basic traces one ray per pixel: drop -a " + level);
-        }
+        String name = usage(() -> RenderArguments.samplerName(samplerName, diadic, level, threshold != null));
         try {
-            return Samplers.parse(samplerName != null ? samplerName : name, level,
+            return Samplers.parse(samplerName != null ? samplerName : name, level(),
                     threshold != null ? threshold : AdaptiveSampler.DEFAULT_THRESHOLD);
         } catch (SamplerSettingException e) {
-            throw usage(e);
+            throw new UsageException(RenderArguments.message(e));
         }
     }
 
-    /** The usage error of an invalid sampler setting, named by its option. */
-    private static UsageException usage(SamplerSettingException e) {
-        String option;
-        switch (e.getSetting()) {
-            case NAME:
-                option = "--sampler";
-                break;
-            case THRESHOLD:
-                option = "--threshold";
-                break;
-            default:
-                option = "-a";
-                break;
+    /**
+     * @param parse a parse of {@link RenderArguments}
+     * @return its value
+     * @throws UsageException with its message when it refuses the text
+     */
+    static <T> T usage(java.util.function.Supplier<T> parse) {
+        try {
+            return parse.get();
+        } catch (org.raja.InvalidArgumentException e) {
+            throw new UsageException(e.getMessage());
         }
-        return new UsageException("invalid value for " + option + ": " + e.getMessage());
     }
 
     @Option(names = {"-e", "--exact"}, description = "exact mode: no cut level (accuracy 0)")
@@ -463,20 +448,7 @@ final class RenderCommand implements Callable<Integer> {
      * @throws UsageException otherwise
      */
     static int[] parseFrames(String text) {
-        String[] p = text.split("\\.\\.", -1);
-        try {
-            if (p.length == 1 || p.length == 2) {
-                int a = Integer.parseInt(p[0].trim());
-                int b = p.length == 2 ? Integer.parseInt(p[1].trim()) : a;
-                if (a >= 0 && a <= b) {
-                    return new int[] {a, b};
-                }
-            }
-        } catch (NumberFormatException e) {
-            // reported below
-        }
-        throw new UsageException("invalid value for --frames: expected A..B with integers 0 <= A <= B, e.g. 0..47, "
-                + "or one frame, found '" + text + "'");
+        return usage(() -> RenderArguments.frames(text));
     }
 
     /**
@@ -486,12 +458,7 @@ final class RenderCommand implements Callable<Integer> {
      * @throws UsageException when the pattern is not one integer conversion
      */
     static String frameName(String pattern, int frame) {
-        try {
-            return String.format(java.util.Locale.ROOT, pattern, frame);
-        } catch (java.util.IllegalFormatException e) {
-            throw new UsageException("invalid value for -o: '" + pattern + "' is not a pattern with one %d conversion ("
-                    + e.getMessage() + ")");
-        }
+        return usage(() -> RenderArguments.frameName(pattern, frame));
     }
 
     /**
@@ -532,7 +499,7 @@ final class RenderCommand implements Callable<Integer> {
         try {
             Samplers.checkLevel(level);
         } catch (SamplerSettingException e) {
-            throw usage(e);
+            throw new UsageException(RenderArguments.message(e));
         }
         Sampler sampler = selectSampler();
         try {
@@ -585,19 +552,7 @@ final class RenderCommand implements Callable<Integer> {
     }
 
     static int[] parseResolution(String r) {
-        String[] parts = r.split("[xX]", -1);
-        try {
-            if (parts.length == 2) {
-                int w = Integer.parseInt(parts[0].trim());
-                int h = Integer.parseInt(parts[1].trim());
-                if (w >= 1 && h >= 1) {
-                    return new int[] {w, h};
-                }
-            }
-        } catch (NumberFormatException e) {
-            // reported below
-        }
-        throw new UsageException("invalid value for -r: expected WxH with positive integers, e.g. 640x480, found '" + r + "'");
+        return usage(() -> RenderArguments.resolution(r));
     }
 
     static String baseName(String fileName) {

@@ -29,6 +29,7 @@ import org.apache.spark.broadcast.Broadcast;
 import org.raja.image.ImageEncoder;
 import org.raja.io.SceneException;
 import org.raja.renderer.AdaptiveSampler;
+import org.raja.renderer.RenderArguments;
 import org.raja.renderer.RenderOptions;
 import org.raja.renderer.Renderer;
 import org.raja.renderer.SamplerSettingException;
@@ -169,8 +170,8 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
 
     @Override
     public Integer call() {
-        int[] size = parseResolution(resolution);
-        String sampler = samplerName();
+        int[] size = usage(() -> RenderArguments.resolution(resolution));
+        String sampler = usage(() -> RenderArguments.samplerName(samplerName, diadic, level, threshold != null));
         Configuration hadoop = jsc.hadoopConfiguration();
         Path scene = new Path(scenePath);
         byte[] bytes = readAll(scene, hadoop);
@@ -183,7 +184,7 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
                 throw new UsageException("--frames needs a scene whose camera is a CameraPath; the camera of " + scenePath
                         + " is a " + parsed.getCamera().getClass().getSimpleName());
             }
-            int[] range = parseFrames(frameRange);
+            int[] range = usage(() -> RenderArguments.frames(frameRange));
             frameCount = range[1] - range[0] + 1;
             frames = new int[frameCount];
             for (int i = 0; i < frameCount; i++) {
@@ -200,7 +201,7 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
                     threshold != null ? threshold : AdaptiveSampler.DEFAULT_THRESHOLD, taskThreads, bands, frames,
                     failFirstAttemptOf);
         } catch (SamplerSettingException e) {
-            throw new UsageException("invalid value for " + optionOf(e) + ": " + e.getMessage());
+            throw new UsageException(RenderArguments.message(e));
         } catch (IllegalArgumentException e) {
             throw new UsageException(e.getMessage());
         }
@@ -442,7 +443,7 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
         List<Path> outs = new ArrayList<>();
         java.util.Set<String> names = new java.util.HashSet<>();
         for (int f : spec.getFrames()) {
-            String name = spec.isAnimation() ? frameName(output, f) : output;
+            String name = spec.isAnimation() ? usage(() -> RenderArguments.frameName(output, f)) : output;
             if (!names.add(name)) {
                 throw new UsageException("-o " + output + " names frame " + f + " as another frame: give a pattern with "
                         + "one %d conversion, e.g. frame-%04d.png");
@@ -479,21 +480,6 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
         return outs;
     }
 
-    /**
-     * @param pattern an output pattern, e.g. {@code frame-%04d.png}
-     * @param frame a frame number
-     * @return the frame's file name
-     * @throws UsageException when the pattern is not one integer conversion
-     */
-    static String frameName(String pattern, int frame) {
-        try {
-            return String.format(Locale.ROOT, pattern, frame);
-        } catch (java.util.IllegalFormatException e) {
-            throw new UsageException("invalid value for -o: " + pattern + " is not a pattern of one %d conversion ("
-                    + e.getMessage() + ")");
-        }
-    }
-
     private static byte[] readAll(Path p, Configuration hadoop) {
         try (FileSystem fs = FileSystem.newInstance(p.toUri(), hadoop); InputStream in = fs.open(p)) {
             return in.readAllBytes();
@@ -508,65 +494,16 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
         return level == null ? 0 : level;
     }
 
-    /** The sampler's name, chosen from -a, -D and --sampler as raja render chooses it. */
-    private String samplerName() {
-        int level = level();
-        String name = samplerName != null ? samplerName.trim().toLowerCase(Locale.ROOT)
-                : diadic ? "diadic" : this.level == null ? "adaptive" : level <= 1 ? "basic" : "grid";
-        if (threshold != null && !name.equals("adaptive")) {
-            throw new UsageException("--threshold applies to --sampler adaptive only");
-        }
-        if (diadic && !name.equals("diadic")) {
-            throw new UsageException("-D (diadic) cannot be combined with --sampler " + name);
-        }
-        if (name.equals("basic") && level > 1) {
-            throw new UsageException("--sampler basic traces one ray per pixel: drop -a " + level);
-        }
-        return name;
-    }
 
-    private static String optionOf(SamplerSettingException e) {
-        switch (e.getSetting()) {
-            case NAME:
-                return "--sampler";
-            case THRESHOLD:
-                return "--threshold";
-            default:
-                return "-a";
-        }
-    }
 
-    static int[] parseFrames(String text) {
-        String[] p = text.split("\\.\\.", -1);
+
+    /** The value of a parse of {@link RenderArguments}, its refusal a usage error. */
+    private static <T> T usage(java.util.function.Supplier<T> parse) {
         try {
-            if (p.length == 1 || p.length == 2) {
-                int a = Integer.parseInt(p[0].trim());
-                int b = p.length == 2 ? Integer.parseInt(p[1].trim()) : a;
-                if (a >= 0 && a <= b) {
-                    return new int[] {a, b};
-                }
-            }
-        } catch (NumberFormatException e) {
-            // reported below
+            return parse.get();
+        } catch (org.raja.InvalidArgumentException e) {
+            throw new UsageException(e.getMessage());
         }
-        throw new UsageException("invalid value for --frames: expected A..B with integers 0 <= A <= B, e.g. 0..47, "
-                + "or one frame, found '" + text + "'");
-    }
-
-    static int[] parseResolution(String r) {
-        String[] parts = r.split("[xX]", -1);
-        try {
-            if (parts.length == 2) {
-                int w = Integer.parseInt(parts[0].trim());
-                int h = Integer.parseInt(parts[1].trim());
-                if (w >= 1 && h >= 1) {
-                    return new int[] {w, h};
-                }
-            }
-        } catch (NumberFormatException e) {
-            // reported below
-        }
-        throw new UsageException("invalid value for -r: expected WxH with positive integers, e.g. 640x480, found '" + r + "'");
     }
 
     /** A usage error: exit 2 with its message. */
