@@ -40,6 +40,35 @@ public final class IntersectionState {
         return roots;
     }
 
+    private double[] compiledT = new double[16];
+    private int[] compiledLeaf = new int[16];
+
+    /**
+     * For a compiled constructive tree: the distances of its crossings.
+     *
+     * @param size the most crossings the tree has
+     * @return a buffer of at least that size, overwritten by the next tree
+     */
+    public double[] compiledTimes(int size) {
+        if (compiledT.length < size) {
+            compiledT = new double[Math.max(size, 2 * compiledT.length)];
+        }
+        return compiledT;
+    }
+
+    /**
+     * For a compiled constructive tree: the leaf of each crossing.
+     *
+     * @param size the most crossings the tree has
+     * @return a buffer of at least that size, overwritten by the next tree
+     */
+    public int[] compiledLeaves(int size) {
+        if (compiledLeaf.length < size) {
+            compiledLeaf = new int[Math.max(size, 2 * compiledLeaf.length)];
+        }
+        return compiledLeaf;
+    }
+
     /** @return the reusable set of coincident forms of this thread */
     public CoincidentForms coincidentForms() {
         return coincident;

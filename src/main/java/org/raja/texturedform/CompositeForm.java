@@ -36,6 +36,11 @@ public abstract class CompositeForm implements TexturedForm {
     private final boolean[] repeated;
     // For an intersection, its own box (that of its members' boxes), when not all of space.
     private double[] ownBox;
+    // The compiled tree (CsgProgram), NOT_COMPILED when the tree is not one it compiles, or
+    // null until first asked. Racy but safe: a program has only final fields, and two
+    // threads compiling at once make equal programs.
+    private Object program;
+    private static final Object NOT_COMPILED = new Object();
 
     /**
      * @param members the members, possibly none
@@ -231,6 +236,17 @@ public abstract class CompositeForm implements TexturedForm {
         return boundary(x, y, z, on, out);
     }
 
+    /** @return the compiled tree, or null when this tree keeps the object path */
+    final CsgProgram program() {
+        Object p = program;
+        if (p == null) {
+            CsgProgram c = CsgProgram.compile(this);
+            p = c != null ? c : NOT_COMPILED;
+            program = p;
+        }
+        return p == NOT_COMPILED ? null : (CsgProgram) p;
+    }
+
     @Override
     public final boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
         if (ownBox != null) {
@@ -242,6 +258,18 @@ public abstract class CompositeForm implements TexturedForm {
                 return false;
             }
         }
+        CsgProgram p = program();
+        if (p != null) {
+            int r = p.nearestHit(ray, tMax, state, out);
+            if (r != CsgProgram.UNDECIDED) {
+                return r == 1;
+            }
+        }
+        return objectNearestHit(ray, tMax, state, out);
+    }
+
+    /** {@link #nearestHit} by the object tree, past the box test. */
+    final boolean objectNearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
         int mark = state.candidateMark();
         collectCandidates(ray, tMax, state);
         state.sortCandidates(mark);

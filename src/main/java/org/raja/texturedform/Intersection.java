@@ -73,6 +73,10 @@ public final class Intersection extends CompositeForm {
 
     @Override
     public boolean contains(double x, double y, double z, FormSet on) {
+        CsgProgram p = program();
+        if (p != null) {
+            return p.contains(0, x, y, z, on);
+        }
         for (int i = 0; i < size(); i++) {
             if (isFirstOccurrence(i) && !member(i).contains(x, y, z, on)) {
                 return false;
@@ -83,6 +87,10 @@ public final class Intersection extends CompositeForm {
 
     @Override
     public boolean strictlyContains(double x, double y, double z, FormSet on) {
+        CsgProgram p = program();
+        if (p != null) {
+            return p.strictlyContains(0, x, y, z, on);
+        }
         for (int i = 0; i < size(); i++) {
             if (isFirstOccurrence(i) && !member(i).strictlyContains(x, y, z, on)) {
                 return false;

@@ -37,6 +37,10 @@ public final class Union extends CompositeForm {
 
     @Override
     public boolean contains(double x, double y, double z, FormSet on) {
+        CsgProgram p = program();
+        if (p != null) {
+            return p.contains(0, x, y, z, on);
+        }
         if (index() != null) {
             return indexed(x, y, z, on, null, false);
         }
@@ -50,6 +54,10 @@ public final class Union extends CompositeForm {
 
     @Override
     public boolean strictlyContains(double x, double y, double z, FormSet on) {
+        CsgProgram p = program();
+        if (p != null) {
+            return p.strictlyContains(0, x, y, z, on);
+        }
         if (index() != null) {
             return indexed(x, y, z, on, null, true);
         }
