@@ -68,7 +68,7 @@ public final class Intersection extends CompositeForm {
         for (int i = 0; i < size(); i++) {
             b = b.intersection(member(i).bounds());
         }
-        return b;
+        return b.intersection(CappedBounds.of(getTexturedForms()));
     }
 
     @Override
