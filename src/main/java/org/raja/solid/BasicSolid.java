@@ -9,7 +9,11 @@ import org.raja.form.ShapeDepth;
 import org.raja.intersection.Hit;
 import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
+import org.raja.texturedform.BasicTexturedForm;
+import org.raja.texturedform.CompositeForm;
+import org.raja.texturedform.Intersection;
 import org.raja.texturedform.TexturedForm;
+import org.raja.texturedform.Union;
 import org.raja.volume.IsotropicVolume;
 import org.raja.volume.Volume;
 
@@ -87,9 +91,17 @@ public final class BasicSolid implements Solid {
         return label;
     }
 
+    // The shape's calls go to the built-in classes by a type test, not through the interface:
+    // one call site for every kind of shape would be megamorphic (an itable stub per call,
+    // and nothing inlined), the same methods called either way.
+
     @Override
     public boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
-        if (!texturedForm.nearestHit(ray, tMax, state, out)) {
+        TexturedForm f = texturedForm;
+        boolean found = f instanceof CompositeForm ? ((CompositeForm) f).nearestHit(ray, tMax, state, out)
+                : f instanceof BasicTexturedForm ? ((BasicTexturedForm) f).nearestHit(ray, tMax, state, out)
+                : f.nearestHit(ray, tMax, state, out);
+        if (!found) {
             return false;
         }
         out.setVolumes(volume, null);
@@ -98,12 +110,20 @@ public final class BasicSolid implements Solid {
 
     @Override
     public boolean contains(double x, double y, double z, FormSet on) {
-        return texturedForm.contains(x, y, z, on);
+        TexturedForm f = texturedForm;
+        return f instanceof Intersection ? ((Intersection) f).contains(x, y, z, on)
+                : f instanceof Union ? ((Union) f).contains(x, y, z, on)
+                : f instanceof BasicTexturedForm ? ((BasicTexturedForm) f).contains(x, y, z, on)
+                : f.contains(x, y, z, on);
     }
 
     @Override
     public boolean strictlyContains(double x, double y, double z, FormSet on) {
-        return texturedForm.strictlyContains(x, y, z, on);
+        TexturedForm f = texturedForm;
+        return f instanceof Intersection ? ((Intersection) f).strictlyContains(x, y, z, on)
+                : f instanceof Union ? ((Union) f).strictlyContains(x, y, z, on)
+                : f instanceof BasicTexturedForm ? ((BasicTexturedForm) f).strictlyContains(x, y, z, on)
+                : f.strictlyContains(x, y, z, on);
     }
 
     @Override
