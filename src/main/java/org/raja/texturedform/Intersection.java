@@ -62,6 +62,7 @@ public final class Intersection extends CompositeForm {
         return true;
     }
 
+    /** The common part of the members' boxes, and of a capped cylinder's or cone's ({@link CappedBounds}). */
     @Override
     protected Bounds computeBounds() {
         Bounds b = Bounds.INFINITE;

@@ -20,6 +20,17 @@
  * is faithful to the original's walk from boundary to boundary; this one does no
  * restarting and keeps every distance measured from the ray's own origin.
  *
+ * <h2>Boxes and the compiled path</h2>
+ * A composite skips the members whose box a ray misses, and an intersection its whole tree.
+ * A box only culls: it must hold every point the forms' own containment tests accept, and
+ * then a looser one changes no answer. An intersection's box is that of its members' boxes,
+ * tightened where a cylinder or a cone lies between planes across its axis (the box of its
+ * end disks, widened by a billionth of the coordinates' size: far more than those tests'
+ * rounding). A small tree of the built-in forms is compiled, when first asked, to flat arrays
+ * that give the same answers by the same calls on the same forms, without a virtual call per
+ * node or candidate; other trees, forms of the user's, and rays through a point of several
+ * leaves take the object path described above.
+ *
  * <p>All textured forms are immutable and thread-safe; the scratch space of the search is
  * the caller's {@link org.raja.intersection.IntersectionState}.
  */
