@@ -399,7 +399,7 @@ final class CsgProgram {
 
     private boolean othersStrictlyContain(int e, int except, double x, double y, double z, FormSet on) {
         for (int c = first[e], end = c + count[e]; c < end; c++) {
-            if (c != except && strictlyContains(kids[c], x, y, z, on)) {
+            if (c != except && contains(kids[c], x, y, z, on, true)) {
                 return true;
             }
         }
@@ -408,84 +408,51 @@ final class CsgProgram {
 
     private boolean othersContain(int e, int except, double x, double y, double z, FormSet on) {
         for (int c = first[e], end = c + count[e]; c < end; c++) {
-            if (c != except && !contains(kids[c], x, y, z, on)) {
+            if (c != except && !contains(kids[c], x, y, z, on, false)) {
                 return false;
             }
         }
         return true;
     }
 
-    /** Closed containment of node {@code e}, as {@link TexturedForm#contains(double, double, double, FormSet)}. */
-    boolean contains(int e, double x, double y, double z, FormSet on) {
-        switch (op[e]) {
-            case LEAF:
-                return leafContains(leafOf[e], x, y, z, on);
-            case COMPLEMENT:
-                return !strictlyContains(kids[first[e]], x, y, z, on);
-            case UNION:
-                for (int c = first[e], end = c + count[e]; c < end; c++) {
-                    if (contains(kids[c], x, y, z, on)) {
-                        return true;
-                    }
-                }
-                return false;
-            default:
-                for (int c = first[e], end = c + count[e]; c < end; c++) {
-                    if (!contains(kids[c], x, y, z, on)) {
-                        return false;
-                    }
-                }
-                return true;
+    /**
+     * Containment by node {@code e}, as {@link TexturedForm#contains(double, double, double,
+     * FormSet)} answers it, or {@link TexturedForm#strictlyContains(double, double, double,
+     * FormSet)} when {@code strict}: a union holds a point one of its members holds, an
+     * intersection one all hold, a complement's closed set is the outside of its member's
+     * open one and the other way round.
+     */
+    boolean contains(int e, double x, double y, double z, FormSet on, boolean strict) {
+        byte o = op[e];
+        if (o == LEAF) {
+            return leafContains(leafOf[e], x, y, z, on, strict);
         }
+        if (o == COMPLEMENT) {
+            return !contains(kids[first[e]], x, y, z, on, !strict);
+        }
+        boolean union = o == UNION;
+        for (int c = first[e], end = c + count[e]; c < end; c++) {
+            if (contains(kids[c], x, y, z, on, strict) == union) {
+                return union; // a union's first member holding it, an intersection's first not
+            }
+        }
+        return !union;
     }
 
-    /** Open containment of node {@code e}, as {@link TexturedForm#strictlyContains(double, double, double, FormSet)}. */
-    boolean strictlyContains(int e, double x, double y, double z, FormSet on) {
-        switch (op[e]) {
-            case LEAF:
-                return leafStrictlyContains(leafOf[e], x, y, z, on);
-            case COMPLEMENT:
-                return !contains(kids[first[e]], x, y, z, on);
-            case UNION:
-                for (int c = first[e], end = c + count[e]; c < end; c++) {
-                    if (strictlyContains(kids[c], x, y, z, on)) {
-                        return true;
-                    }
-                }
-                return false;
-            default:
-                for (int c = first[e], end = c + count[e]; c < end; c++) {
-                    if (!strictlyContains(kids[c], x, y, z, on)) {
-                        return false;
-                    }
-                }
-                return true;
-        }
-    }
-
-    private boolean leafContains(int l, double x, double y, double z, FormSet on) {
+    private boolean leafContains(int l, double x, double y, double z, FormSet on, boolean strict) {
         switch (kind[l]) {
             case PLANE:
-                return ((Plane) forms[l]).contains(x, y, z, on);
+                Plane p = (Plane) forms[l];
+                return strict ? p.strictlyContains(x, y, z, on) : p.contains(x, y, z, on);
             case SPHERE:
-                return ((Sphere) forms[l]).contains(x, y, z, on);
+                Sphere s = (Sphere) forms[l];
+                return strict ? s.strictlyContains(x, y, z, on) : s.contains(x, y, z, on);
             case CYLINDER:
-                return ((Cylinder) forms[l]).contains(x, y, z, on);
+                Cylinder c = (Cylinder) forms[l];
+                return strict ? c.strictlyContains(x, y, z, on) : c.contains(x, y, z, on);
             default:
-                return ((Cone) forms[l]).contains(x, y, z, on);
-        }
-    }
-
-    private boolean leafStrictlyContains(int l, double x, double y, double z, FormSet on) {
-        switch (kind[l]) {
-            case PLANE:
-                return ((Plane) forms[l]).strictlyContains(x, y, z, on);
-            case SPHERE:
-                return ((Sphere) forms[l]).strictlyContains(x, y, z, on);
-            case CYLINDER:
-                return ((Cylinder) forms[l]).strictlyContains(x, y, z, on);
-            default:
-                return ((Cone) forms[l]).strictlyContains(x, y, z, on);
+                Cone k = (Cone) forms[l];
+                return strict ? k.strictlyContains(x, y, z, on) : k.contains(x, y, z, on);
         }
     }
 }

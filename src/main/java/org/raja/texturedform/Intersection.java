@@ -76,7 +76,7 @@ public final class Intersection extends CompositeForm {
     public boolean contains(double x, double y, double z, FormSet on) {
         CsgProgram p = program();
         if (p != null) {
-            return p.contains(0, x, y, z, on);
+            return p.contains(0, x, y, z, on, false);
         }
         for (int i = 0; i < size(); i++) {
             if (isFirstOccurrence(i) && !member(i).contains(x, y, z, on)) {
@@ -90,7 +90,7 @@ public final class Intersection extends CompositeForm {
     public boolean strictlyContains(double x, double y, double z, FormSet on) {
         CsgProgram p = program();
         if (p != null) {
-            return p.strictlyContains(0, x, y, z, on);
+            return p.contains(0, x, y, z, on, true);
         }
         for (int i = 0; i < size(); i++) {
             if (isFirstOccurrence(i) && !member(i).strictlyContains(x, y, z, on)) {

@@ -39,7 +39,7 @@ public final class Union extends CompositeForm {
     public boolean contains(double x, double y, double z, FormSet on) {
         CsgProgram p = program();
         if (p != null) {
-            return p.contains(0, x, y, z, on);
+            return p.contains(0, x, y, z, on, false);
         }
         if (index() != null) {
             return indexed(x, y, z, on, null, false);
@@ -56,7 +56,7 @@ public final class Union extends CompositeForm {
     public boolean strictlyContains(double x, double y, double z, FormSet on) {
         CsgProgram p = program();
         if (p != null) {
-            return p.strictlyContains(0, x, y, z, on);
+            return p.contains(0, x, y, z, on, true);
         }
         if (index() != null) {
             return indexed(x, y, z, on, null, true);
