@@ -45,11 +45,16 @@ public abstract class BasicForm implements Form, Surface, FormSet {
      * @param parts the numbers of the canonical equation (-0.0 counts as 0.0)
      */
     protected final void surfaceHash(double... parts) {
-        int h = getClass().hashCode();
+        // Each number's 64 bits mixed in (a multiply and shift per number): the 31·h + hash
+        // of Double.hashCode folds a double's halves together, and forms of round numbers
+        // (a grid of spheres at 12, 24, 16.5, ...) then shared hashes, which made the
+        // aggregate ask them at every face a ray leaves whether they touch.
+        long h = getClass().hashCode();
         for (double p : parts) {
-            h = 31 * h + Double.hashCode(p == 0 ? 0.0 : p);
+            h = (h ^ Double.doubleToLongBits(p == 0 ? 0.0 : p)) * 0x9E3779B97F4A7C15L;
+            h ^= h >>> 29;
         }
-        surfaceHash = h;
+        surfaceHash = (int) (h ^ (h >>> 32));
     }
 
     /** @return a hash equal for forms that are the same surface ({@link #isSameSurface}) */
