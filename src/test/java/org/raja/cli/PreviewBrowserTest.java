@@ -49,7 +49,9 @@ import org.raja.renderer.Renderer;
  * first image comes, it refines pass by pass, a saved edit of the scene file renders again,
  * a broken edit shows the error {@code raja render} prints (FILE:LINE:COL) and keeps the
  * image, a control changes the render, and Save writes the final pass's pixels through
- * {@code raja render}. It writes a screenshot of the page to docs/gallery/preview.png.
+ * {@code raja render}. It writes a screenshot of the page to target/preview.png, or with
+ * {@code -Draja.gallery=true} to docs/gallery/preview.png (the README's picture): a plain
+ * {@code mvn verify} changes no file of the project.
  *
  * <p>Where chromium or chromedriver is missing the test is skipped, saying so in one line;
  * with {@code CI=true} it fails instead (.ci/run installs them).
@@ -221,7 +223,7 @@ class PreviewBrowserTest {
 
     private static void screenshot() throws IOException {
         byte[] png = ((org.openqa.selenium.TakesScreenshot) driver).getScreenshotAs(OutputType.BYTES);
-        Path target = Path.of("docs/gallery/preview.png");
+        Path target = Path.of(Boolean.getBoolean("raja.gallery") ? "docs/gallery/preview.png" : "target/preview.png");
         if (Files.isDirectory(target.getParent())) {
             Files.write(target, png);
         }
