@@ -123,7 +123,8 @@ public abstract class CompositeForm implements TexturedForm {
         return repeated != null && repeated[i];
     }
 
-    private static void putBox(double[] to, int o, Bounds b) {
+    /** Writes a box's six numbers (min x, y, z, then max) into {@code to} from {@code o}. */
+    static void putBox(double[] to, int o, Bounds b) {
         to[o] = b.getMinX();
         to[o + 1] = b.getMinY();
         to[o + 2] = b.getMinZ();
@@ -132,7 +133,8 @@ public abstract class CompositeForm implements TexturedForm {
         to[o + 5] = b.getMaxZ();
     }
 
-    private static boolean isAllSpace(Bounds b) {
+    /** @return whether the box is all of space (a ray never misses it) */
+    static boolean isAllSpace(Bounds b) {
         return b.getMinX() == Double.NEGATIVE_INFINITY && b.getMinY() == Double.NEGATIVE_INFINITY
                 && b.getMinZ() == Double.NEGATIVE_INFINITY && b.getMaxX() == Double.POSITIVE_INFINITY
                 && b.getMaxY() == Double.POSITIVE_INFINITY && b.getMaxZ() == Double.POSITIVE_INFINITY;

@@ -61,12 +61,11 @@ final class CsgProgram {
     private final int[] leafOf;
     private final boolean[] tested;
     private final double[] box;
-    // Leaves: the form, its kind, its textures and its surface hash.
+    // Leaves: the form, its kind and its textures.
     private final BasicForm[] forms;
     private final byte[] kind;
     private final Texture[] in;
     private final Texture[] out;
-    private final int[] hash;
     // Per node, the node after its subtree in preorder.
     private final int[] end;
     // Per leaf: whether its form is on no other leaf; its ancestors that are unions or
@@ -92,14 +91,10 @@ final class CsgProgram {
             count[i] = b.count.get(i);
             leafOf[i] = b.leafOf.get(i);
             tested[i] = b.tested.get(i);
-            Bounds x = b.bounds.get(i);
-            box[6 * i] = x.getMinX();
-            box[6 * i + 1] = x.getMinY();
-            box[6 * i + 2] = x.getMinZ();
-            box[6 * i + 3] = x.getMaxX();
-            box[6 * i + 4] = x.getMaxY();
-            box[6 * i + 5] = x.getMaxZ();
+            CompositeForm.putBox(box, 6 * i, b.bounds.get(i));
         }
+        // The root's box is CompositeForm.nearestHit's own test, made before the program runs.
+        tested[0] = false;
         kids = b.kids.stream().mapToInt(Integer::intValue).toArray();
         end = new int[n];
         for (int i = n - 1; i >= 0; i--) {
@@ -150,10 +145,8 @@ final class CsgProgram {
         kind = new byte[l];
         in = b.in.toArray(new Texture[0]);
         out = b.out.toArray(new Texture[0]);
-        hash = new int[l];
         for (int i = 0; i < l; i++) {
             kind[i] = kindOf(forms[i]);
-            hash[i] = forms[i].surfaceHash();
             alone[i] = true;
             for (int j = 0; j < l; j++) {
                 alone[i] &= j == i || !BasicForm.isOn(forms[j], forms[i]);
@@ -173,15 +166,11 @@ final class CsgProgram {
         return b.add(root, false) ? new CsgProgram(b) : null;
     }
 
-    private static byte kindOf(BasicForm f) {
+    /** @return the kind of a built-in form, or -1 for any other class */
+    private static byte kindOf(Object f) {
         Class<?> c = f.getClass();
-        return c == Plane.class ? PLANE : c == Sphere.class ? SPHERE : c == Cylinder.class ? CYLINDER : CONE;
-    }
-
-    private static boolean isAllSpace(Bounds b) {
-        return b.getMinX() == Double.NEGATIVE_INFINITY && b.getMinY() == Double.NEGATIVE_INFINITY
-                && b.getMinZ() == Double.NEGATIVE_INFINITY && b.getMaxX() == Double.POSITIVE_INFINITY
-                && b.getMaxY() == Double.POSITIVE_INFINITY && b.getMaxZ() == Double.POSITIVE_INFINITY;
+        return c == Plane.class ? PLANE : c == Sphere.class ? SPHERE : c == Cylinder.class ? CYLINDER
+                : c == Cone.class ? CONE : -1;
     }
 
     /** The tree walked once into lists. */
@@ -212,15 +201,14 @@ final class CsgProgram {
                 if (!t.isBasic()) {
                     return false;
                 }
-                Class<?> c = t.getForm().getClass();
-                if (c != Plane.class && c != Sphere.class && c != Cylinder.class && c != Cone.class) {
-                    return false;
+                if (kindOf(t.getForm()) < 0) {
+                    return false; // a form of the user's, or a torus
                 }
                 leafOf.set(node, forms.size());
                 forms.add((BasicForm) t.getForm());
                 in.add(t.getTextureIn());
                 out.add(t.getTextureOut());
-                tested.set(node, unionMember && !isAllSpace(b));
+                tested.set(node, unionMember && !CompositeForm.isAllSpace(b));
                 return true;
             }
             if (f instanceof Complement) {
@@ -234,7 +222,7 @@ final class CsgProgram {
                     return false; // its members in the index's order, or shared: the object tree
                 }
                 op.set(node, UNION);
-                tested.set(node, unionMember && !isAllSpace(b));
+                tested.set(node, unionMember && !CompositeForm.isAllSpace(b));
                 return addChildren(node, u.getTexturedForms(), true);
             }
             if (f instanceof Intersection) {
@@ -243,7 +231,7 @@ final class CsgProgram {
                     return false;
                 }
                 op.set(node, INTERSECTION);
-                tested.set(node, !isAllSpace(b)); // its own box, and as a union's member the same
+                tested.set(node, !CompositeForm.isAllSpace(b)); // its own box, and as a union's member the same
                 return addChildren(node, x.getTexturedForms(), false);
             }
             return false; // a textured form of the user's
@@ -347,7 +335,7 @@ final class CsgProgram {
             }
             BasicForm f = forms[l];
             int k;
-            if (start == f || (fromForm && hash[l] == startHash)) {
+            if (start == f || (fromForm && f.surfaceHash() == startHash)) {
                 k = f.intersections(ray, tMax, roots);
             } else {
                 switch (kind[l]) {

@@ -494,9 +494,6 @@ public final class SparkRender implements java.util.concurrent.Callable<Integer>
         return level == null ? 0 : level;
     }
 
-
-
-
     /** The value of a parse of {@link RenderArguments}, its refusal a usage error. */
     private static <T> T usage(java.util.function.Supplier<T> parse) {
         try {
