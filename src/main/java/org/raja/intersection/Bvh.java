@@ -72,10 +72,9 @@ public final class Bvh {
         }
         Builder builder = new Builder(b, c, n);
         this.items = builder.order;
-        this.slotBoxes = new double[6 * n];
+        this.slotBoxes = b; // permuted by the build into leaf order
         this.slotOf = new int[n];
         for (int slot = 0; slot < n; slot++) {
-            System.arraycopy(b, 6 * items[slot], slotBoxes, 6 * slot, 6);
             slotOf[items[slot]] = slot;
         }
         this.box = Arrays.copyOf(builder.box, 6 * builder.nodes);
@@ -380,9 +379,15 @@ public final class Bvh {
     }
 
     /** The SAH builder. */
+    /**
+     * The binned SAH build. The item boxes and centroids are permuted in place with
+     * {@code order}, so that every pass over a node's items reads memory in sequence, and a
+     * node's box and centroid bounds come from its parent's bins and partition: one binning
+     * pass and one partition pass per level.
+     */
     private static final class Builder {
-        final double[] b;
-        final double[] c;
+        final double[] b;   // 6 per position: the box of order[position]
+        final double[] c;   // 3 per position: its centroid
         final int[] order;
         double[] box;
         int[] first;
@@ -390,6 +395,19 @@ public final class Bvh {
         byte[] axis;
         int nodes;
         int maxDepth;
+        // A node's box (6 doubles) then the bounds of its items' centroids (6): the node being
+        // built, its first and its second child.
+        private final double[] cur = new double[12];
+        private final double[] low = new double[12];
+        private final double[] high = new double[12];
+        // The second children waiting while the first ones are built: lo, hi, level, parent,
+        // and their boxes and centroid bounds.
+        private int[] todo = new int[4 * 32];
+        private double[] todoBounds = new double[12 * 32];
+        private int pending;
+        // The split chosen by chooseSplit: the axis (-1 for none) and the first bin of the upper side.
+        private int splitAxis;
+        private int splitBin;
 
         Builder(double[] b, double[] c, int n) {
             this.b = b;
@@ -404,7 +422,7 @@ public final class Bvh {
             count = new int[cap];
             axis = new byte[cap];
             if (n > 0) {
-                build(0, n, 1);
+                build(n);
             }
         }
 
@@ -419,51 +437,143 @@ public final class Bvh {
             return nodes++;
         }
 
-        private void build(int lo, int hi, int level) {
-            // Iterative over the right spine, recursive on the left: bounded stack use.
-            int node = newNode();
-            maxDepth = Math.max(maxDepth, level);
-            double[] cb = this.cb;
-            bounds(lo, hi, box, 6 * node, cb);
-            int n = hi - lo;
-            if (n <= MAX_LEAF) {
+        /**
+         * Builds the nodes in preorder, depth first, without recursion: a node's first child
+         * is built next, its second waits on {@link #todo}.
+         */
+        private void build(int n) {
+            bounds(0, n, cur);
+            int lo = 0;
+            int hi = n;
+            int level = 1;
+            while (true) {
+                int node = newNode();
+                maxDepth = Math.max(maxDepth, level);
+                System.arraycopy(cur, 0, box, 6 * node, 6);
+                if (hi - lo > MAX_LEAF) {
+                    int mid = split(lo, hi, node);
+                    waitFor(mid, hi, level + 1, node);
+                    System.arraycopy(low, 0, cur, 0, 12);
+                    hi = mid;
+                    level++;
+                    continue;
+                }
                 first[node] = lo;
-                count[node] = n;
-                return;
+                count[node] = hi - lo;
+                if (pending == 0) {
+                    return;
+                }
+                pending--;
+                lo = todo[4 * pending];
+                hi = todo[4 * pending + 1];
+                level = todo[4 * pending + 2];
+                first[todo[4 * pending + 3]] = nodes;
+                System.arraycopy(todoBounds, 12 * pending, cur, 0, 12);
             }
-            binAll(lo, hi, cb);
+        }
+
+        /** Puts the second child of {@code parent} (items lo..hi, bounds in {@link #high}) on the waiting list. */
+        private void waitFor(int lo, int hi, int level, int parent) {
+            if (4 * pending == todo.length) {
+                todo = Arrays.copyOf(todo, 2 * todo.length);
+                todoBounds = Arrays.copyOf(todoBounds, 2 * todoBounds.length);
+            }
+            todo[4 * pending] = lo;
+            todo[4 * pending + 1] = hi;
+            todo[4 * pending + 2] = level;
+            todo[4 * pending + 3] = parent;
+            System.arraycopy(high, 0, todoBounds, 12 * pending, 12);
+            pending++;
+        }
+
+        /**
+         * Splits interior node {@code node} of items lo..hi (bounds in {@link #cur}): sets its
+         * axis, orders its items and writes its children's bounds into {@link #low} and
+         * {@link #high}.
+         *
+         * @return the first item position of the second child
+         */
+        private int split(int lo, int hi, int node) {
+            binAll(lo, hi, cur);
+            chooseSplit();
+            int bestAxis = splitAxis;
+            int mid;
+            if (bestAxis < 0) {
+                // All centroids coincide: split in the middle of the list.
+                mid = (lo + hi) >>> 1;
+                bestAxis = 0;
+                bounds(lo, mid, low);
+                bounds(mid, hi, high);
+            } else {
+                int bestSplit = splitBin;
+                mid = partition(lo, hi, bestAxis, bestSplit);
+                if (mid == lo || mid == hi) {
+                    mid = (lo + hi) >>> 1;
+                    bounds(lo, mid, low);
+                    bounds(mid, hi, high);
+                } else {
+                    // the children's boxes: the unions of the bins on either side of the split
+                    double[] binBox = this.binBox[bestAxis];
+                    int[] binCount = this.binCount[bestAxis];
+                    reset(low, 0);
+                    reset(high, 0);
+                    for (int k = 0; k < BINS; k++) {
+                        if (binCount[k] > 0) {
+                            growBox(k < bestSplit ? low : high, 0, binBox, k);
+                        }
+                    }
+                }
+            }
+            axis[node] = (byte) bestAxis;
+            count[node] = 0;
+            return mid;
+        }
+
+        /**
+         * The split of least surface area cost over the bins of {@link #binAll}, into
+         * {@link #splitAxis} and {@link #splitBin}; axis -1 when no axis has extent.
+         */
+        private void chooseSplit() {
             int bestAxis = -1;
             int bestSplit = -1;
             double bestCost = Double.POSITIVE_INFINITY;
+            double[] cb = cur;
             for (int a = 0; a < 3; a++) {
-                double min = cb[a];
-                double extent = cb[3 + a] - min;
+                double min = cb[6 + a];
+                double extent = cb[9 + a] - min;
                 if (!(extent > 0)) {
                     continue;
                 }
                 int[] binCount = this.binCount[a];
                 double[] binBox = this.binBox[a];
+                // The splits at the non-empty bins only: a split at an empty bin has the
+                // same sides, so the same cost, as the next one up, which the sweep down
+                // meets first and keeps (ties keep the first).
+                int[] used = this.used;
+                int m = 0;
+                for (int k = 0; k < BINS; k++) {
+                    if (binCount[k] > 0) {
+                        used[m++] = k;
+                    }
+                }
                 double[] leftArea = this.leftArea;
                 int[] leftCount = this.leftCount;
                 double[] acc = this.acc;
                 reset(acc, 0);
                 int cnt = 0;
-                for (int k = 0; k < BINS - 1; k++) {
-                    growBox(acc, binBox, k);
-                    cnt += binCount[k];
-                    leftArea[k] = area(acc);
-                    leftCount[k] = cnt;
+                for (int u = 0; u < m; u++) {
+                    leftArea[u] = area(acc); // the bins below used[u]
+                    leftCount[u] = cnt;
+                    growBox(acc, 0, binBox, used[u]);
+                    cnt += binCount[used[u]];
                 }
                 reset(acc, 0);
                 cnt = 0;
-                for (int k = BINS - 1; k > 0; k--) {
-                    growBox(acc, binBox, k);
+                for (int u = m - 1; u > 0; u--) {
+                    int k = used[u];
+                    growBox(acc, 0, binBox, k);
                     cnt += binCount[k];
-                    int lc = leftCount[k - 1];
-                    if (lc == 0 || cnt == 0) {
-                        continue;
-                    }
-                    double cost = leftArea[k - 1] * lc + area(acc) * cnt;
+                    double cost = leftArea[u] * leftCount[u] + area(acc) * cnt;
                     if (cost < bestCost) {
                         bestCost = cost;
                         bestAxis = a;
@@ -471,37 +581,63 @@ public final class Bvh {
                     }
                 }
             }
-            double splitMin = cb[bestAxis < 0 ? 0 : bestAxis];
-            double splitExtent = cb[3 + (bestAxis < 0 ? 0 : bestAxis)] - splitMin;
-            int mid;
-            if (bestAxis < 0) {
-                // All centroids coincide: split in the middle of the list.
-                mid = (lo + hi) >>> 1;
-                bestAxis = 0;
-            } else {
-                // cb is this builder's scratch, which the recursive calls overwrite: read before them
-                int i = lo;
-                int j = hi - 1;
-                while (i <= j) {
-                    if (bin(c[3 * order[i] + bestAxis], splitMin, splitExtent) < bestSplit) {
-                        i++;
-                    } else {
-                        int t = order[i];
-                        order[i] = order[j];
-                        order[j] = t;
-                        j--;
-                    }
-                }
-                mid = i;
-                if (mid == lo || mid == hi) {
-                    mid = (lo + hi) >>> 1;
+            splitAxis = bestAxis;
+            splitBin = bestSplit;
+        }
+
+        /**
+         * Moves the items of lo..hi whose centroid falls in a bin below {@code split} along
+         * {@code a} (of the bins of {@link #cur}) before the others, and writes the centroid
+         * bounds of either side into {@link #low} and {@link #high}.
+         *
+         * @return the first position of the upper side
+         */
+        private int partition(int lo, int hi, int a, int split) {
+            double min = cur[6 + a];
+            double extent = cur[9 + a] - min;
+            double[] low = this.low;
+            double[] high = this.high;
+            reset(low, 1);
+            reset(high, 1);
+            double[] c = this.c;
+            int i = lo;
+            int j = hi - 1;
+            while (i <= j) {
+                if (bin(c[3 * i + a], min, extent) < split) {
+                    growPoint(low, 6, c, i);
+                    i++;
+                } else {
+                    growPoint(high, 6, c, i);
+                    swap(i, j);
+                    j--;
                 }
             }
-            axis[node] = (byte) bestAxis;
-            count[node] = 0;
-            build(lo, mid, level + 1);
-            first[node] = nodes;
-            build(mid, hi, level + 1);
+            return i;
+        }
+
+        private void swap(int i, int j) {
+            int t = order[i];
+            order[i] = order[j];
+            order[j] = t;
+            double[] c = this.c;
+            for (int d = 0; d < 3; d++) {
+                double x = c[3 * i + d];
+                c[3 * i + d] = c[3 * j + d];
+                c[3 * j + d] = x;
+            }
+            double[] b = this.b;
+            for (int d = 0; d < 6; d++) {
+                double x = b[6 * i + d];
+                b[6 * i + d] = b[6 * j + d];
+                b[6 * j + d] = x;
+            }
+        }
+
+        private static void growPoint(double[] a, int at, double[] c, int i) {
+            for (int d = 0; d < 3; d++) {
+                a[at + d] = Math.min(a[at + d], c[3 * i + d]);
+                a[at + 3 + d] = Math.max(a[at + 3 + d], c[3 * i + d]);
+            }
         }
 
         private static int bin(double v, double min, double extent) {
@@ -514,17 +650,17 @@ public final class Bvh {
             a[6 * k + 3] = a[6 * k + 4] = a[6 * k + 5] = Double.NEGATIVE_INFINITY;
         }
 
-        private static void grow(double[] a, int k, double[] b, int item) {
+        private static void grow(double[] a, int k, double[] b, int i) {
             for (int d = 0; d < 3; d++) {
-                a[6 * k + d] = Math.min(a[6 * k + d], b[6 * item + d]);
-                a[6 * k + 3 + d] = Math.max(a[6 * k + 3 + d], b[6 * item + 3 + d]);
+                a[6 * k + d] = Math.min(a[6 * k + d], b[6 * i + d]);
+                a[6 * k + 3 + d] = Math.max(a[6 * k + 3 + d], b[6 * i + 3 + d]);
             }
         }
 
-        private static void growBox(double[] acc, double[] bins, int k) {
+        private static void growBox(double[] acc, int at, double[] bins, int k) {
             for (int d = 0; d < 3; d++) {
-                acc[d] = Math.min(acc[d], bins[6 * k + d]);
-                acc[3 + d] = Math.max(acc[3 + d], bins[6 * k + 3 + d]);
+                acc[at + d] = Math.min(acc[at + d], bins[6 * k + d]);
+                acc[at + 3 + d] = Math.max(acc[at + 3 + d], bins[6 * k + 3 + d]);
             }
         }
 
@@ -535,60 +671,61 @@ public final class Bvh {
             return x < 0 ? 0 : x * y + y * z + z * x;
         }
 
-        /** Scratch of {@link #build}: the centroid bounds of a node, its bins per axis, the sweeps. */
-        private final double[] cb = new double[6];
+        /** Scratch of {@link #build}: the bins per axis, the sweeps. */
         private final int[][] binCount = new int[3][BINS];
         private final double[][] binBox = new double[3][6 * BINS];
+        private final int[] used = new int[BINS];
         private final double[] leftArea = new double[BINS];
         private final int[] leftCount = new int[BINS];
         private final double[] acc = new double[6];
 
-        /** The bounds of items lo..hi into {@code out} at {@code at}, and of their centroids into {@code cb}. */
-        private void bounds(int lo, int hi, double[] out, int at, double[] cb) {
-            reset(cb, 0);
-            for (int d = 0; d < 3; d++) {
-                out[at + d] = Double.POSITIVE_INFINITY;
-                out[at + 3 + d] = Double.NEGATIVE_INFINITY;
-            }
+        /** The box of the items at lo..hi into {@code out}, and the bounds of their centroids after it. */
+        private void bounds(int lo, int hi, double[] out) {
+            reset(out, 0);
+            reset(out, 1);
             for (int i = lo; i < hi; i++) {
-                int item = order[i];
                 for (int d = 0; d < 3; d++) {
-                    out[at + d] = Math.min(out[at + d], b[6 * item + d]);
-                    out[at + 3 + d] = Math.max(out[at + 3 + d], b[6 * item + 3 + d]);
-                    cb[d] = Math.min(cb[d], c[3 * item + d]);
-                    cb[3 + d] = Math.max(cb[3 + d], c[3 * item + d]);
+                    out[d] = Math.min(out[d], b[6 * i + d]);
+                    out[3 + d] = Math.max(out[3 + d], b[6 * i + 3 + d]);
+                    out[6 + d] = Math.min(out[6 + d], c[3 * i + d]);
+                    out[9 + d] = Math.max(out[9 + d], c[3 * i + d]);
                 }
             }
         }
 
-        /** Bins items lo..hi along every axis of positive centroid extent, in one pass over them. */
-        private void binAll(int lo, int hi, double[] cb) {
+        /** Bins the items at lo..hi along every axis of positive centroid extent (the centroid bounds in {@code f}), in one pass. */
+        private void binAll(int lo, int hi, double[] f) {
+            int cbAt = 6;
+            // a bin's box is set by its first item: an empty bin's box is never read
             for (int a = 0; a < 3; a++) {
                 java.util.Arrays.fill(binCount[a], 0);
-                for (int k = 0; k < BINS; k++) {
-                    reset(binBox[a], k);
-                }
             }
-            double ex = cb[3] - cb[0];
-            double ey = cb[4] - cb[1];
-            double ez = cb[5] - cb[2];
+            double x0 = f[cbAt];
+            double y0 = f[cbAt + 1];
+            double z0 = f[cbAt + 2];
+            double ex = f[cbAt + 3] - x0;
+            double ey = f[cbAt + 4] - y0;
+            double ez = f[cbAt + 5] - z0;
+            double[] c = this.c;
+            double[] b = this.b;
             for (int i = lo; i < hi; i++) {
-                int item = order[i];
                 if (ex > 0) {
-                    int k = bin(c[3 * item], cb[0], ex);
-                    binCount[0][k]++;
-                    grow(binBox[0], k, b, item);
+                    put(0, bin(c[3 * i], x0, ex), b, i);
                 }
                 if (ey > 0) {
-                    int k = bin(c[3 * item + 1], cb[1], ey);
-                    binCount[1][k]++;
-                    grow(binBox[1], k, b, item);
+                    put(1, bin(c[3 * i + 1], y0, ey), b, i);
                 }
                 if (ez > 0) {
-                    int k = bin(c[3 * item + 2], cb[2], ez);
-                    binCount[2][k]++;
-                    grow(binBox[2], k, b, item);
+                    put(2, bin(c[3 * i + 2], z0, ez), b, i);
                 }
+            }
+        }
+
+        private void put(int a, int k, double[] b, int i) {
+            if (binCount[a][k]++ == 0) {
+                System.arraycopy(b, 6 * i, binBox[a], 6 * k, 6);
+            } else {
+                grow(binBox[a], k, b, i);
             }
         }
     }
