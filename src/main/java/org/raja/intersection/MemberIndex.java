@@ -51,7 +51,15 @@ public final class MemberIndex {
      */
     public MemberIndex(Bounds[] bounds) {
         int n = bounds.length;
-        Bounds all = Bounds.EMPTY;
+        // the union of the bounds, as Bounds.union gives it, without a box per member
+        Bounds only = Bounds.EMPTY;
+        int nonEmpty = 0;
+        double x0 = Double.POSITIVE_INFINITY;
+        double y0 = Double.POSITIVE_INFINITY;
+        double z0 = Double.POSITIVE_INFINITY;
+        double x1 = Double.NEGATIVE_INFINITY;
+        double y1 = Double.NEGATIVE_INFINITY;
+        double z1 = Double.NEGATIVE_INFINITY;
         int[] free = new int[n];
         int nf = 0;
         int[] boxed = new int[n];
@@ -60,11 +68,18 @@ public final class MemberIndex {
         this.bvhItem = new int[n];
         for (int i = 0; i < n; i++) {
             Bounds b = bounds[i];
-            all = all.union(b);
             bvhItem[i] = -1;
             if (b.isEmpty()) {
                 continue;
             }
+            only = b;
+            nonEmpty++;
+            x0 = Math.min(x0, b.getMinX());
+            y0 = Math.min(y0, b.getMinY());
+            z0 = Math.min(z0, b.getMinZ());
+            x1 = Math.max(x1, b.getMaxX());
+            y1 = Math.max(y1, b.getMaxY());
+            z1 = Math.max(z1, b.getMaxZ());
             if (b.isFinite()) {
                 bvhItem[i] = nb;
                 boxed[nb] = i;
@@ -73,7 +88,7 @@ public final class MemberIndex {
                 free[nf++] = i;
             }
         }
-        this.bounds = all;
+        this.bounds = nonEmpty <= 1 ? only : new Bounds(x0, y0, z0, x1, y1, z1);
         this.unbounded = java.util.Arrays.copyOf(free, nf);
         this.bvhMember = java.util.Arrays.copyOf(boxed, nb);
         this.bvh = nb == 0 ? null : new Bvh(java.util.Arrays.copyOf(boxes, nb));
