@@ -52,6 +52,17 @@ final class Binder implements ParserTarget<SceneNode> {
         /** The labels defined inside the value: from this index of {@link #defined} to {@link #labelsTo}. */
         int labelsFrom;
         int labelsTo;
+
+        /** Clears every field, for reuse. */
+        void reset() {
+            kind = 0;
+            line = column = textAt = textLength = braceLine = braceColumn = labelsFrom = labelsTo = 0;
+            number = 0;
+            text = null;
+            value = null;
+            node = null;
+            items = null;
+        }
     }
 
     /** An object or list being read. */
@@ -127,11 +138,38 @@ final class Binder implements ParserTarget<SceneNode> {
     /** The first label defined twice, or null. */
     private SceneException duplicate;
     private Item result;
+    private final BodyReader bodyReader = new BodyReader();
+    /** Items of closed objects, for reuse: once an object is made or has its node, its values are dead. */
+    private Item[] spare = new Item[64];
+    private int spares;
 
     Binder(SceneRegistry registry, SceneReader.Context context, String file) {
         this.registry = registry;
         this.context = context;
         this.file = file;
+    }
+
+    private Item newItem() {
+        if (spares == 0) {
+            return new Item();
+        }
+        Item it = spare[--spares];
+        spare[spares] = null;
+        return it;
+    }
+
+    /** Returns an item, and those of a list, to the spares. */
+    private void release(Item it) {
+        if (it.kind == Item.LIST) {
+            for (Item i : it.items) {
+                release(i);
+            }
+        }
+        it.reset();
+        if (spares == spare.length) {
+            spare = java.util.Arrays.copyOf(spare, 2 * spares);
+        }
+        spare[spares++] = it;
     }
 
     private Position at(int line, int column) {
@@ -150,7 +188,7 @@ final class Binder implements ParserTarget<SceneNode> {
         f.clear();
         f.pendingName = null;
         f.label = null;
-        f.item = new Item();
+        f.item = newItem();
         f.item.labelsFrom = defined.size();
         return f;
     }
@@ -220,7 +258,7 @@ final class Binder implements ParserTarget<SceneNode> {
 
     @Override
     public void number(double value, SceneLexer token, int line, int column) {
-        Item it = new Item();
+        Item it = newItem();
         it.kind = Item.NUMBER;
         it.number = value;
         int n = token.length();
@@ -239,7 +277,7 @@ final class Binder implements ParserTarget<SceneNode> {
 
     @Override
     public void reference(String label, int line, int column) {
-        Item it = new Item();
+        Item it = newItem();
         it.kind = Item.REFERENCE;
         it.text = label;
         it.line = line;
@@ -277,7 +315,7 @@ final class Binder implements ParserTarget<SceneNode> {
 
     @Override
     public void graph(GraphNode graph) {
-        Item it = new Item();
+        Item it = newItem();
         it.kind = Item.GRAPH;
         it.node = graph;
         it.line = graph.position().line();
@@ -291,6 +329,9 @@ final class Binder implements ParserTarget<SceneNode> {
         Frame f = stack.get(--depth);
         try {
             close(f);
+            for (int i = 0; i < f.count; i++) {
+                release(f.values[i]);
+            }
         } finally {
             textEnd = textMarks[depth];
         }
@@ -355,7 +396,7 @@ final class Binder implements ParserTarget<SceneNode> {
             }
         }
         try {
-            return type.read(new BodyReader(f, type));
+            return type.read(bodyReader.of(f, type));
         } catch (RuntimeException e) {
             return null;
         }
@@ -423,12 +464,14 @@ final class Binder implements ParserTarget<SceneNode> {
      * kind, a number out of range, a failing constructor) defers the object to its node.
      */
     private final class BodyReader implements ObjectReader {
-        private final Frame frame;
-        private final ObjectType<?> type;
+        private Frame frame;
+        private ObjectType<?> type;
 
-        BodyReader(Frame frame, ObjectType<?> type) {
+        /** Points this reader at a closed object (one reader serves every object, in turn). */
+        BodyReader of(Frame frame, ObjectType<?> type) {
             this.frame = frame;
             this.type = type;
+            return this;
         }
 
         private Item item(String field) {

@@ -12,7 +12,8 @@ import org.raja.solid.DirectedGraph;
  * Every failure is a {@link SceneException} at the position of the offending value: a missing
  * required field, a value of the wrong type, a bad integer, an undefined label. The reader
  * gives one implementation to each way of binding: at an object's closing brace, and from a
- * node of a tree (or an object whose binding waits for a label defined later).
+ * node of a tree (or an object whose binding waits for a label defined later). A reader is
+ * valid during the read function's call only: keep the values it gives, not the reader.
  */
 public interface ObjectReader {
 

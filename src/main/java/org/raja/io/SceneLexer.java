@@ -103,6 +103,11 @@ final class SceneLexer {
     private final String[] names = new String[512];
     /** Recent labels, apart: a file may define thousands, which would push its names out. */
     private final String[] labels = new String[512];
+    /** The bytes of each cached name and label. */
+    private final byte[][] nameBytes = new byte[512][];
+    private final byte[][] labelBytes = new byte[512][];
+    /** The hash of the bytes {@link #word} read last. */
+    private int wordHash;
 
     /**
      * @param in the bytes (not closed here)
@@ -215,6 +220,11 @@ final class SceneLexer {
     Position position() {
         peek();
         return new Position(file, tokenLine, tokenColumn);
+    }
+
+    /** @return the position at that line and column of this lexer's file */
+    Position position(int line, int column) {
+        return new Position(file, line, column);
     }
 
     /** @return the text of the peeked token ({@code ""} at the end of the input) */
@@ -530,51 +540,54 @@ final class SceneLexer {
         tokenText = text;
     }
 
-    /** {@code from} plus the count of word characters from {@code pos + from}; {@code prefix} of them not counted in the limit. */
+    /**
+     * {@code from} plus the count of word characters from {@code pos + from}; {@code prefix} of
+     * them not counted in the limit. Leaves the hash of those bytes in {@link #wordHash}.
+     */
     private int word(int from, int prefix, String tooLong) {
+        int h = 0;
+        for (int i = 0; i < from; i++) {
+            h = 31 * h + buf[pos + i];
+        }
         int k = from;
         while (true) {
-            int p = pos + k;
-            if (p >= limit && !has(k)) {
-                return k;
+            if (pos + k >= limit && !has(k)) {
+                break;
             }
             int c = buf[pos + k];
             if (c < 0 || !WORD[c]) {
-                return k;
+                break;
             }
+            h = 31 * h + c;
             k++;
             if (k - prefix > maxNameLength) {
                 throw error(tokenLine, tokenColumn, tooLong + " (more than " + maxNameLength + " characters)");
             }
         }
+        wordHash = h;
+        return k;
     }
 
     /**
-     * The name of {@code length} bytes at {@code pos}, the same String for the same bytes; a class
-     * or field name is interned, so that it is the very String of the types' field lists.
+     * The name of the {@code length} bytes at {@code pos} that {@link #word} just read, the same
+     * String for the same bytes; a class or field name is interned, so that it is the very String
+     * of the types' field lists.
      */
     private String name(int length, boolean intern) {
         String[] cache = intern ? names : labels;
-        int h = 0;
-        for (int i = 0; i < length; i++) {
-            h = 31 * h + buf[pos + i];
-        }
+        byte[][] bytes = intern ? nameBytes : labelBytes;
+        int h = wordHash;
         int slot = (h ^ (h >>> 9)) & (cache.length - 1);
-        String known = cache[slot];
-        if (known != null && known.length() == length) {
-            int i = 0;
-            while (i < length && known.charAt(i) == buf[pos + i]) {
-                i++;
-            }
-            if (i == length) {
-                return known;
-            }
+        byte[] known = bytes[slot];
+        if (known != null && known.length == length && Arrays.equals(known, 0, length, buf, pos, pos + length)) {
+            return cache[slot];
         }
         String s = new String(buf, pos, length, StandardCharsets.ISO_8859_1);
         if (intern) {
             s = s.intern();
         }
         cache[slot] = s;
+        bytes[slot] = Arrays.copyOfRange(buf, pos, pos + length);
         return s;
     }
 

@@ -6,9 +6,7 @@ import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Deque;
 import java.util.List;
 import java.util.Objects;
 
@@ -154,18 +152,22 @@ public final class SceneParser {
         }
     }
 
-    /** A container being read, for "unterminated ..." and "... opened at L:C" in messages. */
+    /** A container being read, for "unterminated ..." and "... opened at L:C" in messages; reused by depth. */
     private static final class Open {
-        final String what;
-        final String className;
-        final Position at;
+        String what;
+        String className;
+        int line;
+        int column;
         /** Whether a list has asked for its first item. */
         boolean started;
 
-        Open(String what, String className, Position at) {
+        Open set(String what, String className, int line, int column) {
             this.what = what;
             this.className = className;
-            this.at = at;
+            this.line = line;
+            this.column = column;
+            this.started = false;
+            return this;
         }
 
         boolean isObject() {
@@ -173,7 +175,7 @@ public final class SceneParser {
         }
 
         String describe() {
-            return what + (className == null ? "" : " " + className) + " opened at " + at.lineColumn();
+            return what + (className == null ? "" : " " + className) + " opened at " + line + ":" + column;
         }
     }
 
@@ -208,10 +210,29 @@ public final class SceneParser {
     private final SceneLexer lexer;
     private final Options options;
     private final ParserTarget<?> target;
-    /** The open objects with fields and the open lists. */
-    private final Deque<Open> stack = new ArrayDeque<>();
+    /** The open objects with fields and the open lists, {@code open} of them, deepest last. */
+    private Open[] stack = new Open[16];
+    private int open;
     /** A container read without a frame (a positional body or a graph), or null. */
     private Open inline;
+    private final Open inlineOpen = new Open();
+
+    private Open push(String what, String className, int line, int column) {
+        if (open == stack.length) {
+            stack = java.util.Arrays.copyOf(stack, 2 * open);
+        }
+        Open o = stack[open];
+        if (o == null) {
+            o = new Open();
+            stack[open] = o;
+        }
+        open++;
+        return o.set(what, className, line, column);
+    }
+
+    private Open top() {
+        return open == 0 ? null : stack[open - 1];
+    }
 
     private SceneParser(SceneLexer lexer, Options options, ParserTarget<?> target) {
         this.options = options;
@@ -355,15 +376,15 @@ public final class SceneParser {
     private void run() {
         boolean complete = startValue();
         while (true) {
-            if (complete && stack.isEmpty()) {
+            if (complete && open == 0) {
                 break;
             }
-            Open top = stack.peek();
+            Open top = stack[open - 1];
             boolean wantsValue = top.isObject() ? continueObject(top) : continueList(top);
             if (wantsValue) {
                 complete = startValue();
             } else {
-                stack.pop();
+                open--;
                 if (top.isObject()) {
                     target.endObject();
                 } else {
@@ -404,28 +425,29 @@ public final class SceneParser {
         }
     }
 
-    private void checkDepth(Position opening) {
-        if (stack.size() >= options.maxNesting()) {
-            throw new SceneException(opening, "nesting deeper than " + options.maxNesting());
+    private void checkDepth(int line, int column) {
+        if (open >= options.maxNesting()) {
+            throw new SceneException(lexer.position(line, column), "nesting deeper than " + options.maxNesting());
         }
     }
 
     private boolean startObject() {
         String className = lexer.text();
-        Position at = lexer.position();
+        int line = lexer.line();
+        int column = lexer.column();
         lexer.next();
         SceneLexer.Kind after = lexer.peek();
         boolean opens = after == SceneLexer.Kind.LBRACE || after == SceneLexer.Kind.LPAREN;
         if (!opens && (className.equals("NaN") || className.equals("Infinity"))) {
-            throw new SceneException(at, "bad number " + Syntax.quote(className));
+            throw new SceneException(lexer.position(line, column), "bad number " + Syntax.quote(className));
         }
         if (!isClassName(className)) {
-            throw new SceneException(at, "bad class name " + Syntax.quote(className));
+            throw new SceneException(lexer.position(line, column), "bad class name " + Syntax.quote(className));
         }
         if (!opens) {
             throw expected("'{' or '(' after class name " + Syntax.quote(className));
         }
-        checkDepth(at);
+        checkDepth(line, column);
         String label = null;
         int labelLine = 0;
         int labelColumn = 0;
@@ -451,19 +473,19 @@ public final class SceneParser {
         int braceLine = lexer.line();
         int braceColumn = lexer.column();
         lexer.next();
-        Open open = new Open("object", className, at);
+        Open open = inlineOpen.set("object", className, line, column);
         inline = open;
         SceneLexer.Kind first = lexer.peek();
         switch (first) {
             case RBRACE:
                 lexer.next();
                 inline = null;
-                target.startObject(className, at.line(), at.column(), label, labelLine, labelColumn, braceLine,
+                target.startObject(className, line, column, label, labelLine, labelColumn, braceLine,
                         braceColumn);
                 target.endObject();
                 return true;
             case NUMBER:
-                target.startObject(className, at.line(), at.column(), label, labelLine, labelColumn, braceLine,
+                target.startObject(className, line, column, label, labelLine, labelColumn, braceLine,
                         braceColumn);
                 positional(open);
                 inline = null;
@@ -472,9 +494,9 @@ public final class SceneParser {
             case NAME:
                 if (isFieldName(lexer.text())) {
                     inline = null;
-                    target.startObject(className, at.line(), at.column(), label, labelLine, labelColumn, braceLine,
+                    target.startObject(className, line, column, label, labelLine, labelColumn, braceLine,
                             braceColumn);
-                    stack.push(open);
+                    push("object", className, line, column);
                     return false;
                 }
                 break;
@@ -527,21 +549,22 @@ public final class SceneParser {
     }
 
     private boolean startList() {
-        Position at = lexer.position();
-        checkDepth(at);
+        int line = lexer.line();
+        int column = lexer.column();
+        checkDepth(line, column);
         lexer.next();
         SceneLexer.Kind k = lexer.peek();
         if (k == SceneLexer.Kind.RBRACKET2) {
             lexer.splitDoubleBracket();
             k = lexer.peek();
         }
-        target.startList(at.line(), at.column());
+        target.startList(line, column);
         if (k == SceneLexer.Kind.RBRACKET) {
             lexer.next();
             target.endList();
             return true;
         }
-        stack.push(new Open("list", null, at));
+        push("list", null, line, column);
         return false;
     }
 
@@ -569,9 +592,9 @@ public final class SceneParser {
 
     private void graph() {
         Position opening = lexer.position();
-        checkDepth(opening);
+        checkDepth(opening.line(), opening.column());
         lexer.next();
-        Open open = new Open("graph", null, opening);
+        Open open = inlineOpen.set("graph", null, opening.line(), opening.column());
         inline = open;
         List<Edge> edges = new ArrayList<>();
         if (lexer.peek() == SceneLexer.Kind.RBRACKET2) {
@@ -618,7 +641,7 @@ public final class SceneParser {
      */
     private SceneException expected(String what) {
         if (lexer.peek() == SceneLexer.Kind.EOF) {
-            Open open = inline != null ? inline : stack.peek();
+            Open open = inline != null ? inline : top();
             if (open != null) {
                 return new SceneException(lexer.position(), "unterminated " + open.describe());
             }
