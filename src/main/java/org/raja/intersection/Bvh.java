@@ -52,9 +52,12 @@ public final class Bvh {
      * @throws IllegalArgumentException when a bound is not finite
      */
     public Bvh(Bounds[] bounds) {
+        this(boxesOf(bounds), bounds.length);
+    }
+
+    private static double[] boxesOf(Bounds[] bounds) {
         int n = bounds.length;
         double[] b = new double[6 * n];
-        double[] c = new double[3 * n];
         for (int i = 0; i < n; i++) {
             Bounds x = bounds[i];
             if (!x.isFinite()) {
@@ -66,6 +69,19 @@ public final class Bvh {
             b[6 * i + 3] = x.getMaxX();
             b[6 * i + 4] = x.getMaxY();
             b[6 * i + 5] = x.getMaxZ();
+        }
+        return b;
+    }
+
+    /**
+     * Builds the hierarchy over boxes given as arrays, which it keeps (permuted into leaf order).
+     *
+     * @param b the boxes of the items, 6 per item (min x, y, z, max x, y, z), all finite
+     * @param n the number of items
+     */
+    Bvh(double[] b, int n) {
+        double[] c = new double[3 * n];
+        for (int i = 0; i < n; i++) {
             for (int k = 0; k < 3; k++) {
                 c[3 * i + k] = 0.5 * (b[6 * i + k] + b[6 * i + 3 + k]);
             }

@@ -63,27 +63,40 @@ public final class MemberIndex {
         int[] free = new int[n];
         int nf = 0;
         int[] boxed = new int[n];
-        Bounds[] boxes = new Bounds[n];
+        double[] boxes = new double[6 * n]; // of the members with finite bounds, for the hierarchy
         int nb = 0;
         this.bvhItem = new int[n];
         for (int i = 0; i < n; i++) {
             Bounds b = bounds[i];
             bvhItem[i] = -1;
-            if (b.isEmpty()) {
-                continue;
+            double ax = b.getMinX();
+            double ay = b.getMinY();
+            double az = b.getMinZ();
+            double bx = b.getMaxX();
+            double by = b.getMaxY();
+            double bz = b.getMaxZ();
+            if (ax > bx || ay > by || az > bz) {
+                continue; // empty
             }
             only = b;
             nonEmpty++;
-            x0 = Math.min(x0, b.getMinX());
-            y0 = Math.min(y0, b.getMinY());
-            z0 = Math.min(z0, b.getMinZ());
-            x1 = Math.max(x1, b.getMaxX());
-            y1 = Math.max(y1, b.getMaxY());
-            z1 = Math.max(z1, b.getMaxZ());
-            if (b.isFinite()) {
+            x0 = Math.min(x0, ax);
+            y0 = Math.min(y0, ay);
+            z0 = Math.min(z0, az);
+            x1 = Math.max(x1, bx);
+            y1 = Math.max(y1, by);
+            z1 = Math.max(z1, bz);
+            // finite: v - v is 0 for a finite v and NaN for an infinite one
+            if (ax - ax == 0 && ay - ay == 0 && az - az == 0 && bx - bx == 0 && by - by == 0 && bz - bz == 0) {
                 bvhItem[i] = nb;
                 boxed[nb] = i;
-                boxes[nb++] = b;
+                int at = 6 * nb++;
+                boxes[at] = ax;
+                boxes[at + 1] = ay;
+                boxes[at + 2] = az;
+                boxes[at + 3] = bx;
+                boxes[at + 4] = by;
+                boxes[at + 5] = bz;
             } else {
                 free[nf++] = i;
             }
@@ -91,7 +104,7 @@ public final class MemberIndex {
         this.bounds = nonEmpty <= 1 ? only : new Bounds(x0, y0, z0, x1, y1, z1);
         this.unbounded = java.util.Arrays.copyOf(free, nf);
         this.bvhMember = java.util.Arrays.copyOf(boxed, nb);
-        this.bvh = nb == 0 ? null : new Bvh(java.util.Arrays.copyOf(boxes, nb));
+        this.bvh = nb == 0 ? null : new Bvh(nb == n ? boxes : java.util.Arrays.copyOf(boxes, 6 * nb), nb);
         this.isolation = new byte[n];
     }
 
