@@ -95,6 +95,12 @@ final class Binder implements ParserTarget<SceneNode> {
 
         /** The index of a field, or -1. */
         int indexOf(String name) {
+            // Names are interned by the lexer, as are the types' field names: identity first.
+            for (int i = 0; i < count; i++) {
+                if (name == names[i]) {
+                    return i;
+                }
+            }
             for (int i = 0; i < count; i++) {
                 if (name.equals(names[i])) {
                     return i;
@@ -390,7 +396,7 @@ final class Binder implements ParserTarget<SceneNode> {
             List<String> known = type.getFields();
             for (int i = 0; i < f.count; i++) {
                 String n = f.names[i];
-                if (n == null || !known.contains(n)) {
+                if (n == null || !isField(known, n)) {
                     return null;
                 }
             }
@@ -400,6 +406,16 @@ final class Binder implements ParserTarget<SceneNode> {
         } catch (RuntimeException e) {
             return null;
         }
+    }
+
+    /** Whether {@code name} is one of {@code known}: by identity first (both are interned). */
+    private static boolean isField(List<String> known, String name) {
+        for (int i = 0, n = known.size(); i < n; i++) {
+            if (known.get(i) == name) {
+                return true;
+            }
+        }
+        return known.contains(name);
     }
 
     /** The node standing for an object not made at its brace; its parts made are stubs of their values. */
