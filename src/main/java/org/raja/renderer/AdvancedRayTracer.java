@@ -34,6 +34,10 @@ import org.raja.volume.Volume;
  * not amplify light, and at worst infinite, never NaN, for one that does (the float raster
  * saturates it; see docs/reliability.md, "Limits").
  *
+ * <p>A shadow ray that leaves a hit into the solid behind the surface, towards a light
+ * outside every solid, is blocked without being cast: it leaves the solids before it
+ * reaches the light ({@link LightExterior}). It is counted as cast.
+ *
  * <p>Where no solid defines the index of a side of a hit, it is the world's ambient
  * volume's index at the hit point, as the original's
  * {@code World.getAmbiantRefractiveIndex(point)} gave it.
@@ -45,6 +49,8 @@ public final class AdvancedRayTracer {
     private final World world;
     private final Solid solid;
     private final LightSource[] lights;
+    /** Per light: a point light outside every solid ({@link LightExterior}). */
+    private final boolean[] exterior;
     private final int maxDepth;
     private final double accuracy;
     private final double cutR;
@@ -70,6 +76,7 @@ public final class AdvancedRayTracer {
         this.world = world;
         this.solid = world.getSolid();
         this.lights = world.getLights().toArray(new LightSource[0]);
+        this.exterior = LightExterior.of(solid, lights);
         this.maxDepth = maxDepth;
         this.accuracy = accuracy;
         this.ambient = world.getAmbiantLight();
@@ -195,8 +202,9 @@ public final class AdvancedRayTracer {
         double lr = ambient.getRed() * kd.getRed();
         double lg = ambient.getGreen() * kd.getGreen();
         double lb = ambient.getBlue() * kd.getBlue();
-        for (LightSource light : lights) {
-            LightRay toLight = light.lightRayFrom(g);
+        LightSource[] lights = this.lights;
+        for (int li = 0; li < lights.length; li++) {
+            LightRay toLight = lights[li].lightRayFrom(g);
             if (toLight == null) {
                 continue;
             }
@@ -212,7 +220,10 @@ public final class AdvancedRayTracer {
             }
             ctx.getStatistics().countShadow();
             ctx.spendRay();
-            if (solid.anyHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
+            // Into the solid behind the surface, towards a light outside every solid: the ray
+            // leaves the solids before the light, so it is blocked (LightExterior).
+            if (inside && cos > 0 && exterior[li]
+                    || solid.anyHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
                 continue;
             }
             double spec = Math.pow(Math.max(0, lx * mx + ly * my + lz * mz), tex.getNs());
