@@ -34,9 +34,10 @@ import org.raja.volume.Volume;
  * not amplify light, and at worst infinite, never NaN, for one that does (the float raster
  * saturates it; see docs/reliability.md, "Limits").
  *
- * <p>A shadow ray that leaves a hit into the solid behind the surface, towards a light
- * outside every solid, is blocked without being cast: it leaves the solids before it
- * reaches the light ({@link LightExterior}). It is counted as cast.
+ * <p>A shadow ray that leaves a hit into a solid (the one behind the surface, or the one
+ * the outer side lies in), towards a light outside every solid, is blocked without being
+ * cast: it leaves the solids before it reaches the light ({@link LightExterior}). It is
+ * counted as cast.
  *
  * <p>Where no solid defines the index of a side of a hit, it is the world's ambient
  * volume's index at the hit point, as the original's
@@ -179,6 +180,7 @@ public final class AdvancedRayTracer {
         if (depth == maxDepth) {
             ctx.countPrimaryHit(); // only primary rays start at the maximum depth
         }
+        boolean outerIsSolid = hit.getOuter() != null; // the outer side lies inside a solid
         SolidLocalGeometry g = hit.toSolidLocalGeometry(ray, ambientVolume);
         // the normal, the direction and the mirror direction as components: the same
         // arithmetic as Vector3D's dot, add and scale, without the vectors
@@ -220,9 +222,10 @@ public final class AdvancedRayTracer {
             }
             ctx.getStatistics().countShadow();
             ctx.spendRay();
-            // Into the solid behind the surface, towards a light outside every solid: the ray
-            // leaves the solids before the light, so it is blocked (LightExterior).
-            if (inside && cos > 0 && exterior[li]
+            // Into a solid (the one behind the surface, or the one the outer side lies in),
+            // towards a light outside every solid: the ray leaves the solids before the
+            // light, so it is blocked (LightExterior).
+            if ((inside || outerIsSolid) && cos > 0 && exterior[li]
                     || solid.anyHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
                 continue;
             }

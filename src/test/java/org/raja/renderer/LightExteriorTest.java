@@ -96,9 +96,9 @@ class LightExteriorTest {
     }
 
     /**
-     * Shoots rays from points inside the scene's bounded solids; at every hit met from inside,
-     * each light found outside that the hit faces from inside blocks: the solid's own shadow
-     * test (anyHit) says so.
+     * Shoots rays from points inside the scene's bounded solids; at every hit met from inside
+     * a solid (behind the surface, or on its outer side), each light found outside that the
+     * hit faces from that side blocks: the solid's own shadow test (anyHit) says so.
      */
     @ParameterizedTest
     @MethodSource("scenes")
@@ -121,6 +121,7 @@ class LightExteriorTest {
         IntersectionState state = new IntersectionState();
         Hit hit = new Hit();
         int checked = 0;
+        int fromOutside = 0;
         for (int i = 0; i < 4000; i++) {
             Bounds b = boxes.get(random.nextInt(boxes.size()));
             Point3D o = new Point3D(b.getMinX() + random.nextDouble() * (b.getMaxX() - b.getMinX()),
@@ -130,20 +131,27 @@ class LightExteriorTest {
             if (!solid.nearestHit(ray, Double.POSITIVE_INFINITY, state, hit)) {
                 continue;
             }
+            boolean outerIsSolid = hit.getOuter() != null;
             SolidLocalGeometry g = hit.toSolidLocalGeometry(ray, world.getAmbiantVolume());
             Vector3D n = g.isFlipped() ? g.getFormNormal().negate() : g.getFormNormal();
-            if (!(n.getX() * ray.getDirectionX() + n.getY() * ray.getDirectionY() + n.getZ() * ray.getDirectionZ() > 0)) {
-                continue; // met from outside
+            boolean inside = n.getX() * ray.getDirectionX() + n.getY() * ray.getDirectionY()
+                    + n.getZ() * ray.getDirectionZ() > 0;
+            if (!inside && !outerIsSolid) {
+                continue; // met from outside every solid
             }
             for (int l = 0; l < lights.length; l++) {
                 LightRay toLight = lights[l].lightRayFrom(g);
                 if (!exterior[l] || toLight == null) {
                     continue;
                 }
-                double cos = -(n.getX() * toLight.getDirectionX() + n.getY() * toLight.getDirectionY()
-                        + n.getZ() * toLight.getDirectionZ());
+                double cos = n.getX() * toLight.getDirectionX() + n.getY() * toLight.getDirectionY()
+                        + n.getZ() * toLight.getDirectionZ();
+                if (inside) {
+                    cos = -cos;
+                }
                 if (cos > 0) {
                     checked++;
+                    fromOutside += inside ? 0 : 1;
                     assertTrue(solid.anyHit(toLight, toLight.getDistance(), state, new Hit()),
                             () -> file.getFileName() + ": the shadow ray " + toLight + " is not blocked");
                 }
@@ -154,5 +162,8 @@ class LightExteriorTest {
             anyExterior |= e;
         }
         assertTrue(!anyExterior || checked > 0, file.getFileName() + ": no shadow ray checked");
+        if (file.getFileName().toString().equals("nested-glass.raj")) {
+            assertTrue(fromOutside > 0, "nested solids: some hits met from a solid's outer side");
+        }
     }
 }
