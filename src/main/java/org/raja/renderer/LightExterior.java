@@ -1,5 +1,6 @@
 package org.raja.renderer;
 
+import java.util.function.Predicate;
 import org.raja.Point3D;
 import org.raja.Vector3D;
 import org.raja.light.DirectionalLightSource;
@@ -57,19 +58,7 @@ final class LightExterior {
      *     for an aggregate, by the margin
      */
     static boolean surelyOutside(Solid solid, double x, double y, double z) {
-        Bounds b = solid.bounds();
-        if (b.isEmpty() || outside(b, x, y, z)) {
-            return true;
-        }
-        if (solid instanceof Aggregate a) {
-            for (Solid m : a.getSolids()) {
-                if (!surelyOutside(m, x, y, z)) {
-                    return false;
-                }
-            }
-            return true;
-        }
-        return false;
+        return everyBox(solid, b -> outside(b, x, y, z));
     }
 
     /**
@@ -77,13 +66,18 @@ final class LightExterior {
      *     box for an aggregate
      */
     static boolean surelyLeaves(Solid solid, double dx, double dy, double dz) {
+        return everyBox(solid, b -> leaves(b, dx, dy, dz));
+    }
+
+    /** Whether the solid's box passes the test, or each member's does (recursively) for an aggregate. */
+    private static boolean everyBox(Solid solid, Predicate<Bounds> clear) {
         Bounds b = solid.bounds();
-        if (b.isEmpty() || leaves(b, dx, dy, dz)) {
+        if (b.isEmpty() || clear.test(b)) {
             return true;
         }
         if (solid instanceof Aggregate a) {
             for (Solid m : a.getSolids()) {
-                if (!surelyLeaves(m, dx, dy, dz)) {
+                if (!everyBox(m, clear)) {
                     return false;
                 }
             }
