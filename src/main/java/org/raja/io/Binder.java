@@ -164,14 +164,22 @@ final class Binder implements ParserTarget<SceneNode> {
         return it;
     }
 
-    /** Returns an item, and those of a list, to the spares. */
+    /** Returns an item, and those of its lists at any depth, to the spares (without recursion). */
     private void release(Item it) {
-        if (it.kind == Item.LIST) {
-            for (Item i : it.items) {
-                release(i);
+        int k = spares;
+        spare(it);
+        while (k < spares) {
+            Item x = spare[k++];
+            if (x.kind == Item.LIST) {
+                for (Item i : x.items) {
+                    spare(i);
+                }
             }
+            x.reset();
         }
-        it.reset();
+    }
+
+    private void spare(Item it) {
         if (spares == spare.length) {
             spare = java.util.Arrays.copyOf(spare, 2 * spares);
         }
