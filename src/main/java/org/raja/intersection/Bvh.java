@@ -27,7 +27,7 @@ import org.raja.shape.Bounds;
 public final class Bvh {
     private static final int BINS = 16;
     private static final int MAX_LEAF = 4;
-    private static final double WIDEN = 1 + 2 * (3 * 0x1p-53 / (1 - 3 * 0x1p-53));
+    static final double WIDEN = 1 + 2 * (3 * 0x1p-53 / (1 - 3 * 0x1p-53));
     // Cursor layout: [sp, then the stack]. Entries >= 0 are nodes,
     // entries < 0 are item slots (-slot - 1) of a leaf whose box the ray met.
     private static final int HEADER = 1;

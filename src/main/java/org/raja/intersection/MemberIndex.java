@@ -43,6 +43,10 @@ public final class MemberIndex {
     // written racily: every thread computes the same value, and a byte is never torn.
     private final byte[] isolation;
     private final Bounds bounds;
+    /** The most bounded members a ray visits without the hierarchy, by entry distance. */
+    static final int FLAT = 16;
+    /** The boxes of the bounded members (6 per member, in {@link #bvhMember}'s order) when at most {@link #FLAT}, else null. */
+    private final double[] flat;
     private static final byte ISOLATED = 1;
     private static final byte OVERLAPPED = 2;
 
@@ -104,6 +108,9 @@ public final class MemberIndex {
         this.bounds = nonEmpty <= 1 ? only : new Bounds(x0, y0, z0, x1, y1, z1);
         this.unbounded = java.util.Arrays.copyOf(free, nf);
         this.bvhMember = java.util.Arrays.copyOf(boxed, nb);
+        // a few boxes: a ray tests them all and visits them by entry distance (the hierarchy,
+        // which permutes its copy, still answers the point queries)
+        this.flat = nb > 0 && nb <= FLAT ? java.util.Arrays.copyOf(boxes, 6 * nb) : null;
         this.bvh = nb == 0 ? null : new Bvh(nb == n ? boxes : java.util.Arrays.copyOf(boxes, 6 * nb), nb);
         this.isolation = new byte[n];
     }
@@ -210,6 +217,47 @@ public final class MemberIndex {
     }
 
     /**
+     * Where a ray enters a box, as {@link Bvh}'s box test computes it with no bound (the far
+     * distance widened): the entry distance (at least 0), or -1 when the ray misses the box.
+     */
+    private static double entry(double[] box, int o, double ox, double oy, double oz, double ix, double iy,
+            double iz) {
+        double tn = 0;
+        double tf = Double.POSITIVE_INFINITY;
+        double t0 = (box[o] - ox) * ix;
+        double t1 = (box[o + 3] - ox) * ix;
+        if (ix < 0) {
+            double t = t0;
+            t0 = t1;
+            t1 = t;
+        }
+        t1 *= Bvh.WIDEN;
+        tn = t0 > tn ? t0 : tn;
+        tf = t1 < tf ? t1 : tf;
+        t0 = (box[o + 1] - oy) * iy;
+        t1 = (box[o + 4] - oy) * iy;
+        if (iy < 0) {
+            double t = t0;
+            t0 = t1;
+            t1 = t;
+        }
+        t1 *= Bvh.WIDEN;
+        tn = t0 > tn ? t0 : tn;
+        tf = t1 < tf ? t1 : tf;
+        t0 = (box[o + 2] - oz) * iz;
+        t1 = (box[o + 5] - oz) * iz;
+        if (iz < 0) {
+            double t = t0;
+            t0 = t1;
+            t1 = t;
+        }
+        t1 *= Bvh.WIDEN;
+        tn = t0 > tn ? t0 : tn;
+        tf = t1 < tf ? t1 : tf;
+        return tn <= tf ? tn : -1;
+    }
+
+    /**
      * A traversal of the members a ray may meet, opened by {@link MemberIndex#open}. Each
      * {@link IntersectionState} keeps a stack of them, reused from ray to ray: a traversal
      * opened while another is open (a member that is itself an aggregate or a union) is
@@ -228,6 +276,12 @@ public final class MemberIndex {
         private double ix;
         private double iy;
         private double iz;
+        // a flat index's boxes the ray meets: entry distances and positions in bvhMember,
+        // by distance (ties: position), and the next to give
+        private final double[] entry = new double[FLAT];
+        private final int[] byEntry = new int[FLAT];
+        private int met;
+        private int nextMet;
 
         Traversal(IntersectionState owner) {
             this.owner = owner;
@@ -242,6 +296,25 @@ public final class MemberIndex {
             this.iy = iy;
             this.iz = iz;
             nextUnbounded = 0;
+            double[] flat = index.flat;
+            if (flat != null) {
+                met = 0;
+                nextMet = 0;
+                for (int k = 0, n = flat.length / 6; k < n; k++) {
+                    double t = entry(flat, 6 * k, ox, oy, oz, ix, iy, iz);
+                    if (t >= 0) {
+                        int at = met++;
+                        while (at > 0 && entry[at - 1] > t) {
+                            entry[at] = entry[at - 1];
+                            byEntry[at] = byEntry[at - 1];
+                            at--;
+                        }
+                        entry[at] = t;
+                        byEntry[at] = k;
+                    }
+                }
+                return;
+            }
             Bvh bvh = index.bvh;
             if (bvh != null) {
                 if (cursor.length < bvh.cursorSize()) {
@@ -270,6 +343,15 @@ public final class MemberIndex {
             if (u < x.unbounded.length) {
                 nextUnbounded = u + 1;
                 return x.unbounded[u];
+            }
+            if (x.flat != null) {
+                // the box meets the ray before the bound of now (as Bvh.next asks), and the
+                // boxes after it enter later still
+                if (nextMet < met && entry[nextMet] <= limit) {
+                    return x.bvhMember[byEntry[nextMet++]];
+                }
+                nextMet = met;
+                return -1;
             }
             if (x.bvh == null) {
                 return -1;

@@ -83,6 +83,107 @@ class MemberIndexTest {
         }
     }
 
+    /** The box test of the hierarchy, by brute force: whether the ray meets the box before {@code tMax}. */
+    private static boolean meets(Bounds b, double ox, double oy, double oz, double dx, double dy, double dz,
+            double tMax) {
+        double tn = 0;
+        double tf = tMax;
+        double[] lo = {b.getMinX(), b.getMinY(), b.getMinZ()};
+        double[] hi = {b.getMaxX(), b.getMaxY(), b.getMaxZ()};
+        double[] o = {ox, oy, oz};
+        double[] inv = {1 / dx, 1 / dy, 1 / dz};
+        for (int k = 0; k < 3; k++) {
+            double t0 = (lo[k] - o[k]) * inv[k];
+            double t1 = (hi[k] - o[k]) * inv[k];
+            if (inv[k] < 0) {
+                double t = t0;
+                t0 = t1;
+                t1 = t;
+            }
+            t1 *= Bvh.WIDEN;
+            tn = t0 > tn ? t0 : tn;
+            tf = t1 < tf ? t1 : tf;
+        }
+        return tn <= tf;
+    }
+
+    /** The entry and exit distances of a ray through a finite box, or null when it misses. */
+    private static double[] span(Bounds b, double ox, double oy, double oz, double dx, double dy, double dz) {
+        if (!b.isFinite()) {
+            return null;
+        }
+        double tn = 0;
+        double tf = Double.POSITIVE_INFINITY;
+        double[] lo = {b.getMinX(), b.getMinY(), b.getMinZ()};
+        double[] hi = {b.getMaxX(), b.getMaxY(), b.getMaxZ()};
+        double[] o = {ox, oy, oz};
+        double[] d = {dx, dy, dz};
+        for (int k = 0; k < 3; k++) {
+            double t0 = (lo[k] - o[k]) / d[k];
+            double t1 = (hi[k] - o[k]) / d[k];
+            tn = Math.max(tn, Math.min(t0, t1));
+            tf = Math.min(tf, Math.max(t0, t1));
+        }
+        return tn <= tf && Double.isFinite(tf) ? new double[] {tn, tf} : null;
+    }
+
+    /**
+     * A ray traversal, with a bound lowered as members are met (as a nearest-hit search
+     * lowers it), for a few members (visited by entry distance) and many (the hierarchy):
+     * each member at most once, only while its box meets the ray before the bound, and every
+     * member whose box meets the ray before the last bound.
+     */
+    @Test
+    void traversalGivesEveryBoxTheRayMeetsBeforeTheBoundOnce() {
+        Random rnd = new Random(7);
+        IntersectionState state = new IntersectionState();
+        for (int trial = 0; trial < 400; trial++) {
+            int n = 1 + rnd.nextInt(trial % 2 == 0 ? 16 : 60);
+            Bounds[] bounds = randomBounds(rnd, n);
+            for (int i = 0; i < n; i++) {
+                if (bounds[i].isFinite() && rnd.nextBoolean()) { // crowd the middle: rays meet several
+                    double x = 4 * rnd.nextDouble() - 2;
+                    double y = 4 * rnd.nextDouble() - 2;
+                    double z = 4 * rnd.nextDouble() - 2;
+                    bounds[i] = new Bounds(x, y, z, x + 3 * rnd.nextDouble(), y + 3 * rnd.nextDouble(), z + 3 * rnd.nextDouble());
+                }
+            }
+            MemberIndex index = new MemberIndex(bounds);
+            for (int r = 0; r < 50; r++) {
+                double ox = 30 * rnd.nextDouble() - 15;
+                double oy = 30 * rnd.nextDouble() - 15;
+                double oz = 30 * rnd.nextDouble() - 15;
+                // towards the middle, give or take
+                double dx = rnd.nextGaussian() - ox / 8;
+                double dy = rnd.nextGaussian() - oy / 8;
+                double dz = r % 10 == 0 ? 0 : rnd.nextGaussian() - oz / 8;
+                double limit = Double.POSITIVE_INFINITY;
+                Set<Integer> seen = new HashSet<>();
+                try (MemberIndex.Traversal t = index.open(state, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz)) {
+                    for (int m; (m = t.next(limit)) >= 0;) {
+                        assertTrue(seen.add(m), "member " + m + " given twice");
+                        assertTrue(bounds[m].isFinite() ? meets(bounds[m], ox, oy, oz, dx, dy, dz, limit)
+                                : !bounds[m].isEmpty(), "member " + m + " given though its box is not met before " + limit);
+                        if (rnd.nextBoolean()) {
+                            // a hit inside the member's box, as a nearest-hit search finds one
+                            double[] span = span(bounds[m], ox, oy, oz, dx, dy, dz);
+                            if (span != null) {
+                                limit = Math.min(limit, span[0] + rnd.nextDouble() * (span[1] - span[0]));
+                            }
+                        }
+                    }
+                }
+                for (int m = 0; m < n; m++) {
+                    boolean due = bounds[m].isEmpty() ? false
+                            : !bounds[m].isFinite() || meets(bounds[m], ox, oy, oz, dx, dy, dz, limit);
+                    if (due) {
+                        assertTrue(seen.contains(m), "member " + m + " met before " + limit + " was not given (n=" + n + ")");
+                    }
+                }
+            }
+        }
+    }
+
     @Test
     void pointQueryOutsideEveryBoxIsTheUnboundedMembers() {
         Random rnd = new Random(15002);
