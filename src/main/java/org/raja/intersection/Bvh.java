@@ -27,7 +27,7 @@ import org.raja.shape.Bounds;
 public final class Bvh {
     private static final int BINS = 16;
     private static final int MAX_LEAF = 4;
-    static final double WIDEN = 1 + 2 * (3 * 0x1p-53 / (1 - 3 * 0x1p-53));
+    private static final double WIDEN = 1 + 2 * (3 * 0x1p-53 / (1 - 3 * 0x1p-53));
     // Cursor layout: [sp, then the stack]. Entries >= 0 are nodes,
     // entries < 0 are item slots (-slot - 1) of a leaf whose box the ray met.
     private static final int HEADER = 1;
@@ -229,6 +229,17 @@ public final class Bvh {
 
     private static boolean meets(double[] box, int o, double ox, double oy, double oz, double ix, double iy, double iz,
             double tMax) {
+        return entry(box, o, ox, oy, oz, ix, iy, iz, tMax) >= 0;
+    }
+
+    /**
+     * Where a ray enters a box before {@code tMax}, the far distance widened (the box test of
+     * every traversal).
+     *
+     * @return the entry distance (at least 0), or -1 when the ray misses the box before {@code tMax}
+     */
+    static double entry(double[] box, int o, double ox, double oy, double oz, double ix, double iy, double iz,
+            double tMax) {
         double tn = 0;
         double tf = tMax;
         double t0 = (box[o] - ox) * ix;
@@ -261,7 +272,7 @@ public final class Bvh {
         t1 *= WIDEN;
         tn = t0 > tn ? t0 : tn;
         tf = t1 < tf ? t1 : tf;
-        return tn <= tf;
+        return tn <= tf ? tn : -1;
     }
 
     /**

@@ -217,47 +217,6 @@ public final class MemberIndex {
     }
 
     /**
-     * Where a ray enters a box, as {@link Bvh}'s box test computes it with no bound (the far
-     * distance widened): the entry distance (at least 0), or -1 when the ray misses the box.
-     */
-    private static double entry(double[] box, int o, double ox, double oy, double oz, double ix, double iy,
-            double iz) {
-        double tn = 0;
-        double tf = Double.POSITIVE_INFINITY;
-        double t0 = (box[o] - ox) * ix;
-        double t1 = (box[o + 3] - ox) * ix;
-        if (ix < 0) {
-            double t = t0;
-            t0 = t1;
-            t1 = t;
-        }
-        t1 *= Bvh.WIDEN;
-        tn = t0 > tn ? t0 : tn;
-        tf = t1 < tf ? t1 : tf;
-        t0 = (box[o + 1] - oy) * iy;
-        t1 = (box[o + 4] - oy) * iy;
-        if (iy < 0) {
-            double t = t0;
-            t0 = t1;
-            t1 = t;
-        }
-        t1 *= Bvh.WIDEN;
-        tn = t0 > tn ? t0 : tn;
-        tf = t1 < tf ? t1 : tf;
-        t0 = (box[o + 2] - oz) * iz;
-        t1 = (box[o + 5] - oz) * iz;
-        if (iz < 0) {
-            double t = t0;
-            t0 = t1;
-            t1 = t;
-        }
-        t1 *= Bvh.WIDEN;
-        tn = t0 > tn ? t0 : tn;
-        tf = t1 < tf ? t1 : tf;
-        return tn <= tf ? tn : -1;
-    }
-
-    /**
      * A traversal of the members a ray may meet, opened by {@link MemberIndex#open}. Each
      * {@link IntersectionState} keeps a stack of them, reused from ray to ray: a traversal
      * opened while another is open (a member that is itself an aggregate or a union) is
@@ -301,7 +260,7 @@ public final class MemberIndex {
                 met = 0;
                 nextMet = 0;
                 for (int k = 0, n = flat.length / 6; k < n; k++) {
-                    double t = entry(flat, 6 * k, ox, oy, oz, ix, iy, iz);
+                    double t = Bvh.entry(flat, 6 * k, ox, oy, oz, ix, iy, iz, Double.POSITIVE_INFINITY);
                     if (t >= 0) {
                         int at = met++;
                         while (at > 0 && entry[at - 1] > t) {

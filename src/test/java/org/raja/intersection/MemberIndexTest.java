@@ -83,28 +83,11 @@ class MemberIndexTest {
         }
     }
 
-    /** The box test of the hierarchy, by brute force: whether the ray meets the box before {@code tMax}. */
+    /** Whether the ray meets the box before {@code tMax}, by the box test of every traversal. */
     private static boolean meets(Bounds b, double ox, double oy, double oz, double dx, double dy, double dz,
             double tMax) {
-        double tn = 0;
-        double tf = tMax;
-        double[] lo = {b.getMinX(), b.getMinY(), b.getMinZ()};
-        double[] hi = {b.getMaxX(), b.getMaxY(), b.getMaxZ()};
-        double[] o = {ox, oy, oz};
-        double[] inv = {1 / dx, 1 / dy, 1 / dz};
-        for (int k = 0; k < 3; k++) {
-            double t0 = (lo[k] - o[k]) * inv[k];
-            double t1 = (hi[k] - o[k]) * inv[k];
-            if (inv[k] < 0) {
-                double t = t0;
-                t0 = t1;
-                t1 = t;
-            }
-            t1 *= Bvh.WIDEN;
-            tn = t0 > tn ? t0 : tn;
-            tf = t1 < tf ? t1 : tf;
-        }
-        return tn <= tf;
+        double[] box = {b.getMinX(), b.getMinY(), b.getMinZ(), b.getMaxX(), b.getMaxY(), b.getMaxZ()};
+        return Bvh.entry(box, 0, ox, oy, oz, 1 / dx, 1 / dy, 1 / dz, tMax) >= 0;
     }
 
     /** The entry and exit distances of a ray through a finite box, or null when it misses. */
