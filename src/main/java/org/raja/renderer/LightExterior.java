@@ -8,6 +8,7 @@ import org.raja.light.LightSource;
 import org.raja.light.PointLightSource;
 import org.raja.shape.Bounds;
 import org.raja.solid.Aggregate;
+import org.raja.solid.BasicSolid;
 import org.raja.solid.Solid;
 
 /**
@@ -26,7 +27,8 @@ import org.raja.solid.Solid;
  * rounding of the exit's distance can reach it. A directional light is outside when a ray
  * towards it leaves every solid's box: along some axis it heads to a finite face (its
  * shadow rays have no length to reach). A light not shown outside so keeps the cast shadow
- * ray.
+ * ray, and so does every light of a world whose solid is not built of {@link BasicSolid}s and
+ * {@link Aggregate}s.
  */
 final class LightExterior {
     private static final double MARGIN = 1e-9;
@@ -41,6 +43,9 @@ final class LightExterior {
      */
     static boolean[] of(Solid solid, LightSource[] lights) {
         boolean[] out = new boolean[lights.length];
+        if (!builtIn(solid)) {
+            return out; // a solid of the user's: its hits' sides are its own affair
+        }
         for (int i = 0; i < lights.length; i++) {
             if (lights[i] instanceof PointLightSource p) {
                 Point3D o = p.getOrigin();
@@ -67,6 +72,22 @@ final class LightExterior {
      */
     static boolean surelyLeaves(Solid solid, double dx, double dy, double dz) {
         return everyBox(solid, b -> leaves(b, dx, dy, dz));
+    }
+
+    /** Whether the solid is a basic solid, or an aggregate of such at any depth: hits resolved as §5 says. */
+    static boolean builtIn(Solid solid) {
+        if (solid instanceof BasicSolid) {
+            return true;
+        }
+        if (solid instanceof Aggregate a) {
+            for (Solid m : a.getSolids()) {
+                if (!builtIn(m)) {
+                    return false;
+                }
+            }
+            return true;
+        }
+        return false;
     }
 
     /** Whether the solid's box passes the test, or each member's does (recursively) for an aggregate. */

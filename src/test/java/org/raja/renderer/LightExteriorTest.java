@@ -76,6 +76,45 @@ class LightExteriorTest {
         assertTrue(LightExterior.surelyLeaves(sphere(0, 0, 0, 1), 0, -1, 0));
     }
 
+    @Test
+    void aSolidOfTheUsersKeepsEveryShadowRay() {
+        Solid own = new Solid() {
+            @Override
+            public boolean nearestHit(Ray ray, double tMax, IntersectionState state, Hit out) {
+                return false;
+            }
+
+            @Override
+            public Bounds bounds() {
+                return Bounds.ofBall(0, 0, 0, 1);
+            }
+
+            @Override
+            public boolean contains(double x, double y, double z, org.raja.form.FormSet on) {
+                return false;
+            }
+
+            @Override
+            public boolean strictlyContains(double x, double y, double z, org.raja.form.FormSet on) {
+                return false;
+            }
+
+            @Override
+            public double refractiveIndex(Point3D p) {
+                return 1;
+            }
+
+            @Override
+            public String getLabel() {
+                return null;
+            }
+        };
+        LightSource[] light = {new org.raja.light.PointLightSource(new Point3D(5, 0, 0), RGB.WHITE)};
+        assertTrue(LightExterior.of(sphere(0, 0, 0, 1), light)[0]);
+        assertFalse(LightExterior.of(own, light)[0]);
+        assertFalse(LightExterior.of(new Aggregate(List.of(sphere(0, 0, 3, 1), own), DirectedGraph.empty()), light)[0]);
+    }
+
     /** Why the test is needed: from inside a solid, towards a light inside the same solid, nothing blocks. */
     @Test
     void aLightInsideTheSolidIsNotExterior() {
