@@ -11,9 +11,7 @@ import org.raja.intersection.IntersectionState;
 import org.raja.shape.Bounds;
 import org.raja.texturedform.BasicTexturedForm;
 import org.raja.texturedform.CompositeForm;
-import org.raja.texturedform.Intersection;
 import org.raja.texturedform.TexturedForm;
-import org.raja.texturedform.Union;
 import org.raja.volume.IsotropicVolume;
 import org.raja.volume.Volume;
 
@@ -111,8 +109,7 @@ public final class BasicSolid implements Solid {
     @Override
     public boolean contains(double x, double y, double z, FormSet on) {
         TexturedForm f = texturedForm;
-        return f instanceof Intersection ? ((Intersection) f).contains(x, y, z, on)
-                : f instanceof Union ? ((Union) f).contains(x, y, z, on)
+        return f instanceof CompositeForm ? ((CompositeForm) f).contains(x, y, z, on)
                 : f instanceof BasicTexturedForm ? ((BasicTexturedForm) f).contains(x, y, z, on)
                 : f.contains(x, y, z, on);
     }
@@ -120,8 +117,7 @@ public final class BasicSolid implements Solid {
     @Override
     public boolean strictlyContains(double x, double y, double z, FormSet on) {
         TexturedForm f = texturedForm;
-        return f instanceof Intersection ? ((Intersection) f).strictlyContains(x, y, z, on)
-                : f instanceof Union ? ((Union) f).strictlyContains(x, y, z, on)
+        return f instanceof CompositeForm ? ((CompositeForm) f).strictlyContains(x, y, z, on)
                 : f instanceof BasicTexturedForm ? ((BasicTexturedForm) f).strictlyContains(x, y, z, on)
                 : f.strictlyContains(x, y, z, on);
     }

@@ -238,6 +238,30 @@ public abstract class CompositeForm implements TexturedForm {
         return boundary(x, y, z, on, out);
     }
 
+    @Override
+    public final boolean contains(double x, double y, double z, FormSet on) {
+        CsgProgram p = program();
+        return p != null ? p.contains(0, x, y, z, on, false) : membersContain(x, y, z, on, false);
+    }
+
+    @Override
+    public final boolean strictlyContains(double x, double y, double z, FormSet on) {
+        CsgProgram p = program();
+        return p != null ? p.contains(0, x, y, z, on, true) : membersContain(x, y, z, on, true);
+    }
+
+    /**
+     * Containment by the members (the set operation over them), when the tree is not compiled.
+     *
+     * @param x point x
+     * @param y point y
+     * @param z point z
+     * @param on the forms the point is known to lie on
+     * @param strict whether the point must be strictly inside (else in the closure)
+     * @return whether the composite contains the point
+     */
+    protected abstract boolean membersContain(double x, double y, double z, FormSet on, boolean strict);
+
     /** @return the compiled tree, or null when this tree keeps the object path */
     final CsgProgram program() {
         Object p = program;

@@ -36,33 +36,13 @@ public final class Union extends CompositeForm {
     }
 
     @Override
-    public boolean contains(double x, double y, double z, FormSet on) {
-        CsgProgram p = program();
-        if (p != null) {
-            return p.contains(0, x, y, z, on, false);
-        }
+    protected boolean membersContain(double x, double y, double z, FormSet on, boolean strict) {
         if (index() != null) {
-            return indexed(x, y, z, on, null, false);
+            return indexed(x, y, z, on, null, strict);
         }
         for (int i = 0; i < size(); i++) {
-            if (isFirstOccurrence(i) && member(i).contains(x, y, z, on)) {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    @Override
-    public boolean strictlyContains(double x, double y, double z, FormSet on) {
-        CsgProgram p = program();
-        if (p != null) {
-            return p.contains(0, x, y, z, on, true);
-        }
-        if (index() != null) {
-            return indexed(x, y, z, on, null, true);
-        }
-        for (int i = 0; i < size(); i++) {
-            if (isFirstOccurrence(i) && member(i).strictlyContains(x, y, z, on)) {
+            if (isFirstOccurrence(i)
+                    && (strict ? member(i).strictlyContains(x, y, z, on) : member(i).contains(x, y, z, on))) {
                 return true;
             }
         }
