@@ -50,7 +50,7 @@ public final class AdvancedRayTracer {
     private final World world;
     private final Solid solid;
     private final LightSource[] lights;
-    /** Per light: a point light outside every solid ({@link LightExterior}). */
+    /** Per light: whether it lies outside every solid ({@link LightExterior}). */
     private final boolean[] exterior;
     private final int maxDepth;
     private final double accuracy;
@@ -180,7 +180,6 @@ public final class AdvancedRayTracer {
         if (depth == maxDepth) {
             ctx.countPrimaryHit(); // only primary rays start at the maximum depth
         }
-        boolean outerIsSolid = hit.getOuter() != null; // the outer side lies inside a solid
         SolidLocalGeometry g = hit.toSolidLocalGeometry(ray, ambientVolume);
         // the normal, the direction and the mirror direction as components: the same
         // arithmetic as Vector3D's dot, add and scale, without the vectors
@@ -194,6 +193,9 @@ public final class AdvancedRayTracer {
         double dz = ray.getDirectionZ();
         double s = nx * dx + ny * dy + nz * dz;
         boolean inside = s > 0;
+        // the side the lights are shaded from lies inside a solid: the one behind the
+        // surface, or the one the outer side lies in
+        boolean lightSideSolid = inside || hit.getOuter() != null;
         double twoS = -2 * s;
         double mx = dx + twoS * nx;
         double my = dy + twoS * ny;
@@ -222,10 +224,9 @@ public final class AdvancedRayTracer {
             }
             ctx.getStatistics().countShadow();
             ctx.spendRay();
-            // Into a solid (the one behind the surface, or the one the outer side lies in),
-            // towards a light outside every solid: the ray leaves the solids before the
-            // light, so it is blocked (LightExterior).
-            if ((inside || outerIsSolid) && cos > 0 && exterior[li]
+            // Into a solid, towards a light outside every solid: the ray leaves the solids
+            // before the light, so it is blocked (LightExterior).
+            if (lightSideSolid && cos > 0 && exterior[li]
                     || solid.anyHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
                 continue;
             }
