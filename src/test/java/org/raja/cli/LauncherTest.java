@@ -124,7 +124,7 @@ class LauncherTest {
         assertFalse(use.contains(old.getFileName().toString()), use);
     }
 
-    /** Performance flags: {@code RAJA_AOT=0} drops the archive, not the JIT and huge-page flags. */
+    /** Performance flags: {@code RAJA_AOT=0} drops the archive, not the JIT, heap and huge-page flags. */
     @Test
     void withoutTheCacheThePerformanceFlagsStay() throws Exception {
         setUp();
@@ -136,10 +136,12 @@ class LauncherTest {
         assertFalse(use.contains("SharedArchiveFile") || use.contains("AOTCache"), use);
         assertTrue(use.contains("-XX:CompileCommand=quiet -XX:CompileCommand=dontinline,"), use);
         assertEquals(hugePagesOnRequest(), use.contains("-XX:+UseTransparentHugePages"), use);
+        assertTrue(use.contains(" -XX:NewSize=256m "), use);
         run(); // with the cache: the same flags, after the archive's
         String cached = Files.readAllLines(log).get(2);
         assertTrue(cached.matches("-XX:SharedArchiveFile=\\S+ .*-XX:CompileCommand=dontinline,\\S+ -jar .*"), cached);
         assertEquals(hugePagesOnRequest(), cached.contains("-XX:+UseTransparentHugePages"), cached);
+        assertTrue(cached.contains(" -XX:NewSize=256m "), cached);
     }
 
     /** The first run trains the cache and says so in one line on stderr; later runs say nothing. */
