@@ -6,7 +6,9 @@ import org.raja.Ray;
 import org.raja.Vector3D;
 import org.raja.geometry.SolidLocalGeometry;
 import org.raja.intersection.Hit;
+import org.raja.light.DirectionalLightSource;
 import org.raja.light.LightSource;
+import org.raja.light.PointLightSource;
 import org.raja.scene.World;
 import org.raja.solid.Solid;
 import org.raja.texture.LocalTexture;
@@ -52,6 +54,14 @@ public final class AdvancedRayTracer {
     private final LightSource[] lights;
     /** Per light: whether it lies outside every solid ({@link LightExterior}). */
     private final boolean[] exterior;
+    /**
+     * Per built-in light, what its shadow ray's direction is computed from without the ray:
+     * a point light's position, a directional light's unit direction towards it; null for
+     * other lights, whose rays are always made.
+     */
+    private final double[][] lightData;
+    /** Per light: whether {@link #lightData} holds a point light's position. */
+    private final boolean[] pointLight;
     private final int maxDepth;
     private final double accuracy;
     private final double cutR;
@@ -78,6 +88,22 @@ public final class AdvancedRayTracer {
         this.solid = world.getSolid();
         this.lights = world.getLights().toArray(new LightSource[0]);
         this.exterior = LightExterior.of(solid, lights);
+        this.lightData = new double[lights.length][];
+        this.pointLight = new boolean[lights.length];
+        for (int i = 0; i < lights.length; i++) {
+            if (lights[i] instanceof PointLightSource p) {
+                lightData[i] = new double[] {p.getOrigin().getX(), p.getOrigin().getY(), p.getOrigin().getZ()};
+                pointLight[i] = true;
+            } else if (lights[i] instanceof DirectionalLightSource d) {
+                // the direction a spawned ray takes from the light's direction towards it
+                // (the negation of its unit direction), normalised as Ray normalises it
+                double tx = -d.getDirection().getX();
+                double ty = -d.getDirection().getY();
+                double tz = -d.getDirection().getZ();
+                double l = Math.sqrt(tx * tx + ty * ty + tz * tz);
+                lightData[i] = new double[] {tx / l, ty / l, tz / l};
+            }
+        }
         this.maxDepth = maxDepth;
         this.accuracy = accuracy;
         this.ambient = world.getAmbiantLight();
@@ -207,14 +233,47 @@ public final class AdvancedRayTracer {
         double lg = ambient.getGreen() * kd.getGreen();
         double lb = ambient.getBlue() * kd.getBlue();
         LightSource[] lights = this.lights;
+        double gx = g.getX();
+        double gy = g.getY();
+        double gz = g.getZ();
         for (int li = 0; li < lights.length; li++) {
-            LightRay toLight = lights[li].lightRayFrom(g);
-            if (toLight == null) {
-                continue;
+            // The direction towards the light, as its shadow ray would have it: for a
+            // built-in light computed here, the ray made only if it is cast.
+            LightRay toLight = null;
+            double[] data = lightData[li];
+            double lx;
+            double ly;
+            double lz;
+            double n2 = 1;
+            if (data != null && pointLight[li]) {
+                lx = data[0] - gx;
+                ly = data[1] - gy;
+                lz = data[2] - gz;
+                n2 = lx * lx + ly * ly + lz * lz;
+            } else if (data != null) {
+                lx = data[0];
+                ly = data[1];
+                lz = data[2];
+            } else {
+                lx = 0;
+                ly = 0;
+                lz = 0;
             }
-            double lx = toLight.getDirectionX();
-            double ly = toLight.getDirectionY();
-            double lz = toLight.getDirectionZ();
+            if (data == null || !(n2 > 1e-300 && n2 < 1e300)) {
+                // another light, or a point light too near or too far for Ray's common case
+                toLight = lights[li].lightRayFrom(g);
+                if (toLight == null) {
+                    continue;
+                }
+                lx = toLight.getDirectionX();
+                ly = toLight.getDirectionY();
+                lz = toLight.getDirectionZ();
+            } else if (pointLight[li]) {
+                double l = Math.sqrt(n2);
+                lx /= l;
+                ly /= l;
+                lz /= l;
+            }
             double cos = nx * lx + ny * ly + nz * lz;
             if (inside) {
                 cos = -cos;
@@ -226,8 +285,13 @@ public final class AdvancedRayTracer {
             ctx.spendRay();
             // Into a solid, towards a light outside every solid: the ray leaves the solids
             // before the light, so it is blocked (LightExterior).
-            if (lightSideSolid && cos > 0 && exterior[li]
-                    || solid.anyHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
+            if (lightSideSolid && cos > 0 && exterior[li]) {
+                continue;
+            }
+            if (toLight == null) {
+                toLight = lights[li].lightRayFrom(g);
+            }
+            if (solid.anyHit(toLight, toLight.getDistance(), ctx.getState(), ctx.shadowHit())) {
                 continue;
             }
             double spec = Math.pow(Math.max(0, lx * mx + ly * my + lz * mz), tex.getNs());
