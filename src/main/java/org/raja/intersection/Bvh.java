@@ -76,7 +76,8 @@ public final class Bvh {
     /**
      * Builds the hierarchy over boxes given as arrays, which it keeps (permuted into leaf order).
      *
-     * @param b the boxes of the items, 6 per item (min x, y, z, max x, y, z), all finite
+     * @param b the boxes of the items, 6 per item (min x, y, z, max x, y, z), all finite; only
+     *        the first {@code 6 n} values are read (and permuted)
      * @param n the number of items
      */
     Bvh(double[] b, int n) {
@@ -443,7 +444,8 @@ public final class Bvh {
             for (int i = 0; i < n; i++) {
                 order[i] = i;
             }
-            int cap = Math.max(1, 2 * n);
+            // a node per item to start with: leaves hold several items, and newNode grows the arrays
+            int cap = Math.max(16, n);
             box = new double[6 * cap];
             first = new int[cap];
             count = new int[cap];

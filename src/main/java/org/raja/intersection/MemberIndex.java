@@ -111,7 +111,7 @@ public final class MemberIndex {
         // a few boxes: a ray tests them all and visits them by entry distance (the hierarchy,
         // which permutes its copy, still answers the point queries)
         this.flat = nb > 0 && nb <= FLAT ? java.util.Arrays.copyOf(boxes, 6 * nb) : null;
-        this.bvh = nb == 0 ? null : new Bvh(nb == n ? boxes : java.util.Arrays.copyOf(boxes, 6 * nb), nb);
+        this.bvh = nb == 0 ? null : new Bvh(boxes, nb);
         this.isolation = new byte[n];
     }
 
