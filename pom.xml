@@ -185,6 +185,9 @@
             <raja.shared>${raja.shared}</raja.shared>
           </systemPropertyVariables>
           <argLine>-Xss16m</argLine>
+          <!-- A hung test fails the build after 20 minutes instead of holding CI to its limit
+               (the whole suite takes about 3). -->
+          <forkedProcessTimeoutInSeconds>1200</forkedProcessTimeoutInSeconds>
         </configuration>
       </plugin>
       <plugin>

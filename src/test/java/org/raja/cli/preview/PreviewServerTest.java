@@ -25,6 +25,7 @@ import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import java.util.stream.Collectors;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.raja.io.SceneReader;
 
@@ -136,14 +137,14 @@ class PreviewServerTest {
     }
 
     @Test
+    @Timeout(value = 240, threadMode = Timeout.ThreadMode.SEPARATE_THREAD) // a hang fails, not stalls CI
     void theStreamFollowsSavesErrorsAndSettings() throws Exception {
         Path scene = dir.resolve("ball.raj");
         Files.writeString(scene, SCENE);
         try (PreviewServer server = start(scene)) {
             HttpClient http = HttpClient.newBuilder().connectTimeout(Duration.ofSeconds(5)).build();
             BlockingQueue<String> lines = new LinkedBlockingQueue<>();
-            http.sendAsync(HttpRequest.newBuilder(server.getUrl().resolve("events")).build(),
-                    HttpResponse.BodyHandlers.ofLines()).thenAccept(r -> r.body().forEach(lines::add));
+            follow(http, server.getUrl().resolve("events"), lines);
             String settings = awaitEvent(lines, "settings", d -> true);
             assertTrue(settings.contains("\"command\":\"raja render ball.raj -o ball.png -r 64x48 -d 5 --sampler "
                     + "adaptive -a 2 --threshold 0.1 --accuracy 1 --threads 2\""), settings);
@@ -152,8 +153,7 @@ class PreviewServerTest {
             assertTrue(fin.contains("\"rms\":"), fin);
             // a page that connects later gets every pass of the render so far
             BlockingQueue<String> late = new LinkedBlockingQueue<>();
-            http.sendAsync(HttpRequest.newBuilder(server.getUrl().resolve("events")).build(),
-                    HttpResponse.BodyHandlers.ofLines()).thenAccept(r -> r.body().forEach(late::add));
+            follow(http, server.getUrl().resolve("events"), late);
             assertTrue(awaitEvent(late, "frame", d -> true).contains("\"generation\":1,\"pass\":0,"));
             assertTrue(awaitEvent(late, "frame", d -> true).contains("\"generation\":1,\"pass\":1,"));
             assertTrue(awaitEvent(late, "frame", d -> true).contains("\"generation\":1,\"pass\":2,"));
@@ -187,6 +187,26 @@ class PreviewServerTest {
             assertEquals(400, bad.statusCode());
             assertTrue(bad.body().contains("the supersampling level must be 0 or more"), bad.body());
         }
+    }
+
+    /**
+     * Reads an event stream into {@code into} on a daemon thread of its own. (A
+     * {@code thenAccept} on the response would read it on the calling thread when the headers
+     * have already arrived: the stream never ends, and the test hung there.)
+     */
+    private static void follow(HttpClient http, URI uri, BlockingQueue<String> into) {
+        Thread t = new Thread(() -> {
+            try {
+                http.send(HttpRequest.newBuilder(uri).build(), HttpResponse.BodyHandlers.ofLines()).body()
+                        .forEach(into::add);
+            } catch (IOException | java.io.UncheckedIOException e) {
+                // the server closed the stream: the test is over, or awaitEvent reports what is missing
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }, "preview-test-events");
+        t.setDaemon(true);
+        t.start();
     }
 
     private static String imageOf(String frame) {
