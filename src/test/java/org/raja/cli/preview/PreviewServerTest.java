@@ -69,6 +69,7 @@ class PreviewServerTest {
     /** @return the status line of a raw request, with the headers given */
     private static String status(int port, String path, String host, String method, String extra) throws IOException {
         try (Socket s = new Socket("127.0.0.1", port)) {
+            s.setSoTimeout(30_000); // a server that never answers fails the test
             OutputStream out = s.getOutputStream();
             out.write((method + " " + path + " HTTP/1.1\r\n" + (host != null ? "Host: " + host + "\r\n" : "") + extra
                     + "Content-Length: 0\r\nConnection: close\r\n\r\n").getBytes(StandardCharsets.US_ASCII));
