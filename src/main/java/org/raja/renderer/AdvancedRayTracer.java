@@ -54,14 +54,10 @@ public final class AdvancedRayTracer {
     private final LightSource[] lights;
     /** Per light: whether it lies outside every solid ({@link LightExterior}). */
     private final boolean[] exterior;
-    /**
-     * Per built-in light, what its shadow ray's direction is computed from without the ray:
-     * a point light's position, a directional light's unit direction towards it; null for
-     * other lights, whose rays are always made.
-     */
-    private final double[][] lightData;
-    /** Per light: whether {@link #lightData} holds a point light's position. */
-    private final boolean[] pointLight;
+    /** Per light: a point light's position, else null. */
+    private final double[][] lightPosition;
+    /** Per light: a directional light's unit direction towards it, as its rays have it, else null. */
+    private final double[][] lightTowards;
     private final int maxDepth;
     private final double accuracy;
     private final double cutR;
@@ -88,20 +84,18 @@ public final class AdvancedRayTracer {
         this.solid = world.getSolid();
         this.lights = world.getLights().toArray(new LightSource[0]);
         this.exterior = LightExterior.of(solid, lights);
-        this.lightData = new double[lights.length][];
-        this.pointLight = new boolean[lights.length];
+        this.lightPosition = new double[lights.length][];
+        this.lightTowards = new double[lights.length][];
         for (int i = 0; i < lights.length; i++) {
             if (lights[i] instanceof PointLightSource p) {
-                lightData[i] = new double[] {p.getOrigin().getX(), p.getOrigin().getY(), p.getOrigin().getZ()};
-                pointLight[i] = true;
+                lightPosition[i] = new double[] {p.getOrigin().getX(), p.getOrigin().getY(), p.getOrigin().getZ()};
             } else if (lights[i] instanceof DirectionalLightSource d) {
-                // the direction a spawned ray takes from the light's direction towards it
-                // (the negation of its unit direction), normalised as Ray normalises it
+                // the negation of its unit direction, normalised again as Ray normalises it
                 double tx = -d.getDirection().getX();
                 double ty = -d.getDirection().getY();
                 double tz = -d.getDirection().getZ();
                 double l = Math.sqrt(tx * tx + ty * ty + tz * tz);
-                lightData[i] = new double[] {tx / l, ty / l, tz / l};
+                lightTowards[i] = new double[] {tx / l, ty / l, tz / l};
             }
         }
         this.maxDepth = maxDepth;
@@ -240,39 +234,35 @@ public final class AdvancedRayTracer {
             // The direction towards the light, as its shadow ray would have it: for a
             // built-in light computed here, the ray made only if it is cast.
             LightRay toLight = null;
-            double[] data = lightData[li];
+            double[] u = lightTowards[li];
+            double[] p = lightPosition[li];
             double lx;
             double ly;
             double lz;
-            double n2 = 1;
-            if (data != null && pointLight[li]) {
-                lx = data[0] - gx;
-                ly = data[1] - gy;
-                lz = data[2] - gz;
-                n2 = lx * lx + ly * ly + lz * lz;
-            } else if (data != null) {
-                lx = data[0];
-                ly = data[1];
-                lz = data[2];
+            if (u != null) {
+                lx = u[0];
+                ly = u[1];
+                lz = u[2];
             } else {
-                lx = 0;
-                ly = 0;
-                lz = 0;
-            }
-            if (data == null || !(n2 > 1e-300 && n2 < 1e300)) {
-                // another light, or a point light too near or too far for Ray's common case
-                toLight = lights[li].lightRayFrom(g);
-                if (toLight == null) {
-                    continue;
+                lx = p == null ? 0 : p[0] - gx;
+                ly = p == null ? 0 : p[1] - gy;
+                lz = p == null ? 0 : p[2] - gz;
+                double n2 = lx * lx + ly * ly + lz * lz;
+                if (p != null && n2 > 1e-300 && n2 < 1e300) {
+                    double l = Math.sqrt(n2);
+                    lx /= l;
+                    ly /= l;
+                    lz /= l;
+                } else {
+                    // another light, or a point light too near or too far for Ray's common case
+                    toLight = lights[li].lightRayFrom(g);
+                    if (toLight == null) {
+                        continue;
+                    }
+                    lx = toLight.getDirectionX();
+                    ly = toLight.getDirectionY();
+                    lz = toLight.getDirectionZ();
                 }
-                lx = toLight.getDirectionX();
-                ly = toLight.getDirectionY();
-                lz = toLight.getDirectionZ();
-            } else if (pointLight[li]) {
-                double l = Math.sqrt(n2);
-                lx /= l;
-                ly /= l;
-                lz /= l;
             }
             double cos = nx * lx + ny * ly + nz * lz;
             if (inside) {
